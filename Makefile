@@ -12,7 +12,7 @@ SOVERSION := 0
 # transformations and the error bounds in proofs/ assume it). No -ffast-math.
 CFLAGS ?= -O2 -g
 FFE_CFLAGS := -std=c99 -Wall -Wextra -Wpedantic -ffp-contract=off -fvisibility=hidden -Iinclude
-SRC := src/ffe.c src/secular.c src/solid_angle.c src/seed.c
+SRC := src/ffe.c src/secular.c src/solid_angle.c src/seed.c src/bounds.c src/batch.c
 OBJ := $(SRC:src/%.c=build/obj/%.o)
 PIC_OBJ := $(SRC:src/%.c=build/pic/%.o)
 
@@ -57,7 +57,7 @@ build/libffe.a: $(OBJ)
 	ar rcs $@ $^
 
 build/libffe.so.$(VERSION): $(PIC_OBJ)
-	$(CC) -shared -Wl,-soname,libffe.so.$(SOVERSION) -o $@ $^ -lm
+	$(CC) -shared -Wl,-soname,libffe.so.$(SOVERSION) -o $@ $^ -lm -pthread
 
 build/libffe.so: build/libffe.so.$(VERSION)
 	ln -sf libffe.so.$(VERSION) build/libffe.so.$(SOVERSION)
@@ -74,7 +74,7 @@ python/ffe/.built: .venv/.requirements-installed $(SRC) src/internal.h src/eft.h
 	@touch $@
 
 build/test_ffe: tests/test_ffe.c tests/random_frame.h build/libffe.a
-	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Isrc -Itests $< build/libffe.a -lm -o $@
+	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Isrc -Itests $< build/libffe.a -lm -pthread -o $@
 
 test-c: build/test_ffe
 	./build/test_ffe
@@ -119,7 +119,7 @@ clean:
 	rm -rf build python/ffe/_ffe_cffi*.so python/ffe/_ffe_cffi.c python/ffe/_ffe_cffi.o python/ffe/.built
 
 build/bench_quick: bench/bench.c tests/random_frame.h build/libffe.a
-	$(CC) -O2 -std=c99 -ffp-contract=off -Iinclude -Itests $< build/libffe.a -lm -o $@
+	$(CC) -O2 -std=c99 -ffp-contract=off -Iinclude -Itests $< build/libffe.a -lm -pthread -o $@
 
 bench-quick: build/bench_quick
 	./build/bench_quick
@@ -129,7 +129,7 @@ bench-quick: build/bench_quick
 build/test_ffe_sanitized: tests/test_ffe.c $(SRC) src/internal.h src/eft.h src/vec3.h include/ffe.h
 	@mkdir -p build
 	$(CC) -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer \
-	    $(FFE_CFLAGS) -Isrc -Itests tests/test_ffe.c $(SRC) -lm -o $@
+	    $(FFE_CFLAGS) -Isrc -Itests tests/test_ffe.c $(SRC) -lm -pthread -o $@
 
 sanitize: build/test_ffe_sanitized
 	ASAN_OPTIONS=detect_leaks=1 ./build/test_ffe_sanitized
@@ -141,12 +141,12 @@ build/fuzz_ffe: tests/fuzz/fuzz_ffe.c $(SRC) src/internal.h src/eft.h src/vec3.h
 	@mkdir -p build
 	bash scripts/setup-fuzz.sh
 	clang -g -O1 -std=c99 -ffp-contract=off -fsanitize=fuzzer,address,undefined \
-	    -fno-sanitize-recover=all -Iinclude -Isrc tests/fuzz/fuzz_ffe.c $(SRC) -lm -o $@
+	    -fno-sanitize-recover=all -Iinclude -Isrc tests/fuzz/fuzz_ffe.c $(SRC) -lm -pthread -o $@
 
 build/fuzz_replay: tests/fuzz/replay.c tests/fuzz/fuzz_ffe.c $(SRC) src/internal.h src/eft.h src/vec3.h include/ffe.h
 	@mkdir -p build
 	$(CC) -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all $(FFE_CFLAGS) -Isrc \
-	    tests/fuzz/replay.c tests/fuzz/fuzz_ffe.c $(SRC) -lm -o $@
+	    tests/fuzz/replay.c tests/fuzz/fuzz_ffe.c $(SRC) -lm -pthread -o $@
 
 fuzz-regressions: build/fuzz_replay
 	./build/fuzz_replay tests/fuzz/regressions/* tests/fuzz/corpus/*

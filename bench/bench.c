@@ -1,22 +1,33 @@
 /*
- * Minimal timing harness (the full benchmark with error against the
- * reference and the other baselines is issue 4): ns per ellipse of the
- * robust path and the published method on the same shuffled inputs, in the
- * same run. Median of 7 repetitions with min and max; results are consumed
- * (summed) so nothing is optimized away; inputs are generated first and read
- * in a shuffled order.
+ * Benchmark harness: run time of every method on the same inputs, in the same
+ * run, and each method's outputs on an error sample (the errors against the
+ * reference are computed by bench/report.py, which also writes the tables and
+ * the plot).
  *
- *   make bench-quick      (prints a Markdown table)
+ *   build/bench/bench_ffe OUTDIR [N] [REPS]     (make bench: N = 100000, REPS = 7)
+ *
+ * Writes OUTDIR/timing.tsv (method, scene, median, min, max ns per ellipse)
+ * and OUTDIR/sample-SCENE.tsv (the first SAMPLE inputs of each scene and each
+ * method's status and outputs, as hex floats).
+ *
+ * Timing guards: inputs are generated first (random order, no sorting by
+ * regime), one untimed warm-up pass per method, then REPS rounds in which
+ * every method is timed once, round-robin (so drift of a shared machine hits
+ * all methods alike); each result is folded into a checksum that is printed,
+ * so no call can be optimized away. The median of the rounds is reported with
+ * min and max.
  */
 #define _POSIX_C_SOURCE 199309L
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
+#include "baselines.h"
 #include "ffe.h"
 #include "random_frame.h"
 
-enum { N = 100000, REPS = 7 };
+enum { SAMPLE = 1000, MAX_REPS = 31 };
 
 typedef struct { double c[3], vx[3], vy[3], lx, ly; } input;
 
@@ -27,22 +38,65 @@ static double uniform(void)
     return (double)(state >> 11) * 0x1p-53;
 }
 
-
-static void make_scene(input *in, const char *scene)
+static double log_uniform(double lo_exp, double hi_exp)
 {
-    for (int i = 0; i < N; ++i) {
-        random_frame(uniform, in[i].vx, in[i].vy);
-        double lx = 0.2 + uniform(), ly = lx * (0.1 + 0.8 * uniform());
-        double d = 1.0;
-        if (scene[0] == 'f') d = pow(10.0, 3 + 12 * uniform());
-        if (scene[0] == 'd') ly = lx;
-        for (int k = 0; k < 3; ++k) in[i].c[k] = d * 6 * (uniform() - 0.5);
-        in[i].lx = lx; in[i].ly = ly;
+    return pow(10.0, lo_exp + (hi_exp - lo_exp) * uniform());
+}
+
+/* An axis-aligned frame: a random signed permutation (exact), so that a
+ * height drawn in the frame is the height of the rounded input. */
+static void signed_permutation_frame(double vx[3], double vy[3])
+{
+    int i = (int)(3 * uniform()), j = (i + 1 + (int)(2 * uniform())) % 3;
+    memset(vx, 0, 3 * sizeof *vx);
+    memset(vy, 0, 3 * sizeof *vy);
+    vx[i] = uniform() < 0.5 ? 1.0 : -1.0;
+    vy[j] = uniform() < 0.5 ? 1.0 : -1.0;
+}
+
+static const char *const scenes[] = {"generic", "far", "near_edge_on", "disks", "near_circles", "thin"};
+enum { NSCENES = sizeof scenes / sizeof scenes[0] };
+
+/* One input of a scene: the ellipse frame, half-lengths, and the observer's
+ * position in that frame, mapped to world coordinates. */
+static void make_input(int scene, input *in)
+{
+    double lx = 0.2 + uniform(), ly = lx * (0.1 + 0.8 * uniform());
+    double local[3];
+    for (int k = 0; k < 3; ++k)
+        local[k] = 6.0 * (uniform() - 0.5);
+    int exact_frame = 0;
+    switch (scene) {
+    case 1: { /* far: distance / size 1e3 .. 1e15 */
+        double r = sqrt(local[0] * local[0] + local[1] * local[1] + local[2] * local[2]);
+        double d = log_uniform(3, 15) * lx / r;
+        for (int k = 0; k < 3; ++k) local[k] *= d;
+        break;
     }
-    for (int i = N - 1; i > 0; --i) {
-        int j = (int)(uniform() * (i + 1));
-        input t = in[i]; in[i] = in[j]; in[j] = t;
+    case 2: { /* near edge-on: height / distance 1e-3 .. 1e-18, outside the ellipse */
+        double phi = 2 * 3.141592653589793 * uniform(), rho = lx * (1.5 + 3 * uniform());
+        local[0] = rho * cos(phi);
+        local[1] = rho * sin(phi);
+        local[2] = (uniform() < 0.5 ? -1 : 1) * rho * log_uniform(-18, -3);
+        exact_frame = uniform() < 0.5;
+        break;
     }
+    case 3: ly = lx; break;                                  /* disks */
+    case 4: ly = lx * (1 - log_uniform(-15, -1)); break;     /* near-circles */
+    case 5: ly = lx * log_uniform(-12, -2); break;           /* thin */
+    default: break;
+    }
+    if (exact_frame)
+        signed_permutation_frame(in->vx, in->vy);
+    else
+        random_frame(uniform, in->vx, in->vy);
+    double n[3] = {in->vx[1] * in->vy[2] - in->vx[2] * in->vy[1],
+                   in->vx[2] * in->vy[0] - in->vx[0] * in->vy[2],
+                   in->vx[0] * in->vy[1] - in->vx[1] * in->vy[0]};
+    for (int k = 0; k < 3; ++k)
+        in->c[k] = local[0] * in->vx[k] + local[1] * in->vy[k] + local[2] * n[k];
+    in->lx = lx;
+    in->ly = ly;
 }
 
 static double now(void)
@@ -52,7 +106,87 @@ static double now(void)
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-typedef ffe_status (*method)(const double *, const double *, const double *, double, double, ffe_cone *);
+typedef ffe_status (*method_fn)(const double *, const double *, const double *, double, double,
+                                ffe_cone *);
+
+static ffe_status robust_tangents(const double *c, const double *x, const double *y, double a,
+                                  double b, ffe_cone *o)
+{
+    return ffe_front_facing_want(c, x, y, a, b, FFE_WANT_TANGENTS, o);
+}
+static ffe_status robust_tangents_sa(const double *c, const double *x, const double *y, double a,
+                                     double b, ffe_cone *o)
+{
+    return ffe_front_facing_want(c, x, y, a, b, FFE_WANT_TANGENTS | FFE_WANT_SOLID_ANGLE, o);
+}
+static ffe_status robust_tangents_sa_dir(const double *c, const double *x, const double *y,
+                                         double a, double b, ffe_cone *o)
+{
+    return ffe_front_facing_want(c, x, y, a, b,
+                                 FFE_WANT_TANGENTS | FFE_WANT_SOLID_ANGLE | FFE_WANT_DIR, o);
+}
+static ffe_status bounds_only(const double *c, const double *x, const double *y, double a,
+                              double b, ffe_cone *o)
+{
+    return ffe_solid_angle_bounds(c, x, y, a, b, &o->tan_minor, &o->solid_angle);
+}
+
+/* Methods timed per call; the batch rows are timed separately. "sample"
+ * marks those whose outputs go to the error sample. */
+static const struct {
+    const char *name;
+    method_fn fn;
+    int sample;
+} methods[] = {
+    {"robust", ffe_front_facing, 1},
+    {"robust_tangents", robust_tangents, 0},
+    {"robust_tangents_solid_angle", robust_tangents_sa, 0},
+    {"robust_tangents_solid_angle_dir", robust_tangents_sa_dir, 0},
+    {"bounds_only", bounds_only, 0},
+    {"seed_analytic", ffe_front_facing_seed, 1},
+    {"seed_jacobi", bench_seed_jacobi, 1},
+    {"seed_dsyevr", bench_seed_dsyevr, 1},
+    {"ltc_blinn", bench_ltc_blinn, 1},
+};
+enum { NMETHODS = sizeof methods / sizeof methods[0] };
+
+static double fold(const ffe_cone *c)
+{
+    return c->tan_major + c->tan_minor + c->solid_angle + c->dir[0] + (double)c->kind;
+}
+
+static double time_method(method_fn fn, const input *in, size_t n, double *sink)
+{
+    ffe_cone c;
+    memset(&c, 0, sizeof c);
+    double s = 0.0, t0 = now();
+    for (size_t i = 0; i < n; ++i)
+        if (fn(in[i].c, in[i].vx, in[i].vy, in[i].lx, in[i].ly, &c) == FFE_OK)
+            s += fold(&c);
+    double t = now() - t0;
+    *sink += s;
+    return t / (double)n * 1e9;
+}
+
+typedef struct {
+    double *c, *vx, *vy, *lx, *ly;
+    ffe_cone *out;
+    ffe_status *st;
+} soa;
+
+static double time_batch(const soa *a, size_t n, int threads, double *sink)
+{
+    ffe_batch_options opt = {FFE_WANT_ALL, 0.0, threads};
+    double t0 = now();
+    ffe_front_facing_batch(n, a->c, a->vx, a->vy, a->lx, a->ly, &opt, a->out, a->st);
+    double t = now() - t0;
+    double s = 0.0;
+    for (size_t i = 0; i < n; i += 97)
+        if (a->st[i] == FFE_OK)
+            s += fold(&a->out[i]);
+    *sink += s;
+    return t / (double)n * 1e9;
+}
 
 static int cmp(const void *a, const void *b)
 {
@@ -60,37 +194,108 @@ static int cmp(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-static void run(const input *in, method m, double out[3], double *sink)
+static void summarize(double *t, int reps, double out[3])
 {
-    double t[REPS];
-    ffe_cone c;
-    for (int r = -1; r < REPS; ++r) { /* r = -1: warm-up */
-        double s = 0, t0 = now();
-        for (int i = 0; i < N; ++i)
-            if (m(in[i].c, in[i].vx, in[i].vy, in[i].lx, in[i].ly, &c) == FFE_OK)
-                s += c.tan_major + c.tan_minor + c.dir[0];
-        double t1 = now();
-        if (r >= 0) t[r] = (t1 - t0) / N * 1e9;
-        *sink += s;
-    }
-    qsort(t, REPS, sizeof t[0], cmp);
-    out[0] = t[REPS / 2]; out[1] = t[0]; out[2] = t[REPS - 1];
+    qsort(t, (size_t)reps, sizeof t[0], cmp);
+    out[0] = reps % 2 ? t[reps / 2] : 0.5 * (t[reps / 2 - 1] + t[reps / 2]);
+    out[1] = t[0];
+    out[2] = t[reps - 1];
 }
 
-int main(void)
+static void write_sample(const char *dir, int scene, const input *in, size_t n)
 {
-    static input in[N];
-    const char *scenes[] = {"generic", "far", "disks"};
-    double sink = 0;
-    printf("| scene | robust ns (min-max) | seed ns (min-max) | robust / seed |\n|---|---|---|---|\n");
-    for (int s = 0; s < 3; ++s) {
-        make_scene(in, scenes[s]);
-        double r[3], p[3];
-        run(in, ffe_front_facing, r, &sink);
-        run(in, ffe_front_facing_seed, p, &sink);
-        printf("| %s | %.0f (%.0f-%.0f) | %.0f (%.0f-%.0f) | %.2f |\n", scenes[s], r[0], r[1], r[2],
-               p[0], p[1], p[2], r[0] / p[0]);
+    char path[4096];
+    snprintf(path, sizeof path, "%s/sample-%s.tsv", dir, scenes[scene]);
+    FILE *f = fopen(path, "w");
+    if (!f) {
+        perror(path);
+        exit(1);
     }
-    fprintf(stderr, "(checksum %g)\n", sink);
+    fprintf(f, "# cx cy cz vxx vxy vxz vyx vyy vyz lx ly, then per method: name status kind "
+               "tan_major tan_minor solid_angle dir0 dir1 dir2\n");
+    for (size_t i = 0; i < n; ++i) {
+        const input *p = &in[i];
+        fprintf(f, "%a %a %a %a %a %a %a %a %a %a %a", p->c[0], p->c[1], p->c[2], p->vx[0], p->vx[1],
+                p->vx[2], p->vy[0], p->vy[1], p->vy[2], p->lx, p->ly);
+        for (int m = 0; m < NMETHODS; ++m) {
+            if (!methods[m].sample)
+                continue;
+            ffe_cone c;
+            memset(&c, 0, sizeof c);
+            ffe_status st = methods[m].fn(p->c, p->vx, p->vy, p->lx, p->ly, &c);
+            fprintf(f, "\t%s %d %d %a %a %a %a %a %a", methods[m].name, (int)st, (int)c.kind,
+                    c.tan_major, c.tan_minor, c.solid_angle, c.dir[0], c.dir[1], c.dir[2]);
+        }
+        fprintf(f, "\n");
+    }
+    fclose(f);
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        fprintf(stderr, "usage: %s OUTDIR [N] [REPS]\n", argv[0]);
+        return 2;
+    }
+    const char *dir = argv[1];
+    size_t n = argc > 2 ? (size_t)atol(argv[2]) : 100000;
+    int reps = argc > 3 ? atoi(argv[3]) : 7;
+    if (n < SAMPLE) n = SAMPLE;
+    if (reps < 1) reps = 1;
+    if (reps > MAX_REPS) reps = MAX_REPS;
+    input *in = malloc(n * sizeof *in);
+    soa a = {malloc(3 * n * sizeof(double)), malloc(3 * n * sizeof(double)),
+             malloc(3 * n * sizeof(double)), malloc(n * sizeof(double)), malloc(n * sizeof(double)),
+             malloc(n * sizeof(ffe_cone)), malloc(n * sizeof(ffe_status))};
+    if (!in || !a.c || !a.vx || !a.vy || !a.lx || !a.ly || !a.out || !a.st) {
+        fprintf(stderr, "out of memory\n");
+        return 1;
+    }
+    char path[4096];
+    snprintf(path, sizeof path, "%s/timing.tsv", dir);
+    FILE *tf = fopen(path, "w");
+    if (!tf) {
+        perror(path);
+        return 1;
+    }
+    fprintf(tf, "# method\tscene\tmedian_ns\tmin_ns\tmax_ns\treps\tn\n");
+    double sink = 0.0;
+    for (int s = 0; s < NSCENES; ++s) {
+        for (size_t i = 0; i < n; ++i)
+            make_input(s, &in[i]);
+        for (size_t i = 0; i < n; ++i) {
+            memcpy(a.c + 3 * i, in[i].c, sizeof in[i].c);
+            memcpy(a.vx + 3 * i, in[i].vx, sizeof in[i].vx);
+            memcpy(a.vy + 3 * i, in[i].vy, sizeof in[i].vy);
+            a.lx[i] = in[i].lx;
+            a.ly[i] = in[i].ly;
+        }
+        write_sample(dir, s, in, SAMPLE);
+        double t[NMETHODS + 2][MAX_REPS];
+        for (int m = 0; m < NMETHODS; ++m) /* warm-up */
+            (void)time_method(methods[m].fn, in, n, &sink);
+        (void)time_batch(&a, n, 1, &sink);
+        (void)time_batch(&a, n, 2, &sink);
+        for (int r = 0; r < reps; ++r) {
+            for (int m = 0; m < NMETHODS; ++m)
+                t[m][r] = time_method(methods[m].fn, in, n, &sink);
+            t[NMETHODS][r] = time_batch(&a, n, 1, &sink);
+            t[NMETHODS + 1][r] = time_batch(&a, n, 2, &sink);
+        }
+        for (int m = 0; m < NMETHODS + 2; ++m) {
+            double st[3];
+            summarize(t[m], reps, st);
+            const char *name = m < NMETHODS ? methods[m].name
+                                            : (m == NMETHODS ? "batch_1_thread" : "batch_2_threads");
+            fprintf(tf, "%s\t%s\t%.2f\t%.2f\t%.2f\t%d\t%zu\n", name, scenes[s], st[0], st[1], st[2],
+                    reps, n);
+        }
+        fflush(tf);
+        fprintf(stderr, "bench: scene %s done\n", scenes[s]);
+    }
+    fclose(tf);
+    printf("checksum %.17g\n", sink);
+    free(in);
+    free(a.c); free(a.vx); free(a.vy); free(a.lx); free(a.ly); free(a.out); free(a.st);
     return 0;
 }

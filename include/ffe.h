@@ -23,6 +23,8 @@
 #ifndef FFE_H
 #define FFE_H
 
+#include <stddef.h>
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -51,9 +53,21 @@ typedef enum ffe_status {
     FFE_ERR_AXES_NOT_ORTHOGONAL = 6, /* axis_x . axis_y beyond FFE_AXIS_TOLERANCE */
     FFE_ERR_PARALLEL_DIAMETERS = 7,  /* conjugate semi-diameters a, b are parallel (and not both zero) */
     FFE_ERR_BAD_TANGENT = 8,       /* ffe_cone_solid_angle: a tangent is NaN or < 0, or tan_minor > tan_major */
-    FFE_ERR_SEED_BREAKDOWN = 9     /* ffe_front_facing_seed only: the published method produced non-finite
+    FFE_ERR_SEED_BREAKDOWN = 9,    /* ffe_front_facing_seed only: the published method produced non-finite
                                       values or the wrong eigenvalue signs (it is not robust; see README) */
+    FFE_ERR_BAD_OPTION = 10,       /* want has bits outside FFE_WANT_ALL, or a batch option is out of range */
+    FFE_CULLED = 11                /* not an error, batch item status only: skipped because its solid angle
+                                      is provably below options.min_solid_angle; the item is not written */
 } ffe_status;
+
+/* Output selection (ffe_front_facing_want, ffe_front_facing_batch): any
+ * combination; kind is always written, fields not selected are left
+ * untouched, and work they alone need is not done (README, "Output flags"). */
+#define FFE_WANT_TANGENTS    1u  /* tan_major, tan_minor */
+#define FFE_WANT_SOLID_ANGLE 2u  /* solid_angle */
+#define FFE_WANT_DIR         4u  /* dir */
+#define FFE_WANT_AXES        8u  /* major, minor */
+#define FFE_WANT_ALL         15u
 
 typedef enum ffe_kind {
     FFE_KIND_GENERIC = 0,          /* observer off the plane; a finite elliptic cone */
@@ -88,6 +102,45 @@ FFE_API ffe_status ffe_front_facing(const double center[3], const double axis_x[
  * point; exactly one of them zero is a segment. */
 FFE_API ffe_status ffe_front_facing_conjugate(const double center[3], const double a[3],
                                       const double b[3], ffe_cone *out);
+
+/* ffe_front_facing computing and writing only the fields selected by want
+ * (FFE_WANT_*; kind always). Values written are identical, bit for bit, to
+ * those of ffe_front_facing. FFE_ERR_BAD_OPTION for bits outside FFE_WANT_ALL. */
+FFE_API ffe_status ffe_front_facing_want(const double center[3], const double axis_x[3],
+                                 const double axis_y[3], double len_x, double len_y,
+                                 unsigned want, ffe_cone *out);
+
+/* Conservative bounds lower <= Omega <= upper on the solid angle of the
+ * ellipse (same inputs and checks as ffe_front_facing), in about 40 flops and
+ * no iteration: from the projected area over the nearest and farthest
+ * distances and from the bounding sphere's cap (proofs/bounds.md, B-1..B-3).
+ * Rounding is accounted for: the bounds hold for the exact solid angle. */
+FFE_API ffe_status ffe_solid_angle_bounds(const double center[3], const double axis_x[3],
+                                  const double axis_y[3], double len_x, double len_y,
+                                  double *lower, double *upper);
+
+/* Options of ffe_front_facing_batch. */
+typedef struct ffe_batch_options {
+    unsigned want;          /* FFE_WANT_* (as ffe_front_facing_want) */
+    double min_solid_angle; /* >= 0; items whose upper bound (ffe_solid_angle_bounds) is below it
+                               are skipped with status FFE_CULLED; 0 culls nothing */
+    int threads;            /* >= 0; 0 or 1: the calling thread only; k > 1: up to k threads
+                               (POSIX threads; results identical bit for bit to 1 thread) */
+} ffe_batch_options;
+
+/* n ellipses in arrays: centers, axes_x, axes_y hold 3n doubles (element i at
+ * 3i), len_x, len_y n doubles. Each element is solved as by
+ * ffe_front_facing_want (bit-identical results) into out[i], with its status in
+ * item_status[i] (FFE_OK, FFE_CULLED or the element's error; out[i] is written
+ * only for FFE_OK). One bad element never affects the others. options may be
+ * NULL (FFE_WANT_ALL, no culling, one thread). Returns FFE_OK, or
+ * FFE_ERR_NULL_POINTER / FFE_ERR_BAD_OPTION for the call itself (nothing
+ * written). No allocation beyond the threads' own stacks. */
+FFE_API ffe_status ffe_front_facing_batch(size_t n, const double *centers,
+                                  const double *axes_x, const double *axes_y,
+                                  const double *len_x, const double *len_y,
+                                  const ffe_batch_options *options, ffe_cone *out,
+                                  ffe_status *item_status);
 
 /* Solid angle only (same inputs and checks as ffe_front_facing). */
 FFE_API ffe_status ffe_solid_angle(const double center[3], const double axis_x[3],

@@ -161,19 +161,63 @@ def numeric_checks(formula=None):
         check("W-5", "R_C(1,1+t) series: (2^-10)^5/11 < 2^-53", mp.mpf(2) ** -50 / 11 < mp.mpf(2) ** -53)
 
 
+def bounds_checks(cap=None):
+    """B-1..B-4: the area integral against the cone formula, the radius bound,
+    the cap's cancellation-free form, the rounding margins."""
+    cap = cap or (lambda s_: 2 * sp.pi * s_ ** 2 / (1 + sp.sqrt(1 - s_ ** 2)))
+    s_ = sp.symbols("s", positive=True)
+    check("B-3", "2 pi (1 - sqrt(1 - s^2)) = 2 pi s^2 / (1 + sqrt(1 - s^2))",
+          sp.simplify(sp.radsimp(2 * sp.pi * (1 - sp.sqrt(1 - s_ ** 2)) - cap(s_))) == 0)
+    # B-2: R^2 <= m^2 (1 + 2 delta) for u^2 + v^2 <= 1 (the worst case is on the rim,
+    # |u| = |v|): (u^2 + v^2)(1 + delta) + 2|uv| delta - (1 + 2 delta) <= 0
+    u_, v_, dl = sp.symbols("u v delta", nonnegative=True)
+    expr = (u_ ** 2 + v_ ** 2) * (1 + dl) + 2 * u_ * v_ * dl - (1 + 2 * dl)
+    on_rim = sp.simplify(expr.subs(v_, sp.sqrt(1 - u_ ** 2)))
+    worst = sp.maximum(on_rim.subs(dl, sp.Rational(1, 10 ** 6)), u_, sp.Interval(0, 1))
+    check("B-2", "R^2 <= m^2 (1 + 2 delta) on the rim (max of the excess: %s) and "
+          "sqrt(1 + 2e-6) <= 1 + 1e-6 < 1 + 2^-19" % worst,
+          bool(worst <= 0) and bool(sp.sqrt(1 + sp.Rational(2, 10 ** 6)) <= 1 + sp.Rational(1, 10 ** 6))
+          and bool(sp.Rational(1, 10 ** 6) * (1 + sp.Rational(1, 10 ** 6)) < sp.Rational(1, 2 ** 19)))
+    u = sp.Rational(1, 2 ** 53)
+    check("B-4", "(1 + u)^16 - 1 < 2^-48 < 2^-40", bool((1 + u) ** 16 - 1 < sp.Rational(1, 2 ** 48)))
+    check("B-4", "gamma_4 = 4u/(1 - 4u) < 2^-50 (the determinant's error factor)",
+          bool(4 * u / (1 - 4 * u) < sp.Rational(1, 2 ** 50)))
+    # B-1: the area integral equals the cone formula (W-3) on a few ellipses
+    worst = mp.mpf(0)
+    with mp.workdps(25):
+        for case in (("0.3", "-0.2", "1.5", "1.0", "0.5"), ("2.0", "1.0", "0.7", "1.2", "0.2")):
+            cx, cy, cz, l1, l2 = (mp.mpf(t) for t in case)
+            def inner(phi):
+                # radial integral of h / r^3 over the ellipse (u, v) = rho (cos phi, sin phi)
+                f = lambda rho: cz * rho * l1 * l2 / ((cx + rho * l1 * mp.cos(phi)) ** 2
+                                                      + (cy + rho * l2 * mp.sin(phi)) ** 2 + cz ** 2) ** 1.5
+                return mp.quad(f, [0, 1])
+            area_integral = mp.quad(inner, mp.linspace(0, 2 * mp.pi, 9))
+            P_ = mp.matrix([[l1 ** 2 - cx * cx, -cx * cy, -cx * cz], [-cx * cy, l2 ** 2 - cy * cy, -cy * cz],
+                            [-cx * cz, -cy * cz, -cz * cz]])
+            E_ = sorted(mp.eigsy(P_)[0], reverse=True)
+            A_, B_ = mp.sqrt(E_[0] / -E_[2]), mp.sqrt(E_[1] / -E_[2])
+            cone = 4 * A_ * B_ / 3 * mp.elliprj(0, 1 + A_ ** 2, 1 + B_ ** 2, 1)
+            worst = max(worst, abs(area_integral / cone - 1))
+    check("B-1", "Omega = int_E h / r^3 dA equals the cone formula (2 ellipses, |rel| < 1e-20): %s"
+          % mp.nstr(worst, 3), worst < mp.mpf(10) ** -20)
+
+
 def main():
     if "--self-test" in sys.argv:
-        # A wrong statement must fail: a sign flipped in Q's (3,3) entry and a
-        # wrong solid-angle formula (2/3 instead of 4/3).
+        # A wrong statement must fail: a sign flipped in Q's (3,3) entry, a
+        # wrong solid-angle formula (2/3 instead of 4/3) and a wrong cap form.
         bad_Q = Q.copy()
         bad_Q[2, 2] = x ** 2 / a1 + y ** 2 / a2 + 1
         symbolic_checks(Qm=bad_Q)
         numeric_checks(lambda A, B: 2 * A * B / 3 * mp.elliprj(0, 1 + A ** 2, 1 + B ** 2, 1))
+        bounds_checks(cap=lambda s_: 2 * sp.pi * s_ ** 2 / (2 + sp.sqrt(1 - s_ ** 2)))
         failed = [r for r in results if not r[2]]
         print("self-test: %d of %d checks fail on the wrong statements" % (len(failed), len(results)))
         return 0 if failed else 1
     symbolic_checks()
     numeric_checks()
+    bounds_checks()
     for label, statement, ok in results:
         print("%-4s %-5s %s" % (label, "ok" if ok else "FAIL", statement))
     nfail = sum(1 for r in results if not r[2])

@@ -18,26 +18,6 @@ static int all_finite(const double *v, int n)
     return 1;
 }
 
-/* v * 2^e, exactly unless the result is subnormal (as ldexp). */
-static double scale1(double v, int e)
-{
-    if (e > -1000 && e < 1000)
-        return v * ldexp(1.0, e);
-    return ldexp(v, e);
-}
-
-static void scale3(const double v[3], int e, double out[3])
-{
-    if (e > -1000 && e < 1000) {
-        double f = ldexp(1.0, e);
-        for (int i = 0; i < 3; ++i)
-            out[i] = v[i] * f;
-        return;
-    }
-    for (int i = 0; i < 3; ++i)
-        out[i] = ldexp(v[i], e);
-}
-
 /*
  * Filters of the two-stage evaluation (proofs/eft.md, EFT-5): the compensated
  * (twice-the-precision) result is accepted when its proved absolute error
@@ -81,7 +61,7 @@ static double accurate_cross_component(const double a[3], const double b[3], int
  * component as a double-double, then a compensated dot product with c.
  * Stage 2: the cross product is an exact sum of 4 products per component,
  * times c_i: 24 exact terms summed by EFT-4. */
-static double accurate_det3(const double c[3], const double u[3], const double v[3])
+double ffe_accurate_det3(const double c[3], const double u[3], const double v[3])
 {
     double res_hi = 0.0, res_err = 0.0, small = 0.0, mag = 0.0;
     for (int i = 0; i < 3; ++i) {
@@ -139,16 +119,46 @@ static double rim_measure(double l1, double l2, double x, double y)
 }
 
 /* Map the local result through the frame (columns e1, e2, e3, world
- * coordinates) and re-orthonormalize: dir, major, minor = dir x major. */
+ * coordinates) and re-orthonormalize: dir, major, minor = dir x major. Only
+ * the fields selected by want are written (kind always). */
 static void to_world(const ffe_local_cone *lc, const double e1[3], const double e2[3],
-                     const double e3[3], ffe_cone *out)
+                     const double e3[3], unsigned want, ffe_cone *out)
 {
-    double d[3], m[3];
-    for (int i = 0; i < 3; ++i) {
-        d[i] = e1[i] * lc->dir[0] + e2[i] * lc->dir[1] + e3[i] * lc->dir[2];
-        m[i] = e1[i] * lc->major[0] + e2[i] * lc->major[1] + e3[i] * lc->major[2];
+    out->kind = lc->kind;
+    if (want & FFE_WANT_TANGENTS) {
+        out->tan_major = lc->tan_major;
+        out->tan_minor = lc->tan_minor;
     }
+    if (want & FFE_WANT_SOLID_ANGLE) {
+        switch (lc->kind) {
+        case FFE_KIND_GENERIC:
+        case FFE_KIND_CIRCULAR_CONE:
+            out->solid_angle = ffe_cone_omega(lc->tan_major, lc->tan_minor);
+            break;
+        case FFE_KIND_OBSERVER_INSIDE:
+            out->solid_angle = FFE_TWO_PI;
+            break;
+        case FFE_KIND_OBSERVER_ON_RIM:
+            out->solid_angle = FFE_PI;
+            break;
+        default:
+            out->solid_angle = 0.0;
+            break;
+        }
+    }
+    if (!(want & FFE_WANT_VECTORS))
+        return;
+    double d[3], m[3];
+    for (int i = 0; i < 3; ++i)
+        d[i] = e1[i] * lc->dir[0] + e2[i] * lc->dir[1] + e3[i] * lc->dir[2];
     vec3_normalize(d);
+    if (want & FFE_WANT_DIR)
+        for (int i = 0; i < 3; ++i)
+            out->dir[i] = d[i];
+    if (!(want & FFE_WANT_AXES))
+        return;
+    for (int i = 0; i < 3; ++i)
+        m[i] = e1[i] * lc->major[0] + e2[i] * lc->major[1] + e3[i] * lc->major[2];
     double k = vec3_dot(m, d);
     for (int i = 0; i < 3; ++i)
         m[i] -= k * d[i];
@@ -157,45 +167,19 @@ static void to_world(const ffe_local_cone *lc, const double e1[3], const double 
     vec3_cross(d, m, n);
     vec3_normalize(n);
     for (int i = 0; i < 3; ++i) {
-        out->dir[i] = d[i];
         out->major[i] = m[i];
         out->minor[i] = n[i];
-    }
-    out->kind = lc->kind;
-    out->tan_major = lc->tan_major;
-    out->tan_minor = lc->tan_minor;
-    switch (lc->kind) {
-    case FFE_KIND_GENERIC:
-    case FFE_KIND_CIRCULAR_CONE:
-        out->solid_angle = ffe_cone_omega(lc->tan_major, lc->tan_minor);
-        break;
-    case FFE_KIND_OBSERVER_INSIDE:
-        out->solid_angle = FFE_TWO_PI;
-        break;
-    case FFE_KIND_OBSERVER_ON_RIM:
-        out->solid_angle = FFE_PI;
-        break;
-    default:
-        out->solid_angle = 0.0;
-        break;
     }
 }
 
 /* Observer at the ellipse's center, ellipse of size zero: a point. */
-static void observer_at_point(const double e1[3], const double e3[3], ffe_cone *out)
+static void observer_at_point(const double e1[3], const double e3[3], unsigned want,
+                              ffe_cone *out)
 {
     ffe_local_cone lc = {FFE_KIND_POINT, {0.0, 0.0, 1.0}, {1.0, 0.0, 0.0}, 0.0, 0.0};
     double e2[3];
     vec3_cross(e3, e1, e2);
-    to_world(&lc, e1, e2, e3, out);
-}
-
-/* Exponent e such that 2^e * m is in [1/2, 1). */
-static int scale_exponent(double m)
-{
-    int e;
-    (void)frexp(m, &e);
-    return -e;
+    to_world(&lc, e1, e2, e3, want, out);
 }
 
 ffe_status ffe_check_ellipse(const double center[3], const double axis_x[3],
@@ -233,16 +217,25 @@ ffe_status ffe_front_facing(const double center[3], const double axis_x[3],
                             const double axis_y[3], double len_x, double len_y,
                             ffe_cone *out)
 {
+    return ffe_front_facing_want(center, axis_x, axis_y, len_x, len_y, FFE_WANT_ALL, out);
+}
+
+ffe_status ffe_front_facing_want(const double center[3], const double axis_x[3],
+                                 const double axis_y[3], double len_x, double len_y,
+                                 unsigned want, ffe_cone *out)
+{
     ffe_status st = ffe_check_ellipse(center, axis_x, axis_y, len_x, len_y, NULL);
     if (st != FFE_OK)
         return st;
     if (!out)
         return FFE_ERR_NULL_POINTER;
+    if (want & ~FFE_WANT_ALL)
+        return FFE_ERR_BAD_OPTION;
     double normal[3];
     vec3_cross(axis_x, axis_y, normal);
     double m = vec3_max2(vec3_max_abs(center), vec3_max2(len_x, len_y));
     if (m == 0.0) {
-        observer_at_point(axis_x, normal, out);
+        observer_at_point(axis_x, normal, want, out);
         return FFE_OK;
     }
     int e = scale_exponent(m);
@@ -251,7 +244,7 @@ ffe_status ffe_front_facing(const double center[3], const double axis_x[3],
     double lx = scale1(len_x, e), ly = scale1(len_y, e);
     double x = accurate_dot3(c, axis_x);
     double y = accurate_dot3(c, axis_y);
-    double z = accurate_det3(c, axis_x, axis_y);
+    double z = ffe_accurate_det3(c, axis_x, axis_y);
 
     ffe_local_problem p;
     const double *e1 = axis_x, *e2 = axis_y;
@@ -268,10 +261,11 @@ ffe_status ffe_front_facing(const double center[3], const double axis_x[3],
     p.alpha2 = p.l2 * p.l2;
     p.gap = (p.l1 - p.l2) * (p.l1 + p.l2);
     p.rim = (p.z * p.z < FFE_NEGLIGIBLE_SQUARE) ? rim_measure(p.l1, p.l2, p.x, p.y) : 0.0;
+    p.want = want;
 
     ffe_local_cone lc;
     ffe_solve_local(&p, &lc);
-    to_world(&lc, e1, e2, e3, out);
+    to_world(&lc, e1, e2, e3, want, out);
     return FFE_OK;
 }
 
@@ -327,7 +321,7 @@ ffe_status ffe_front_facing_conjugate(const double center[3], const double a[3],
     double m = vec3_max2(vec3_max_abs(center), vec3_max2(vec3_max_abs(a), vec3_max_abs(b)));
     if (m == 0.0) {
         double e1[3] = {1.0, 0.0, 0.0}, e3[3] = {0.0, 0.0, 1.0};
-        observer_at_point(e1, e3, out);
+        observer_at_point(e1, e3, FFE_WANT_ALL, out);
         return FFE_OK;
     }
     int e = scale_exponent(m);
@@ -413,12 +407,13 @@ ffe_status ffe_front_facing_conjugate(const double center[3], const double a[3],
         vec3_normalize(e2);
         p.x = accurate_dot3(c, e1);
         p.y = accurate_dot3(c, e2);
-        p.z = accurate_det3(c, au, bu) / ncr; /* the height: homogeneous of degree 0 in (a, b) */
+        p.z = ffe_accurate_det3(c, au, bu) / ncr; /* the height: homogeneous of degree 0 in (a, b) */
         p.rim = (p.z * p.z < FFE_NEGLIGIBLE_SQUARE) ? rim_measure(p.l1, p.l2, p.x, p.y) : 0.0;
     }
+    p.want = FFE_WANT_ALL;
     ffe_local_cone lc;
     ffe_solve_local(&p, &lc);
-    to_world(&lc, e1, e2, e3, out);
+    to_world(&lc, e1, e2, e3, FFE_WANT_ALL, out);
     return FFE_OK;
 }
 
@@ -429,7 +424,8 @@ ffe_status ffe_solid_angle(const double center[3], const double axis_x[3],
     if (!solid_angle)
         return FFE_ERR_NULL_POINTER;
     ffe_cone cone;
-    ffe_status st = ffe_front_facing(center, axis_x, axis_y, len_x, len_y, &cone);
+    ffe_status st = ffe_front_facing_want(center, axis_x, axis_y, len_x, len_y,
+                                          FFE_WANT_SOLID_ANGLE, &cone);
     if (st == FFE_OK)
         *solid_angle = cone.solid_angle;
     return st;
@@ -472,6 +468,8 @@ const char *ffe_strerror(ffe_status status)
     case FFE_ERR_PARALLEL_DIAMETERS: return "the conjugate semi-diameters are parallel";
     case FFE_ERR_BAD_TANGENT: return "tangents must satisfy tan_major >= tan_minor >= 0 (not NaN)";
     case FFE_ERR_SEED_BREAKDOWN: return "the published (seed) method broke down on this input (non-finite values or wrong eigenvalue signs)";
+    case FFE_ERR_BAD_OPTION: return "an option is out of range (want bits outside FFE_WANT_ALL, min_solid_angle NaN or negative, threads negative)";
+    case FFE_CULLED: return "culled: the solid angle is provably below min_solid_angle (not an error)";
     }
     return "unknown status";
 }

@@ -7,6 +7,15 @@
 #define FFE_HIDDEN __attribute__((visibility("hidden")))
 #else
 #define FFE_HIDDEN
+/* The published method with a pluggable symmetric 3x3 eigensolver (the
+ * benchmark compares the analytic cubic with Jacobi and LAPACK on the same
+ * explicit Q): fills ev in decreasing order and unit eigenvectors of ev[1]
+ * and ev[2]; returns 0 if it fails. q may be overwritten. */
+typedef int (*ffe_sym3_eigensolver)(double q[3][3], double ev[3], double v_mid[3], double v_neg[3]);
+FFE_HIDDEN ffe_status ffe_seed_with_eigensolver(const double center[3], const double axis_x[3],
+                                                const double axis_y[3], double len_x, double len_y,
+                                                ffe_sym3_eigensolver eigensolver, ffe_cone *out);
+
 #endif
 
 #define FFE_TWO_PI 0x1.921fb54442d18p+2 /* fl(2 pi) */
@@ -26,9 +35,13 @@
  */
 typedef struct ffe_local_problem {
     double alpha1, alpha2, gap, l1, l2, x, y, z, rim;
+    unsigned want; /* FFE_WANT_*: dir and major are computed only for DIR or AXES */
 } ffe_local_problem;
 
-/* The result in the same frame: unit vectors (not yet mapped to world). */
+#define FFE_WANT_VECTORS (FFE_WANT_DIR | FFE_WANT_AXES)
+
+/* The result in the same frame: unit vectors (not yet mapped to world;
+ * not set unless the problem's want has FFE_WANT_VECTORS). */
 typedef struct ffe_local_cone {
     ffe_kind kind;
     double dir[3], major[3];
@@ -37,11 +50,23 @@ typedef struct ffe_local_cone {
 
 FFE_HIDDEN void ffe_solve_local(const ffe_local_problem *p, ffe_local_cone *out);
 
+/* det[c, u, v] to within 1 ulp barring underflow (proofs/eft.md, EFT-5). */
+FFE_HIDDEN double ffe_accurate_det3(const double c[3], const double u[3], const double v[3]);
+
 /* Solid angle of the cone with tangents a >= b >= 0 (a may be +inf). */
 FFE_HIDDEN double ffe_cone_omega(double tan_major, double tan_minor);
 
 /* Carlson's R_J(0, y, z, p) for y, z, p > 0, given delta = (p - y)(p - z)
  * (passed in so callers can form it without cancellation). */
 FFE_HIDDEN double ffe_carlson_rj0(double y, double z, double p, double delta);
+
+/* The published method with a pluggable symmetric 3x3 eigensolver (the
+ * benchmark compares the analytic cubic with Jacobi and LAPACK on the same
+ * explicit Q): fills ev in decreasing order and unit eigenvectors of ev[1]
+ * and ev[2]; returns 0 if it fails. q may be overwritten. */
+typedef int (*ffe_sym3_eigensolver)(double q[3][3], double ev[3], double v_mid[3], double v_neg[3]);
+FFE_HIDDEN ffe_status ffe_seed_with_eigensolver(const double center[3], const double axis_x[3],
+                                                const double axis_y[3], double len_x, double len_y,
+                                                ffe_sym3_eigensolver eigensolver, ffe_cone *out);
 
 #endif

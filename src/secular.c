@@ -224,18 +224,19 @@ static double neg_component(double coord, double alpha, double m)
 static void finish_cone(ffe_local_cone *out, const ffe_local_problem *p, double tan_major,
                         double tan_minor)
 {
+    if (tan_minor > tan_major)
+        tan_minor = tan_major;
+    out->tan_major = tan_major;
+    out->tan_minor = tan_minor;
+    out->kind = tan_major == tan_minor ? FFE_KIND_CIRCULAR_CONE : FFE_KIND_GENERIC;
+    if (!(p->want & FFE_WANT_VECTORS))
+        return;
     if (!(isfinite(out->dir[0]) && isfinite(out->dir[1]) && isfinite(out->dir[2]))
         || !vec3_normalize(out->dir)) {
         set3(out->dir, p->x, p->y, p->z);
         vec3_normalize(out->dir);
     }
-    if (tan_minor > tan_major)
-        tan_minor = tan_major;
-    out->tan_major = tan_major;
-    out->tan_minor = tan_minor;
-    out->kind = FFE_KIND_GENERIC;
     if (tan_major == tan_minor) {
-        out->kind = FFE_KIND_CIRCULAR_CONE;
         canonical_major(out->dir, out->major);
     } else if (!orthogonal_part(out->major, out->dir)) {
         canonical_major(out->dir, out->major);
@@ -455,6 +456,12 @@ void ffe_solve_local(const ffe_local_problem *p, ffe_local_cone *out)
     double pole_value[3] = {a1, a2, 0.0};
     double mu1 = pole_value[i1.origin] + i1.tau;
     double mu2 = pole_value[i2.origin] + i2.tau;
+    double tan_major = ((mu1 / p->l1) * (sqrt(mu2) / p->l2)) / az;
+    double tan_minor = ((mu2 / p->l2) * (sqrt(mu1) / p->l1)) / az;
+    if (!(p->want & FFE_WANT_VECTORS)) {
+        finish_cone(out, p, tan_major, tan_minor);
+        return;
+    }
     /* -mu3 = alpha1 alpha2 z^2 / (mu1 mu2) (S-3), grouped as ratios of
      * comparable quantities so that nothing underflows in range */
     double m3 = (a1 / mu1) * (a2 / mu2) * w[2];
@@ -465,6 +472,5 @@ void ffe_solve_local(const ffe_local_problem *p, ffe_local_cone *out)
     double near = -i1.tau; /* d_origin - mu1; the others are pole[i] - tau (S-4) */
     for (int i = 0; i < 3; ++i)
         out->major[i] = i == i1.origin ? c[i] : c[i] * (near / (i1.pole[i] - i1.tau));
-    finish_cone(out, p, ((mu1 / p->l1) * (sqrt(mu2) / p->l2)) / az,
-                ((mu2 / p->l2) * (sqrt(mu1) / p->l1)) / az);
+    finish_cone(out, p, tan_major, tan_minor);
 }

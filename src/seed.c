@@ -88,9 +88,26 @@ static int finite3(const double v[3])
     return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]);
 }
 
+/* The published eigensolver: trigonometric cubic, then eigenvectors of the
+ * middle and the negative eigenvalue from cross products of rows. */
+static int analytic_eigensolver(double q[3][3], double ev[3], double v_mid[3], double v_neg[3])
+{
+    eigenvalues_sym3(q, ev);
+    if (!(ev[1] > 0.0 && ev[2] < 0.0) || !isfinite(ev[0]))
+        return 0;
+    return eigenvector_sym3(q, ev[2], v_neg) && eigenvector_sym3(q, ev[1], v_mid);
+}
+
 ffe_status ffe_front_facing_seed(const double center[3], const double axis_x[3],
                                  const double axis_y[3], double len_x, double len_y,
                                  ffe_cone *out)
+{
+    return ffe_seed_with_eigensolver(center, axis_x, axis_y, len_x, len_y, analytic_eigensolver, out);
+}
+
+ffe_status ffe_seed_with_eigensolver(const double center[3], const double axis_x[3],
+                                     const double axis_y[3], double len_x, double len_y,
+                                     ffe_sym3_eigensolver eigensolver, ffe_cone *out)
 {
     ffe_status st = ffe_check_ellipse(center, axis_x, axis_y, len_x, len_y, NULL);
     if (st != FFE_OK)
@@ -111,13 +128,11 @@ ffe_status ffe_front_facing_seed(const double center[3], const double axis_x[3],
         {0.0, zc * zc * iy, -zc * yc * iy},
         {-zc * xc * ix, -zc * yc * iy, xc * xc * ix + yc * yc * iy - 1.0},
     };
-    double ev[3];
-    eigenvalues_sym3(q, ev);
+    double ev[3], vneg[3], v1[3], v2[3];
+    if (!eigensolver(q, ev, v1, vneg))
+        return FFE_ERR_SEED_BREAKDOWN;
     /* sign structure (+, +, -): ev[0] >= ev[1] > 0 > ev[2] */
     if (!(ev[1] > 0.0 && ev[2] < 0.0) || !isfinite(ev[0]))
-        return FFE_ERR_SEED_BREAKDOWN;
-    double vneg[3], v1[3], v2[3];
-    if (!eigenvector_sym3(q, ev[2], vneg) || !eigenvector_sym3(q, ev[1], v1))
         return FFE_ERR_SEED_BREAKDOWN;
     /* local -> world; the center direction decides the sign of dir */
     double d[3], m[3];

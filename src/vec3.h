@@ -43,4 +43,32 @@ static inline int vec3_normalize(double v[3])
     v[2] = c * in;
     return 1;
 }
+
+/* v * 2^e, exactly unless the result is subnormal (as ldexp). */
+static inline double scale1(double v, int e)
+{
+    if (e > -1000 && e < 1000)
+        return v * ldexp(1.0, e);
+    return ldexp(v, e);
+}
+
+static inline void scale3(const double v[3], int e, double out[3])
+{
+    if (e > -1000 && e < 1000) {
+        double f = ldexp(1.0, e);
+        for (int i = 0; i < 3; ++i)
+            out[i] = v[i] * f;
+        return;
+    }
+    for (int i = 0; i < 3; ++i)
+        out[i] = ldexp(v[i], e);
+}
+
+/* Exponent e such that 2^e * m is in [1/2, 1). */
+static inline int scale_exponent(double m)
+{
+    int e;
+    (void)frexp(m, &e);
+    return -e;
+}
 #endif

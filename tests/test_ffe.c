@@ -209,6 +209,202 @@ static void test_seed(void)
     CHECK(ffe_front_facing_seed(inplane, EX, EY, 1.0, 0.5, &c) == FFE_ERR_SEED_BREAKDOWN, "seed in plane");
 }
 
+/* A mixed input for the output-flag and batch tests: generic, disks, far,
+ * axis-aligned in-plane (outside, inside, on the rim), frontal, segments and
+ * points, chosen by i. */
+static void mixed_input(int i, double c[3], double vx[3], double vy[3], double *lx, double *ly)
+{
+    random_frame(uniform, vx, vy);
+    for (int k = 0; k < 3; ++k) c[k] = 6 * (uniform() - 0.5);
+    *lx = 0.2 + uniform();
+    *ly = *lx * (0.1 + 0.9 * uniform());
+    switch (i % 8) {
+    case 1: *ly = *lx; break;                                   /* disk */
+    case 2: for (int k = 0; k < 3; ++k) c[k] *= 1e9; break;     /* far */
+    case 3: /* in the plane z = 0 (exact): outside, inside or on the rim */
+        memcpy(vx, EX, sizeof EX); memcpy(vy, EY, sizeof EY);
+        *lx = 2.0; *ly = 1.0;
+        c[2] = 0.0;
+        if (i % 3 == 0) { c[0] = 0.5; c[1] = 0.25; }
+        else if (i % 3 == 1) { c[0] = 2.0; c[1] = 0.0; }
+        break;
+    case 4: c[0] = 0.0; c[1] = 0.0; memcpy(vx, EX, sizeof EX); memcpy(vy, EY, sizeof EY); break;
+    case 5: *ly = 0.0; break;                                   /* segment */
+    case 6: if (i % 16 == 6) { *lx = 0.0; *ly = 0.0; } break;  /* point */
+    default: break;
+    }
+}
+
+/* The fields selected by want are bit-identical; kind always. */
+static int same_selected(const ffe_cone *a, const ffe_cone *b, unsigned want)
+{
+    if (a->kind != b->kind)
+        return 0;
+    if ((want & FFE_WANT_TANGENTS) && (memcmp(&a->tan_major, &b->tan_major, sizeof(double)) != 0
+                                      || memcmp(&a->tan_minor, &b->tan_minor, sizeof(double)) != 0))
+        return 0;
+    if ((want & FFE_WANT_SOLID_ANGLE) && memcmp(&a->solid_angle, &b->solid_angle, sizeof(double)) != 0)
+        return 0;
+    if ((want & FFE_WANT_DIR) && memcmp(a->dir, b->dir, sizeof a->dir) != 0)
+        return 0;
+    if ((want & FFE_WANT_AXES) && (memcmp(a->major, b->major, sizeof a->major) != 0
+                                  || memcmp(a->minor, b->minor, sizeof a->minor) != 0))
+        return 0;
+    return 1;
+}
+
+/* Every field not selected still holds the sentinel byte pattern. */
+static int untouched(const ffe_cone *c, unsigned want)
+{
+    ffe_cone s;
+    memset(&s, 0xA5, sizeof s);
+    unsigned rest = ~want & FFE_WANT_ALL;
+    if (rest == 0)
+        return 1;
+    /* compare against the sentinel with the complementary selection, ignoring kind */
+    s.kind = c->kind;
+    return same_selected(c, &s, rest);
+}
+
+static void test_want(void)
+{
+    int n = 800, same = 0, clean = 0, total = 0; /* total: 16 selections per case */
+    for (int i = 0; i < n; ++i) {
+        double c[3], vx[3], vy[3], lx, ly;
+        mixed_input(i, c, vx, vy, &lx, &ly);
+        ffe_cone full;
+        if (ffe_front_facing(c, vx, vy, lx, ly, &full) != FFE_OK)
+            continue; /* counted as a mismatch below */
+        for (unsigned want = 0; want <= FFE_WANT_ALL; ++want) {
+            ffe_cone part;
+            memset(&part, 0xA5, sizeof part);
+            ffe_status st = ffe_front_facing_want(c, vx, vy, lx, ly, want, &part);
+            ++total;
+            same += st == FFE_OK && same_selected(&part, &full, want);
+            clean += untouched(&part, want);
+        }
+    }
+    CHECK(same == total && total == 16 * n, "%d/%d selections bit-identical to the full result", same, total);
+    CHECK(clean == total, "%d/%d selections left the other fields untouched", clean, total);
+    ffe_cone c;
+    const double ctr[3] = {0.3, 0.2, 2.0};
+    CHECK(ffe_front_facing_want(ctr, EX, EY, 1.0, 0.5, FFE_WANT_ALL + 1, &c) == FFE_ERR_BAD_OPTION,
+          "want bits outside FFE_WANT_ALL");
+    double sa;
+    CHECK(ffe_solid_angle(ctr, EX, EY, 1.0, 0.5, &sa) == FFE_OK, "solid angle");
+    ffe_front_facing(ctr, EX, EY, 1.0, 0.5, &c);
+    CHECK(sa == c.solid_angle, "ffe_solid_angle equals the full result's");
+}
+
+static void test_bounds(void)
+{
+    int n = 4000, contain = 0, tight_far = 0, far = 0;
+    for (int i = 0; i < n; ++i) {
+        double c[3], vx[3], vy[3], lx, ly, lo, hi;
+        mixed_input(i, c, vx, vy, &lx, &ly);
+        if (i % 5 == 0) { /* near edge-on: the height shrunk by 1e-3..1e-12 */
+            double nz[3] = {vx[1] * vy[2] - vx[2] * vy[1], vx[2] * vy[0] - vx[0] * vy[2],
+                            vx[0] * vy[1] - vx[1] * vy[0]};
+            double h = dot(c, nz), keep = pow(10.0, -3 - 9 * uniform());
+            for (int k = 0; k < 3; ++k) c[k] -= (1 - keep) * h * nz[k];
+        }
+        ffe_cone r;
+        if (ffe_solid_angle_bounds(c, vx, vy, lx, ly, &lo, &hi) != FFE_OK
+            || ffe_front_facing(c, vx, vy, lx, ly, &r) != FFE_OK)
+            continue; /* counted as not contained */
+        /* the robust value is within a few ulp of the exact one; the bounds'
+         * margins are 2^-40 relative, so containment of the robust value is
+         * implied by that of the exact one wherever the bounds are tight */
+        contain += lo <= r.solid_angle && r.solid_angle <= hi && lo >= 0 && hi <= 0x1.921fb54442d19p+2;
+        if (i % 8 == 2) { /* far: area over distance^3 is tight to O(R/d), plus the
+                             determinant's error bound 2^-50 d / h (proofs/bounds.md, B-4) */
+            double nz[3] = {vx[1] * vy[2] - vx[2] * vy[1], vx[2] * vy[0] - vx[0] * vy[2],
+                            vx[0] * vy[1] - vx[1] * vy[0]};
+            double rel = 1e-7 + 0x1p-48 * sqrt(dot(c, c)) / fabs(dot(c, nz));
+            ++far;
+            tight_far += hi <= r.solid_angle * (1 + rel) && lo >= r.solid_angle * (1 - rel);
+        }
+    }
+    CHECK(contain == n, "%d/%d bounds contain the solid angle", contain, n);
+    CHECK(tight_far == far, "%d/%d far bounds tight to 1e-7 + 2^-48 d/h", tight_far, far);
+    double lo, hi;
+    const double seg[3] = {0.3, 0.2, 2.0}, inside[3] = {0.5, 0.25, 0.0}, outside[3] = {30, 0, 0};
+    ffe_solid_angle_bounds(seg, EX, EY, 1.0, 0.0, &lo, &hi);
+    CHECK(lo == 0 && hi == 0, "segment: [%g, %g]", lo, hi);
+    ffe_solid_angle_bounds(inside, EX, EY, 2.0, 1.0, &lo, &hi);
+    CHECK(lo == 0 && hi >= TWO_PI, "observer inside: [%g, %g]", lo, hi);
+    ffe_solid_angle_bounds(outside, EX, EY, 2.0, 1.0, &lo, &hi);
+    CHECK(lo == 0 && hi < 0.02, "in the plane far outside: [%g, %g]", lo, hi);
+    const double bad[3] = {NAN, 0, 1};
+    CHECK(ffe_solid_angle_bounds(bad, EX, EY, 1.0, 0.5, &lo, &hi) == FFE_ERR_NONFINITE, "NaN center");
+    CHECK(ffe_solid_angle_bounds(seg, EX, EY, 1.0, 0.5, NULL, &hi) == FFE_ERR_NULL_POINTER, "NULL lower");
+}
+
+enum { BATCH_N = 600 };
+
+static void test_batch(void)
+{
+    static double c[3 * BATCH_N], vx[3 * BATCH_N], vy[3 * BATCH_N], lx[BATCH_N], ly[BATCH_N];
+    static ffe_cone single[BATCH_N], out[BATCH_N];
+    static ffe_status single_st[BATCH_N], st[BATCH_N];
+    for (int i = 0; i < BATCH_N; ++i) {
+        mixed_input(i, c + 3 * i, vx + 3 * i, vy + 3 * i, lx + i, ly + i);
+        if (i % 37 == 5) c[3 * i + 1] = NAN;   /* bad elements among good ones */
+        if (i % 41 == 7) ly[i] = -1.0;
+        if (i % 43 == 9) vx[3 * i] *= 1.01;
+    }
+    const unsigned wants[] = {FFE_WANT_ALL, FFE_WANT_SOLID_ANGLE, FFE_WANT_TANGENTS | FFE_WANT_DIR};
+    const double mins[] = {0.0, 0.05};
+    const int thread_counts[] = {1, 2, 3, 7};
+    int configs = 0, configs_ok = 0, culled = 0, not_culled_ok = 0;
+    for (int w = 0; w < 3; ++w)
+        for (int m = 0; m < 2; ++m) {
+            for (int i = 0; i < BATCH_N; ++i) {
+                memset(&single[i], 0xA5, sizeof single[i]);
+                single_st[i] = ffe_front_facing_want(c + 3 * i, vx + 3 * i, vy + 3 * i, lx[i], ly[i],
+                                                     wants[w], &single[i]);
+            }
+            for (int t = 0; t < 4; ++t) {
+                ffe_batch_options opt = {wants[w], mins[m], thread_counts[t]};
+                memset(out, 0xA5, sizeof out);
+                ++configs;
+                if (ffe_front_facing_batch(BATCH_N, c, vx, vy, lx, ly, &opt, out, st) != FFE_OK)
+                    continue;
+                int ok = 1;
+                for (int i = 0; i < BATCH_N; ++i) {
+                    if (st[i] == FFE_CULLED) {
+                        double lo, hi;
+                        ffe_solid_angle_bounds(c + 3 * i, vx + 3 * i, vy + 3 * i, lx[i], ly[i], &lo, &hi);
+                        ok &= mins[m] > 0 && hi < mins[m] && single_st[i] == FFE_OK;
+                        ok &= untouched(&out[i], 0) && out[i].kind == (ffe_kind)0xA5A5A5A5;
+                        culled += t == 0;
+                        continue;
+                    }
+                    ok &= st[i] == single_st[i];
+                    if (st[i] == FFE_OK)
+                        ok &= same_selected(&out[i], &single[i], wants[w]) && untouched(&out[i], wants[w]);
+                    else
+                        ok &= out[i].kind == (ffe_kind)0xA5A5A5A5 && untouched(&out[i], 0);
+                    not_culled_ok += ok && t == 0 && st[i] == FFE_OK;
+                }
+                configs_ok += ok;
+            }
+        }
+    CHECK(configs_ok == configs, "%d/%d batch configurations identical to the single calls",
+          configs_ok, configs);
+    CHECK(culled > 0 && not_culled_ok > 0, "culling exercised: %d culled, %d computed", culled, not_culled_ok);
+    ffe_batch_options bad_want = {FFE_WANT_ALL + 1, 0.0, 1}, bad_min = {FFE_WANT_ALL, -1.0, 1},
+                      nan_min = {FFE_WANT_ALL, NAN, 1}, bad_threads = {FFE_WANT_ALL, 0.0, -2};
+    CHECK(ffe_front_facing_batch(BATCH_N, c, vx, vy, lx, ly, &bad_want, out, st) == FFE_ERR_BAD_OPTION, "want");
+    CHECK(ffe_front_facing_batch(BATCH_N, c, vx, vy, lx, ly, &bad_min, out, st) == FFE_ERR_BAD_OPTION, "min");
+    CHECK(ffe_front_facing_batch(BATCH_N, c, vx, vy, lx, ly, &nan_min, out, st) == FFE_ERR_BAD_OPTION, "NaN min");
+    CHECK(ffe_front_facing_batch(BATCH_N, c, vx, vy, lx, ly, &bad_threads, out, st) == FFE_ERR_BAD_OPTION, "threads");
+    CHECK(ffe_front_facing_batch(BATCH_N, c, NULL, vy, lx, ly, NULL, out, st) == FFE_ERR_NULL_POINTER, "NULL axes");
+    CHECK(ffe_front_facing_batch(0, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL) == FFE_OK, "n = 0");
+    CHECK(ffe_front_facing_batch(BATCH_N, c, vx, vy, lx, ly, NULL, out, st) == FFE_OK
+          && st[0] == single_st[0], "NULL options: all outputs, one thread");
+}
+
 int main(void)
 {
     test_closed_forms();
@@ -216,6 +412,9 @@ int main(void)
     test_errors();
     test_invariances();
     test_seed();
+    test_want();
+    test_bounds();
+    test_batch();
     printf("%d passed, %d failed\n", passed, failed);
     return failed != 0;
 }

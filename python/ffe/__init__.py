@@ -11,7 +11,9 @@ kinds of degenerate input and the error table.
 """
 import math
 from dataclasses import dataclass
-from typing import Tuple
+from typing import Optional, Tuple
+
+import numpy as np
 
 from ._ffe_cffi import ffi, lib
 
@@ -22,7 +24,13 @@ __all__ = [
     "front_facing_conjugate",
     "solid_angle",
     "cone_solid_angle",
+    "solid_angle_bounds",
+    "front_facing_many",
+    "status_message",
+    "CULLED",
+    "ConeArrays",
     "KINDS",
+    "WANT",
 ]
 
 Vec3 = Tuple[float, float, float]
@@ -31,6 +39,35 @@ KINDS = tuple(
     ffi.string(lib.ffe_kind_name(k)).decode()
     for k in range(7)
 )
+
+
+# Output selection: names accepted by the `want` keyword, and their C flags.
+WANT = {
+    "tangents": lib.FFE_WANT_TANGENTS,
+    "solid_angle": lib.FFE_WANT_SOLID_ANGLE,
+    "dir": lib.FFE_WANT_DIR,
+    "axes": lib.FFE_WANT_AXES,
+}
+
+
+def _want_flags(want):
+    """'all', one name of WANT, or an iterable of names -> C bitmask."""
+    if isinstance(want, str):
+        if want == "all":
+            return lib.FFE_WANT_ALL
+        want = (want,)
+    try:
+        names = list(want)
+    except TypeError:
+        raise ValueError("want: must be 'all', a name or a list of names of %s, got %r"
+                         % (sorted(WANT), want)) from None
+    flags = 0
+    for name in names:
+        if name not in WANT:
+            raise ValueError("want: unknown output %r (expected 'all' or names of %s)"
+                             % (name, sorted(WANT)))
+        flags |= WANT[name]
+    return flags
 
 
 class SeedBreakdown(ArithmeticError):
@@ -45,16 +82,17 @@ class Cone:
     kind: one of KINDS. dir: unit axis toward the ellipse. major, minor: unit
     principal directions, (major, minor, dir) right-handed. tan_major >=
     tan_minor >= 0: half-angle tangents (+inf for the kinds without a finite
-    ellipse). solid_angle: steradians in [0, 2 pi].
+    ellipse). solid_angle: steradians in [0, 2 pi]. Fields not selected by
+    `want` are None.
     """
 
     kind: str
-    dir: Vec3
-    major: Vec3
-    minor: Vec3
-    tan_major: float
-    tan_minor: float
-    solid_angle: float
+    dir: Optional[Vec3]
+    major: Optional[Vec3]
+    minor: Optional[Vec3]
+    tan_major: Optional[float]
+    tan_minor: Optional[float]
+    solid_angle: Optional[float]
 
     def ellipse(self, distance: float = 1.0):
         """The front-facing ellipse at `distance` along dir: (center,
@@ -62,6 +100,8 @@ class Cone:
         d = _scalar("distance", distance)
         if not d > 0.0:
             raise ValueError("distance: must be > 0, got %r" % (distance,))
+        if self.tan_major is None or self.dir is None or self.major is None:
+            raise ValueError("ellipse() needs tangents, dir and axes (computed with want='all')")
         if math.isinf(self.tan_major):
             raise ValueError(
                 "kind %s: no finite front-facing ellipse (tan_major is inf)" % self.kind)
@@ -103,15 +143,19 @@ def _raise(status, fields, checker, args):
     raise ValueError("%s: %s" % (field, _message(status)))
 
 
-def _cone(c):
+def _cone(c, flags=None):
+    if flags is None:
+        flags = lib.FFE_WANT_ALL
+    tangents = bool(flags & lib.FFE_WANT_TANGENTS)
+    axes = bool(flags & lib.FFE_WANT_AXES)
     return Cone(
         kind=ffi.string(lib.ffe_kind_name(c.kind)).decode(),
-        dir=tuple(c.dir),
-        major=tuple(c.major),
-        minor=tuple(c.minor),
-        tan_major=c.tan_major,
-        tan_minor=c.tan_minor,
-        solid_angle=c.solid_angle,
+        dir=tuple(c.dir) if flags & lib.FFE_WANT_DIR else None,
+        major=tuple(c.major) if axes else None,
+        minor=tuple(c.minor) if axes else None,
+        tan_major=c.tan_major if tangents else None,
+        tan_minor=c.tan_minor if tangents else None,
+        solid_angle=c.solid_angle if flags & lib.FFE_WANT_SOLID_ANGLE else None,
     )
 
 
@@ -125,28 +169,32 @@ def _ellipse_args(center, axis_x, axis_y, len_x, len_y):
     )
 
 
-def front_facing(center, axis_x, axis_y, len_x, len_y, method="robust") -> Cone:
+def front_facing(center, axis_x, axis_y, len_x, len_y, method="robust", want="all") -> Cone:
     """Front-facing ellipse of the ellipse with center `center`, orthonormal
     axis directions axis_x, axis_y and half-lengths len_x, len_y >= 0.
 
     method="robust" (default): the accurate path. method="seed": the published
     method, a baseline that is not robust (raises SeedBreakdown where it fails).
+    want: "all" (default) or names of WANT ("tangents", "solid_angle", "dir",
+    "axes"): only those are computed (robust method only); the others are None.
     Bad input raises ValueError naming the field.
     """
     args = _ellipse_args(center, axis_x, axis_y, len_x, len_y)
+    flags = _want_flags(want)
+    out = ffi.new("ffe_cone *")
     if method == "robust":
-        fn = lib.ffe_front_facing
+        st = lib.ffe_front_facing_want(*args, flags, out)
     elif method == "seed":
-        fn = lib.ffe_front_facing_seed
+        if flags != lib.FFE_WANT_ALL:
+            raise ValueError("want: method 'seed' computes everything; use want='all'")
+        st = lib.ffe_front_facing_seed(*args, out)
     else:
         raise ValueError("method: must be 'robust' or 'seed', got %r" % (method,))
-    out = ffi.new("ffe_cone *")
-    st = fn(*args, out)
     if st == lib.FFE_ERR_SEED_BREAKDOWN:
         raise SeedBreakdown(_message(st))
     if st != lib.FFE_OK:
         _raise(st, _FIELDS_ELLIPSE, lib.ffe_check_ellipse, args)
-    return _cone(out)
+    return _cone(out, flags)
 
 
 def front_facing_conjugate(center, a, b) -> Cone:
@@ -181,3 +229,145 @@ def cone_solid_angle(tan_major, tan_minor) -> float:
         field = "tan_major" if (a != a or a < 0) else "tan_minor"
         raise ValueError("%s: %s" % (field, _message(st)))
     return out[0]
+
+
+def solid_angle_bounds(center, axis_x, axis_y, len_x, len_y):
+    """(lower, upper): conservative bounds on the solid angle, cheap (no
+    solve), for culling; they hold for the exact solid angle."""
+    args = _ellipse_args(center, axis_x, axis_y, len_x, len_y)
+    lo = ffi.new("double *")
+    hi = ffi.new("double *")
+    st = lib.ffe_solid_angle_bounds(*args, lo, hi)
+    if st != lib.FFE_OK:
+        _raise(st, _FIELDS_ELLIPSE, lib.ffe_check_ellipse, args)
+    return lo[0], hi[0]
+
+
+# numpy view of ffe_cone, laid out from the C struct itself
+_CONE_DTYPE = np.dtype({
+    "names": ["kind", "dir", "major", "minor", "tan_major", "tan_minor", "solid_angle"],
+    "formats": [np.intc, (np.float64, 3), (np.float64, 3), (np.float64, 3),
+                np.float64, np.float64, np.float64],
+    "offsets": [ffi.offsetof("ffe_cone", f) for f in
+                ("kind", "dir", "major", "minor", "tan_major", "tan_minor", "solid_angle")],
+    "itemsize": ffi.sizeof("ffe_cone"),
+})
+_STATUS_DTYPE = np.dtype(np.intc) if ffi.sizeof("ffe_status") == np.dtype(np.intc).itemsize \
+    else np.dtype("i%d" % ffi.sizeof("ffe_status"))
+
+
+@dataclass(frozen=True)
+class ConeArrays:
+    """Results of front_facing_many for n ellipses, as numpy arrays.
+
+    status: int array (0 ok; CULLED for items skipped by min_solid_angle; else
+    the element's error status, see status_message). kind: int array, an index
+    into KINDS, -1 where status is not ok. dir, major, minor: (n, 3);
+    tan_major, tan_minor, solid_angle: (n,). A field not selected by `want` is
+    None. Items whose status is not ok hold NaN in every float field (never a
+    value that looks valid).
+    """
+
+    status: np.ndarray
+    kind: np.ndarray
+    dir: Optional[np.ndarray]
+    major: Optional[np.ndarray]
+    minor: Optional[np.ndarray]
+    tan_major: Optional[np.ndarray]
+    tan_minor: Optional[np.ndarray]
+    solid_angle: Optional[np.ndarray]
+
+    @property
+    def ok(self):
+        return self.status == lib.FFE_OK
+
+    @property
+    def culled(self):
+        return self.status == lib.FFE_CULLED
+
+    def kind_names(self):
+        """The kinds as strings ('' where status is not ok)."""
+        return np.array([KINDS[k] if k >= 0 else "" for k in self.kind])
+
+
+CULLED = lib.FFE_CULLED
+
+
+def status_message(status):
+    """The C library's message for a status code."""
+    return _message(int(status))
+
+
+def _array(name, v, shape):
+    try:
+        a = np.ascontiguousarray(v, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ValueError("%s: must be an array of numbers" % name) from None
+    if a.shape != shape:
+        raise ValueError("%s: must have shape %s, got %s" % (name, shape, a.shape))
+    return a
+
+
+def front_facing_many(centers, axes_x, axes_y, len_x, len_y, want="all",
+                      min_solid_angle=0.0, threads=1, errors="raise") -> ConeArrays:
+    """The robust path over arrays, in one C call (no Python-level loop).
+
+    centers, axes_x, axes_y: shape (n, 3); len_x, len_y: shape (n,). want: as
+    in front_facing. min_solid_angle: skip (status CULLED) ellipses whose
+    solid angle is provably below it (ffe_solid_angle_bounds). threads: C
+    threads to use (results are identical bit for bit for any count).
+    errors="raise": a bad element raises ValueError naming its index and
+    field; errors="mark": bad elements get their status and NaN fields, and
+    the others are computed as usual.
+    """
+    c = np.asarray(centers)
+    if c.ndim != 2:
+        raise ValueError("centers: must have shape (n, 3), got %s" % (c.shape,))
+    n = c.shape[0]
+    arrays = [_array("centers", centers, (n, 3)), _array("axes_x", axes_x, (n, 3)),
+              _array("axes_y", axes_y, (n, 3)), _array("len_x", len_x, (n,)),
+              _array("len_y", len_y, (n,))]
+    flags = _want_flags(want)
+    msa = _scalar("min_solid_angle", min_solid_angle)
+    if not msa >= 0.0:
+        raise ValueError("min_solid_angle: must be >= 0, got %r" % (min_solid_angle,))
+    if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or threads < 1:
+        raise ValueError("threads: must be an integer >= 1, got %r" % (threads,))
+    if errors not in ("raise", "mark"):
+        raise ValueError("errors: must be 'raise' or 'mark', got %r" % (errors,))
+    out = np.zeros(n, dtype=_CONE_DTYPE)
+    for f in ("dir", "major", "minor", "tan_major", "tan_minor", "solid_angle"):
+        out[f] = np.nan
+    out["kind"] = -1
+    status = np.zeros(n, dtype=_STATUS_DTYPE)
+    opt = ffi.new("ffe_batch_options *", {"want": flags, "min_solid_angle": msa,
+                                          "threads": int(threads)})
+    ptrs = [ffi.cast("const double *", ffi.from_buffer(a)) for a in arrays]
+    st = lib.ffe_front_facing_batch(
+        n, *ptrs, opt, ffi.cast("ffe_cone *", ffi.from_buffer(out)),
+        ffi.cast("ffe_status *", ffi.from_buffer(status)))
+    if st != lib.FFE_OK:  # the arguments were checked above
+        raise ValueError("front_facing_many: %s" % _message(st))
+    bad = np.flatnonzero((status != lib.FFE_OK) & (status != lib.FFE_CULLED))
+    if errors == "raise" and bad.size:
+        i = int(bad[0])
+        args = (arrays[0][i].tolist(), arrays[1][i].tolist(), arrays[2][i].tolist(),
+                float(arrays[3][i]), float(arrays[4][i]))
+        where = ffi.new("int *")
+        lib.ffe_check_ellipse(*args, where)
+        fields = ("centers", "axes_x", "axes_y", "len_x", "len_y")
+        field = fields[where[0]] if 0 <= where[0] < len(fields) else "input"
+        raise ValueError("%s[%d]: %s (%d bad elements in all)"
+                         % (field, i, _message(int(status[i])), bad.size))
+    axes = bool(flags & lib.FFE_WANT_AXES)
+    tangents = bool(flags & lib.FFE_WANT_TANGENTS)
+    return ConeArrays(
+        status=status.astype(np.int64),
+        kind=out["kind"].astype(np.int64),
+        dir=out["dir"].copy() if flags & lib.FFE_WANT_DIR else None,
+        major=out["major"].copy() if axes else None,
+        minor=out["minor"].copy() if axes else None,
+        tan_major=out["tan_major"].copy() if tangents else None,
+        tan_minor=out["tan_minor"].copy() if tangents else None,
+        solid_angle=out["solid_angle"].copy() if flags & lib.FFE_WANT_SOLID_ANGLE else None,
+    )

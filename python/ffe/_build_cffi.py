@@ -11,7 +11,8 @@ from cffi import FFI
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
-SOURCES = ["src/ffe.c", "src/secular.c", "src/solid_angle.c", "src/seed.c"]
+SOURCES = ["src/ffe.c", "src/secular.c", "src/solid_angle.c", "src/seed.c", "src/bounds.c",
+           "src/batch.c"]
 
 
 def cdef_from_header(path):
@@ -21,6 +22,9 @@ def cdef_from_header(path):
     text = re.sub(r"#if defined\(__GNUC__\).*?#endif", "", text, flags=re.S)
     text = re.sub(r"/\*.*?\*/", "", text, flags=re.S)
     lines = [ln for ln in text.splitlines() if not ln.lstrip().startswith("#")]
+    # integer constants (#define FFE_WANT_... 1u): declared for cffi to read
+    consts = re.findall(r"^#define (FFE_WANT_\w+)\s", text, flags=re.M)
+    lines += ["#define %s ..." % name for name in consts]
     return "\n".join(lines).replace("FFE_API ", "")
 
 

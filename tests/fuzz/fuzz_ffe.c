@@ -10,7 +10,9 @@
  *
  * The first byte selects how the doubles are used: raw (mostly rejected),
  * axes made orthonormal (to reach the solver), conjugate diameters, or the
- * cone solid angle. The corpus in tests/fuzz/corpus seeds it.
+ * cone solid angle; its upper bits choose the output flags, the culling
+ * threshold and the thread count with which ffe_front_facing_want, the
+ * bounds and the batch entry are compared against ffe_front_facing. The corpus in tests/fuzz/corpus seeds it.
  */
 #include <math.h>
 #include <stdint.h>
@@ -100,8 +102,75 @@ static int orthonormalize(double *u, double *v)
     return 1;
 }
 
+/* The output flags, the bounds and the batch entry against the full result
+ * `full` (status st) of ffe_front_facing on the same input. */
+static void check_variants(unsigned mode, const double *c, const double *u, const double *v,
+                           double lx, double ly, ffe_status st, const ffe_cone *full)
+{
+    unsigned want = mode & FFE_WANT_ALL;
+    ffe_cone part, sentinel;
+    memset(&part, 0x5a, sizeof part);
+    sentinel = part;
+    if (ffe_front_facing_want(c, u, v, lx, ly, want, &part) != st)
+        fail("ffe_front_facing_want status differs", NULL);
+    if (st == FFE_OK) {
+        if (part.kind != full->kind)
+            fail("want: kind differs", &part);
+        int tangents = (want & FFE_WANT_TANGENTS) != 0, sa = (want & FFE_WANT_SOLID_ANGLE) != 0;
+        int dir = (want & FFE_WANT_DIR) != 0, axes = (want & FFE_WANT_AXES) != 0;
+        const ffe_cone *t = tangents ? full : &sentinel, *s = sa ? full : &sentinel;
+        const ffe_cone *d = dir ? full : &sentinel, *a = axes ? full : &sentinel;
+        if (memcmp(&part.tan_major, &t->tan_major, sizeof(double)) || memcmp(&part.tan_minor, &t->tan_minor, sizeof(double))
+            || memcmp(&part.solid_angle, &s->solid_angle, sizeof(double)) || memcmp(part.dir, d->dir, sizeof part.dir)
+            || memcmp(part.major, a->major, sizeof part.major) || memcmp(part.minor, a->minor, sizeof part.minor))
+            fail("want: selected fields differ or others written", &part);
+    } else if (memcmp(&part, &sentinel, sizeof part) != 0) {
+        fail("want: output written on error", NULL);
+    }
+    double lo = -1, hi = -1;
+    if (ffe_solid_angle_bounds(c, u, v, lx, ly, &lo, &hi) != st)
+        fail("bounds status differs", NULL);
+    if (st == FFE_OK) {
+        double om = full->solid_angle;
+        if (!(lo >= 0 && lo <= hi && hi <= 0x1.921fb54442d19p+2))
+            fail("bounds out of order", full);
+        /* the robust value is accurate in the documented range (README,
+         * "Range": half-lengths down to about 1e-60 of the distance); outside
+         * it only consistency is asserted */
+        double far = fmax(fmax(fabs(c[0]), fabs(c[1])), fmax(fabs(c[2]), fmax(lx, ly)));
+        int in_range = fmin(lx, ly) >= 0x1p-190 * far;
+        /* the bounds are for the ellipse as given, the robust path takes the
+         * axes as orthonormal: a deviation dev moves its value by O(dev) */
+        double dev = fmax(fmax(fabs(dot(u, u) - 1), fabs(dot(v, v) - 1)), fabs(dot(u, v)));
+        double tol = 1e-9 + 16 * dev;
+        if (in_range && !(lo <= om * (1 + tol) + 0x1p-200 && hi >= om * (1 - tol)))
+            fail("bounds exclude the solid angle", full);
+    }
+    ffe_batch_options opt = {want, (mode & 0x10) ? hi * (mode & 0x20 ? 1.5 : 0.5) : 0.0,
+                             (mode & 0x40) ? 2 : 1};
+    if (!(opt.min_solid_angle >= 0))
+        opt.min_solid_angle = 0;
+    double cs[9], us[9], vs[9], lxs[3] = {lx, lx, lx}, lys[3] = {ly, ly, ly};
+    for (int k = 0; k < 3; ++k)
+        for (int i = 0; i < 3; ++i) { cs[3 * k + i] = c[i]; us[3 * k + i] = u[i]; vs[3 * k + i] = v[i]; }
+    ffe_cone out[3];
+    ffe_status ist[3];
+    memset(out, 0x5a, sizeof out);
+    if (ffe_front_facing_batch(3, cs, us, vs, lxs, lys, &opt, out, ist) != FFE_OK)
+        fail("batch call failed", NULL);
+    for (int k = 0; k < 3; ++k) {
+        if (ist[k] == FFE_CULLED) {
+            if (!(st == FFE_OK && hi < opt.min_solid_angle) || memcmp(&out[k], &sentinel, sizeof out[k]))
+                fail("batch: culled wrongly or written", NULL);
+        } else if (ist[k] != st || (st == FFE_OK && memcmp(&out[k], &part, sizeof part))) {
+            fail("batch differs from the single call", &out[k]);
+        }
+    }
+}
+
 static void run_entry(ffe_status (*fn)(const double *, const double *, const double *, double, double, ffe_cone *),
-                      const double *c, const double *u, const double *v, double lx, double ly)
+                      const double *c, const double *u, const double *v, double lx, double ly,
+                      unsigned mode)
 {
     ffe_cone out, untouched;
     memset(&out, 0x3c, sizeof out);
@@ -119,6 +188,7 @@ static void run_entry(ffe_status (*fn)(const double *, const double *, const dou
         int bad;
         if (ffe_check_ellipse(c, u, v, lx, ly, &bad) != st || (st != FFE_OK) != (bad >= 0))
             fail("ffe_check_ellipse disagrees", NULL);
+        check_variants(mode, c, u, v, lx, ly, st, &out);
     }
 }
 
@@ -133,14 +203,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     double c[3] = {d[0], d[1], d[2]}, u[3] = {d[3], d[4], d[5]}, v[3] = {d[6], d[7], d[8]};
     switch (data[0] % 4) {
     case 0:
-        run_entry(ffe_front_facing, c, u, v, d[9], d[10]);
-        run_entry(ffe_front_facing_seed, c, u, v, d[9], d[10]);
+        run_entry(ffe_front_facing, c, u, v, d[9], d[10], data[0] >> 2);
+        run_entry(ffe_front_facing_seed, c, u, v, d[9], d[10], 0);
         break;
     case 1:
         if (orthonormalize(u, v)) {
             double lx = fabs(d[9]), ly = fabs(d[10]);
-            run_entry(ffe_front_facing, c, u, v, lx, ly);
-            run_entry(ffe_front_facing_seed, c, u, v, lx, ly);
+            run_entry(ffe_front_facing, c, u, v, lx, ly, data[0] >> 2);
+            run_entry(ffe_front_facing_seed, c, u, v, lx, ly, 0);
         }
         break;
     case 2: {

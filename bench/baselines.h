@@ -1,0 +1,14 @@
+/* Baselines of the benchmark (bench/baselines.c); not part of the library. */
+#ifndef FFE_BENCH_BASELINES_H
+#define FFE_BENCH_BASELINES_H
+#include "ffe.h"
+
+/* the published method (explicit Q) with cyclic Jacobi / LAPACK dsyevr */
+ffe_status bench_seed_jacobi(const double c[3], const double vx[3], const double vy[3],
+                             double lx, double ly, ffe_cone *out);
+ffe_status bench_seed_dsyevr(const double c[3], const double vx[3], const double vy[3],
+                             double lx, double ly, ffe_cone *out);
+/* the LTC disk-light shaders' approach: Blinn's cubic, closed-form axis */
+ffe_status bench_ltc_blinn(const double c[3], const double vx[3], const double vy[3],
+                           double lx, double ly, ffe_cone *out);
+#endif
