@@ -17,7 +17,7 @@ OBJ := $(SRC:src/%.c=build/obj/%.o)
 PIC_OBJ := $(SRC:src/%.c=build/pic/%.o)
 
 .PHONY: all lib python setup demo proofs test test-c test-python test-example test-thorough \
-        accuracy bench-quick sanitize tsan fuzz fuzz-regressions install uninstall clean help
+        accuracy bench bench-quick sanitize tsan fuzz fuzz-regressions install uninstall clean help
 
 all: lib python
 
@@ -37,6 +37,7 @@ help:
 	@echo "make test-thorough  the pytest suite with the Hypothesis 'thorough' profile"
 	@echo "make accuracy   measure the worst error per input family (writes build/accuracy.md)"
 	@echo "make proofs     run the machine checks of proofs/"
+	@echo "make bench      the benchmark: build/bench/results.md, results.json, pareto.png (about 4 min)"
 	@echo "make install    install headers, libraries and ffe.pc (PREFIX, DESTDIR)"
 	@echo "make clean      remove build/ and the Python extension"
 
@@ -118,11 +119,26 @@ uninstall:
 clean:
 	rm -rf build python/ffe/_ffe_cffi*.so python/ffe/_ffe_cffi.c python/ffe/_ffe_cffi.o python/ffe/.built
 
-build/bench_quick: bench/bench.c tests/random_frame.h build/libffe.a
-	$(CC) -O2 -std=c99 -ffp-contract=off -Iinclude -Itests $< build/libffe.a -lm -pthread -o $@
+# The benchmark (issue 4): every method on the same inputs in the same run,
+# same compiler and flags as the library; errors against the mpmath oracle;
+# writes build/bench/results.{json,md} and build/bench/pareto.png.
+BENCH_N ?= 100000
+BENCH_REPS ?= 7
+build/bench/bench_ffe: bench/bench.c bench/baselines.c bench/baselines.h tests/random_frame.h $(SRC) src/internal.h src/eft.h src/vec3.h include/ffe.h
+	@mkdir -p build/bench
+	bash scripts/setup-bench.sh
+	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Isrc -Itests -Ibench bench/bench.c bench/baselines.c $(SRC) \
+	    -llapacke -lm -pthread -o $@
 
-bench-quick: build/bench_quick
-	./build/bench_quick
+bench: setup build/bench/bench_ffe
+	./build/bench/bench_ffe build/bench $(BENCH_N) $(BENCH_REPS)
+	$(PYTHON) bench/report.py build/bench --command "make bench BENCH_N=$(BENCH_N) BENCH_REPS=$(BENCH_REPS)"
+
+# A small run of the same pipeline (a smoke test, not for figures).
+bench-quick: setup build/bench/bench_ffe
+	@mkdir -p build/bench-quick
+	./build/bench/bench_ffe build/bench-quick 2000 3
+	$(PYTHON) bench/report.py build/bench-quick --command "make bench-quick"
 
 # The C tests against an AddressSanitizer + UndefinedBehaviorSanitizer build
 # of the library sources (part of `make test`).

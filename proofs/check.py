@@ -161,6 +161,49 @@ def numeric_checks(formula=None):
         check("W-5", "R_C(1,1+t) series: (2^-10)^5/11 < 2^-53", mp.mpf(2) ** -50 / 11 < mp.mpf(2) ** -53)
 
 
+def far_field_checks(det_scale=1):
+    """S-11: the basis (p, q) of the plane orthogonal to c and the matrix N of
+    the projected axes; and, numerically, the relative model error <= eta."""
+    rho, d = sp.symbols("rho d", positive=True)
+    s_ = y ** 2 + z ** 2
+    dd = sp.sqrt(x ** 2 + y ** 2 + z ** 2)
+    p_ = sp.Matrix([0, z, -y]) / sp.sqrt(s_)
+    q_ = sp.Matrix([-s_, x * y, x * z]) / (dd * sp.sqrt(s_))
+    w_ = c / dd
+    Dn = sp.diag(1, rho ** 2, 0)
+    N = sp.Matrix([[(p_.T * Dn * p_)[0], (p_.T * Dn * q_)[0]], [(q_.T * Dn * p_)[0], (q_.T * Dn * q_)[0]]]) * dd ** 2
+    claimed = sp.Matrix([[rho ** 2 * z ** 2 * dd ** 2 / s_, rho ** 2 * x * y * z * dd / s_],
+                         [rho ** 2 * x * y * z * dd / s_, s_ + rho ** 2 * x ** 2 * y ** 2 / s_]])
+    check("S-11", "(w, p, q) orthonormal, q = w x p, and N = d^2 [p q]^T diag(1, rho^2, 0) [p q] in closed form",
+          zero_matrix(sp.Matrix([[p_.dot(p_) - 1, q_.dot(q_) - 1, p_.dot(q_), p_.dot(w_), q_.dot(w_)]]))
+          and zero_matrix(w_.cross(p_) - q_) and zero_matrix(N - claimed))
+    check("S-11", "tr N = (y^2+z^2) + rho^2 (x^2+z^2), det N = rho^2 z^2 d^2",
+          sp.simplify(claimed.trace() - (s_ + rho ** 2 * (x ** 2 + z ** 2))) == 0
+          and sp.simplify(claimed.det() - det_scale * rho ** 2 * z ** 2 * dd ** 2) == 0)
+    worst = mp.mpf(0)
+    with mp.workdps(60):
+        rng = __import__("random").Random(11)
+        for _ in range(40):
+            l1 = mp.mpf(10) ** rng.uniform(-12, -1)
+            l2 = l1 * rng.uniform(0.01, 1)
+            cx, cy, cz = (mp.mpf(rng.uniform(-1, 1)) for _ in range(3))
+            Pm = mp.matrix([[l1 ** 2 - cx * cx, -cx * cy, -cx * cz], [-cx * cy, l2 ** 2 - cy * cy, -cy * cz],
+                            [-cx * cz, -cy * cz, -cz * cz]])
+            E = sorted(mp.eigsy(Pm)[0], reverse=True)
+            d2 = cx * cx + cy * cy + cz * cz
+            eta = l1 ** 2 / (d2 - l1 ** 2)
+            sy = cy * cy + cz * cz
+            r2 = (l2 / l1) ** 2
+            n11, n12, n22 = r2 * cz * cz * d2 / sy, r2 * cx * cy * cz * mp.sqrt(d2) / sy, sy + r2 * cx * cx * cy * cy / sy
+            lam1 = (n11 + n22) / 2 + mp.sqrt(((n11 - n22) / 2) ** 2 + n12 ** 2)
+            t_major = l1 * mp.sqrt(lam1) / d2
+            t_minor = l2 * abs(cz) / (mp.sqrt(d2) * mp.sqrt(lam1))
+            err = max(abs(t_major / mp.sqrt(E[0] / -E[2]) - 1), abs(t_minor / mp.sqrt(E[1] / -E[2]) - 1))
+            worst = max(worst, err / eta)
+    check("S-11", "closed-form tangents within 1.51 eta of the exact ones (40 cases, l1/d 1e-12..1e-1): "
+          "max error/eta %s" % mp.nstr(worst, 3), worst <= mp.mpf("1.51"))
+
+
 def bounds_checks(cap=None):
     """B-1..B-4: the area integral against the cone formula, the radius bound,
     the cap's cancellation-free form, the rounding margins."""
@@ -212,12 +255,14 @@ def main():
         symbolic_checks(Qm=bad_Q)
         numeric_checks(lambda A, B: 2 * A * B / 3 * mp.elliprj(0, 1 + A ** 2, 1 + B ** 2, 1))
         bounds_checks(cap=lambda s_: 2 * sp.pi * s_ ** 2 / (2 + sp.sqrt(1 - s_ ** 2)))
+        far_field_checks(det_scale=2)
         failed = [r for r in results if not r[2]]
         print("self-test: %d of %d checks fail on the wrong statements" % (len(failed), len(results)))
         return 0 if failed else 1
     symbolic_checks()
     numeric_checks()
     bounds_checks()
+    far_field_checks()
     for label, statement, ok in results:
         print("%-4s %-5s %s" % (label, "ok" if ok else "FAIL", statement))
     nfail = sum(1 for r in results if not r[2])

@@ -38,13 +38,17 @@ enum { SECULAR_MAX_ITERATIONS = 80 };
  * Returns 0 if nothing is left. */
 static int orthogonal_part(double m[3], const double dir[3])
 {
-    if (!vec3_normalize(m))
-        return 0;
+    double before = vec3_dot(m, m);
+    if (!(before >= 0x1p-900 && before <= 0x1p+900)) { /* scale first (rare) */
+        if (!vec3_normalize(m))
+            return 0;
+        before = vec3_dot(m, m);
+    }
     double d = vec3_dot(m, dir);
     m[0] -= d * dir[0];
     m[1] -= d * dir[1];
     m[2] -= d * dir[2];
-    if (vec3_max_abs(m) < 0x1p-26)
+    if (vec3_dot(m, m) < 0x1p-52 * before) /* |m_perp| < 2^-26 |m| */
         return 0;
     return vec3_normalize(m);
 }
@@ -323,6 +327,44 @@ static void solve_in_plane(const ffe_local_problem *p, ffe_local_cone *out)
     }
 }
 
+/*
+ * Below this half-length (after scaling, so the distance is at least 1/2) the
+ * ellipse is solved in closed form as the projection onto the plane orthogonal
+ * to the center (proofs/secular.md, S-11): the model error is below 1.51 eta,
+ * eta = l1^2 / (d^2 - l1^2) < 2^-57.9, under 0.04 ulp of the tangents.
+ */
+static const double far_field_threshold = 0x1p-30;
+
+/* The far field (S-11): tangents from the 2x2 matrix N of the projected axes
+ * in the basis p = (0, z, -y)/sqrt(s), q = w x p; dir = c/|c|; major from the
+ * eigenvector of N. No l1^2 is formed: accurate for any size/distance. */
+static void solve_far_field(const ffe_local_problem *p, ffe_local_cone *out)
+{
+    double x = p->x, y = p->y, z = p->z, az = fabs(z);
+    double rho = p->l2 / p->l1, r2 = rho * rho;
+    double s = y * y + z * z;                 /* > 0: z^2 >= FFE_NEGLIGIBLE_SQUARE */
+    double d2 = x * x + s, d = sqrt(d2);      /* d >= 1/2 in the far field */
+    double n11 = r2 * (z * z) * (d2 / s);
+    double n12 = r2 * (x * y) * (z * d / s);
+    double n22 = s + r2 * (x * y) * (x * y / s);
+    double h = 0.5 * (n11 - n22), hyp = hypot(h, n12);
+    double lambda1 = 0.5 * (n11 + n22) + hyp;
+    double root = sqrt(lambda1);
+    double tan_major = p->l1 * root / d2;
+    double tan_minor = (p->l2 * (az / d)) / root;
+    if (p->want & FFE_WANT_VECTORS) {
+        set3(out->dir, x, y, z);
+        /* eigenvector (v0, v1) of N for lambda1, in the stable form */
+        double v0, v1;
+        if (h >= 0.0) { v0 = h + hyp; v1 = n12; }
+        else          { v0 = n12; v1 = hyp - h; }
+        if (v0 == 0.0 && v1 == 0.0) v0 = 1.0;
+        double rs = sqrt(s), pa = v0 / rs, qa = v1 / (d * rs);
+        set3(out->major, -s * qa, z * pa + x * y * qa, -y * pa + x * z * qa);
+    }
+    finish_cone(out, p, tan_major, tan_minor);
+}
+
 static void solve_segment(const ffe_local_problem *p, ffe_local_cone *out)
 {
     double a1 = p->alpha1, x = p->x, y = p->y, z = p->z;
@@ -370,7 +412,7 @@ void ffe_solve_local(const ffe_local_problem *p, ffe_local_cone *out)
         if (w[i] < FFE_NEGLIGIBLE_SQUARE)
             w[i] = 0.0;
 
-    if (a1 == 0.0) {
+    if (p->l1 == 0.0) {
         /* point */
         set3(out->dir, x, y, z);
         if (!vec3_normalize(out->dir))
@@ -380,7 +422,14 @@ void ffe_solve_local(const ffe_local_problem *p, ffe_local_cone *out)
         out->tan_major = out->tan_minor = 0.0;
         return;
     }
+    if (p->l2 > 0.0 && w[2] != 0.0 && p->l1 <= far_field_threshold) {
+        /* before the tests on alpha1, alpha2: their squares may underflow here */
+        solve_far_field(p, out);
+        return;
+    }
     if (a2 == 0.0) {
+        /* a segment, or (outside the far field) ly/lx below ~2^-500, whose
+         * square underflows: the segment is its limit (README, "Range") */
         solve_segment(p, out);
         return;
     }
@@ -465,8 +514,7 @@ void ffe_solve_local(const ffe_local_problem *p, ffe_local_cone *out)
     /* -mu3 = alpha1 alpha2 z^2 / (mu1 mu2) (S-3), grouped as ratios of
      * comparable quantities so that nothing underflows in range */
     double m3 = (a1 / mu1) * (a2 / mu2) * w[2];
-    set3(out->dir, neg_component(x, a1, m3), neg_component(y, a2, m3), z);
-    vec3_normalize(out->dir);
+    set3(out->dir, neg_component(x, a1, m3), neg_component(y, a2, m3), z); /* finish_cone normalizes */
     /* major ~ c_i / (d_i - mu1), scaled by the distance to the origin pole */
     double c[3] = {x, y, z};
     double near = -i1.tau; /* d_origin - mu1; the others are pole[i] - tau (S-4) */

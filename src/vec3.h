@@ -30,6 +30,15 @@ static inline void vec3_cross(const double a[3], const double b[3], double out[3
  * returns 0 and leaves v unchanged if v is zero or not finite. */
 static inline int vec3_normalize(double v[3])
 {
+    /* common case: the squared norm is a normal number, no scaling needed */
+    double s = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    if (s >= 0x1p-1000 && s <= 0x1p+1000) {
+        double in = 1.0 / sqrt(s);
+        v[0] *= in;
+        v[1] *= in;
+        v[2] *= in;
+        return 1;
+    }
     double m = vec3_max_abs(v);
     if (!(m > 0.0) || !isfinite(m))
         return 0;
@@ -44,18 +53,26 @@ static inline int vec3_normalize(double v[3])
     return 1;
 }
 
+/* 2^e for -1022 <= e <= 1023, from its bits (exact; cheaper than ldexp). */
+static inline double vec3_pow2(int e)
+{
+    union { unsigned long long u; double d; } b;
+    b.u = (unsigned long long)(e + 1023) << 52;
+    return b.d;
+}
+
 /* v * 2^e, exactly unless the result is subnormal (as ldexp). */
 static inline double scale1(double v, int e)
 {
     if (e > -1000 && e < 1000)
-        return v * ldexp(1.0, e);
+        return v * vec3_pow2(e);
     return ldexp(v, e);
 }
 
 static inline void scale3(const double v[3], int e, double out[3])
 {
     if (e > -1000 && e < 1000) {
-        double f = ldexp(1.0, e);
+        double f = vec3_pow2(e);
         for (int i = 0; i < 3; ++i)
             out[i] = v[i] * f;
         return;
@@ -64,9 +81,15 @@ static inline void scale3(const double v[3], int e, double out[3])
         out[i] = ldexp(v[i], e);
 }
 
-/* Exponent e such that 2^e * m is in [1/2, 1). */
+/* Exponent e such that 2^e * m is in [1/2, 1), for finite m > 0: from the
+ * bits for normal m, by frexp for subnormal m. */
 static inline int scale_exponent(double m)
 {
+    union { double d; unsigned long long u; } b;
+    b.d = m;
+    int biased = (int)((b.u >> 52) & 0x7ff);
+    if (biased != 0)
+        return 1022 - biased;
     int e;
     (void)frexp(m, &e);
     return -e;

@@ -1,4 +1,6 @@
-"""Command line: `python -m ffe solve SCENE.json [--json]`.
+"""Command line: `python -m ffe solve SCENE.json [--json]`, and
+`python -m ffe savings [ROOM.json]` (what output flags, culling and threads
+save on a room of many lights; see ffe/savings.py).
 
 SCENE.json holds {"observer": [x, y, z], "ellipses": [...]} (observer
 optional, default the origin). Each ellipse is an object with a "name" and
@@ -80,6 +82,23 @@ def _print_table(results, out):
                   % (_fmt_vec(r.dir), _fmt_vec(r.major), _fmt_vec(r.minor)))
 
 
+def _savings(args):
+    import os
+
+    from .savings import run
+    path = args.scene or os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
+        os.path.abspath(__file__)))), "examples", "room.json")
+    if not args.threshold >= 0 or args.repeat < 1:
+        sys.stderr.write("error: --threshold must be >= 0 and --repeat >= 1\n")
+        return 2
+    try:
+        run(path, args.threshold, args.repeat, out=sys.stdout)
+    except (OSError, json.JSONDecodeError, ValueError) as exc:
+        sys.stderr.write("error: %s: %s\n" % (path, exc))
+        return 2
+    return 0
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="python -m ffe", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -88,7 +107,14 @@ def main(argv=None):
     sp.add_argument("scene", help="scene JSON file")
     sp.add_argument("--json", action="store_true", help="print JSON instead of a table")
     sp.add_argument("--method", choices=("robust", "seed"), default="robust")
+    sv = sub.add_parser("savings", help="time what output flags, culling and threads save on a room "
+                                        "of many lights (default examples/room.json)")
+    sv.add_argument("scene", nargs="?", default=None, help="room JSON (observers, lights)")
+    sv.add_argument("--threshold", type=float, default=1e-3, help="culling threshold in sr (default 1e-3)")
+    sv.add_argument("--repeat", type=int, default=7, help="timed repetitions per row (default 7)")
     args = ap.parse_args(argv)
+    if args.command == "savings":
+        return _savings(args)
     try:
         with open(args.scene) as f:
             scene = json.load(f)

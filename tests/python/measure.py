@@ -1,6 +1,6 @@
 """Errors of the library against the oracle, in ulps, with condition numbers.
 
-ulp(v) = 2^(floor(log2 |v|) - 52): the spacing of binary64 numbers at v.
+ulp(v) = 2^max(floor(log2 |v|) - 52, -1074): the spacing of binary64 numbers at v.
 Angles are in units of 2^-52 radians.
 """
 import math
@@ -17,8 +17,8 @@ def ulp_error(got, ref):
         return 0.0 if got == 0 else math.inf
     if not math.isfinite(got):
         return math.inf
-    e = mp.floor(mp.log(abs(ref), 2))
-    return float(abs(mp.mpf(got) - ref) / mp.mpf(2) ** (e - 52))
+    e = max(mp.floor(mp.log(abs(ref), 2)) - 52, -1074)  # subnormal: the spacing is 2^-1074
+    return float(abs(mp.mpf(got) - ref) / mp.mpf(2) ** e)
 
 
 def angle_ulps(ref_vec, got_vec, up_to_sign=False):

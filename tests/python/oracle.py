@@ -56,9 +56,23 @@ def local_coordinates(center, axis_x, axis_y):
         return x, y, z, n
 
 
+def digits_needed(center, len_x, len_y, height=None):
+    """Working digits for the eigenproblem: DPS, or more when the scene's
+    dynamic range is larger (the eigenvalues of P can be as small as
+    ly^2 z^2 / |c|^2 next to entries of size |c|^2: about twice the decimal
+    range of |c| / min(ly, |z|) digits cancel), plus 60 to spare."""
+    big = max(max(abs(float(t)) for t in center), float(len_x), float(len_y))
+    small = min(v for v in (float(len_x), float(len_y), abs(float(height)) if height else big) if v > 0)
+    if big == 0 or small == 0:
+        return DPS
+    return max(DPS, 60 + int(4 * max(0.0, mp.log10(big / small))))
+
+
 def reference(center, axis_x, axis_y, len_x, len_y):
     """Reference cone for an off-plane ellipse with lx, ly > 0."""
     with mp.workdps(DPS):
+        z0 = local_coordinates(center, axis_x, axis_y)[2]
+    with mp.workdps(digits_needed(center, len_x, len_y, z0)):
         x, y, z, n = local_coordinates(center, axis_x, axis_y)
         a1 = mp.mpf(float(len_x)) ** 2
         a2 = mp.mpf(float(len_y)) ** 2
@@ -125,12 +139,16 @@ def solid_angle_kappa(ref):
 
 
 def cone_solid_angle_kappa(A, B):
-    """d log Omega / d log A and d log B (numerical, at high precision)."""
+    """d log Omega / d log A and d log B: central differences in log A, log B
+    with step h = 1e-20 at 60 digits (truncation O(h^2) = 1e-40, rounding
+    1e-60 / h = 1e-40: far below the 3 digits a condition number needs)."""
     with mp.workdps(60):
         A, B = mp.mpf(A), mp.mpf(B)
         f = lambda a, b: mp.log(4 * a * b / 3 * mp.elliprj(0, 1 + a * a, 1 + b * b, 1))
-        da = mp.diff(lambda s: f(A * mp.exp(s), B), 0)
-        db = mp.diff(lambda s: f(A, B * mp.exp(s)), 0)
+        h = mp.mpf(10) ** -20
+        up, down = mp.exp(h), mp.exp(-h)
+        da = (f(A * up, B) - f(A * down, B)) / (2 * h)
+        db = (f(A, B * up) - f(A, B * down)) / (2 * h)
         return float(da), float(db)
 
 

@@ -90,3 +90,21 @@ def check_conjugate(case, t):
 def test_conjugate_family(family):
     from hypothesis import strategies as st
     given(FAMILIES[family], st.floats(-1.5, 1.5))(check_conjugate)()
+
+
+@pytest.mark.parametrize("factor", [1e20, 1e100, 1e200, 1e290])
+def test_far_field_accurate_at_any_distance(factor):
+    """The far-field closed form (proofs/secular.md, S-11) never forms l1^2, so
+    the contract holds for size/distance far below the squares' underflow
+    (1e-154), and for the solid angle down to its subnormal range."""
+    import math
+    from cases import sample
+    for c in sample("far", 12, seed=int(math.log10(factor))):
+        case = (tuple(t * factor for t in c[0]),) + c[1:]
+        if not all(math.isfinite(t) for t in case[0]):
+            continue
+        m = measure(case)
+        s = scaled(m)
+        assert s["tan_major"] <= BOUND_ULP and s["tan_minor"] <= BOUND_ULP, (case, s)
+        assert m["dir"] <= DIR_BOUND, (case, m["dir"])
+        assert s["solid_angle"] <= BOUND_ULP, (case, s)  # ulp of subnormals: 2^-1074

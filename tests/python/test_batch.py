@@ -177,3 +177,23 @@ def test_fast_paths_agree_with_the_general_path_and_the_oracle(case):
     a, b = ffe.front_facing(*case), ffe.front_facing(*moved)
     for f in ("tan_major", "tan_minor", "solid_angle"):
         assert abs(getattr(a, f) - getattr(b, f)) <= 2.0 ** -36 * getattr(a, f), f
+
+
+@pytest.mark.parametrize("side", [-1, 0, 1])
+def test_far_field_threshold(side):
+    """Half-lengths at, just below and just above 2^-30 of the scene's scale
+    (the far-field closed form starts at or below it): both sides meet the
+    bound against the oracle and agree with each other."""
+    import math
+    for c in sample("generic", 6, seed=21):
+        center, vx, vy, lx, ly = c
+        # scale the center so that max |center_i| is in [1/2, 1) times 2^k
+        m = max(abs(t) for t in center)
+        e = math.frexp(m)[1]
+        l1 = max(lx, ly)
+        target = math.ldexp(1.0, e - 30)  # l1 after scaling == 2^-30
+        if side:
+            target = math.nextafter(target, math.inf if side > 0 else 0.0)
+        k = target / l1
+        case = (center, vx, vy, lx * k, ly * k)
+        check(case)

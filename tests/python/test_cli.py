@@ -47,3 +47,25 @@ def test_hex_floats_and_bad_files(tmp_path):
     assert r.returncode == 2 and "cannot read scene" in r.stderr
     r = run("solve", str(tmp_path / "missing.json"))
     assert r.returncode == 2
+
+
+def test_savings_on_the_room():
+    r = run("savings", "--repeat", "1")
+    assert r.returncode == 0, r.stderr
+    assert "160 observers x 300 lights = 48000 ellipses" in r.stdout
+    assert "| solid angle only, culling below 0.001 sr |" in r.stdout
+    # the culled pairs are checked against the oracle in test_batch; here the
+    # command's own accounting: something is culled, and not everything
+    culled = [ln for ln in r.stdout.splitlines() if ln.startswith("| full result, culling")][0]
+    pct = float(culled.rsplit("(", 1)[1].split("%")[0])
+    assert 0 < pct < 100
+    r = run("savings", os.path.join(ROOT, "examples", "scene.json"), "--repeat", "1")
+    assert r.returncode == 2 and "observers" in r.stderr
+
+
+def test_room_file_is_the_generator_output(tmp_path):
+    # examples/room.json is reproducible from examples/make_room.py
+    import shutil
+    shutil.copy(os.path.join(ROOT, "examples", "make_room.py"), tmp_path / "make_room.py")
+    subprocess.run([sys.executable, str(tmp_path / "make_room.py")], check=True, capture_output=True)
+    assert (tmp_path / "room.json").read_text() == open(os.path.join(ROOT, "examples", "room.json")).read()

@@ -1,0 +1,90 @@
+"""`python -m ffe savings [ROOM.json]`: what each saving of the batch API buys
+on a scene of many lights seen from many points (default examples/room.json).
+
+The scene holds "observers" (a list of points) and "lights" (ellipses with
+center, axis_x, axis_y, len_x, len_y). Every (observer, light) pair is one
+ellipse, relative to the observer. Each configuration is one C call
+(ffe.front_facing_many) over all pairs, timed `repeat` times in the same run;
+the table gives the median wall time per pair (min-max) and the ratio to the
+full result on one thread.
+"""
+import json
+import statistics
+import time
+
+import numpy as np
+
+from . import front_facing_many
+
+
+def load_pairs(path):
+    with open(path) as f:
+        scene = json.load(f)
+    if not isinstance(scene, dict) or "observers" not in scene or "lights" not in scene:
+        raise ValueError("observers, lights: a room file needs both lists (see examples/room.json)")
+    obs = np.asarray(scene["observers"], dtype=np.float64)
+    lights = scene["lights"]
+    try:
+        c = np.asarray([l["center"] for l in lights], dtype=np.float64)
+        ax = np.asarray([l["axis_x"] for l in lights], dtype=np.float64)
+        ay = np.asarray([l["axis_y"] for l in lights], dtype=np.float64)
+        lx = np.asarray([l["len_x"] for l in lights], dtype=np.float64)
+        ly = np.asarray([l["len_y"] for l in lights], dtype=np.float64)
+    except KeyError as exc:
+        raise ValueError("lights: every light needs %s" % exc) from None
+    if obs.ndim != 2 or obs.shape[1] != 3:
+        raise ValueError("observers: must be a list of 3-vectors")
+    n_obs, n_l = obs.shape[0], c.shape[0]
+    centers = (c[None, :, :] - obs[:, None, :]).reshape(-1, 3)
+    rep = lambda a: np.tile(a, (n_obs, 1)) if a.ndim == 2 else np.tile(a, n_obs)
+    return centers, rep(ax), rep(ay), rep(lx), rep(ly), n_obs, n_l
+
+
+def run(path, threshold=1e-3, repeat=7, out=None):
+    centers, ax, ay, lx, ly, n_obs, n_l = load_pairs(path)
+    n = centers.shape[0]
+    configs = [
+        ("full result (want='all'), 1 thread", dict(want="all")),
+        ("tangents + solid angle (sampling pdf, form factor)", dict(want=["tangents", "solid_angle"])),
+        ("solid angle only", dict(want="solid_angle")),
+        ("full result, culling below %g sr" % threshold, dict(want="all", min_solid_angle=threshold)),
+        ("solid angle only, culling below %g sr" % threshold,
+         dict(want="solid_angle", min_solid_angle=threshold)),
+        ("full result, 2 threads", dict(want="all", threads=2)),
+        ("solid angle only, culling, 2 threads",
+         dict(want="solid_angle", min_solid_angle=threshold, threads=2)),
+    ]
+    rows = []
+    for label, kw in configs:
+        times = []
+        res = None
+        for _ in range(repeat + 1):  # the first is a warm-up
+            t0 = time.perf_counter()
+            res = front_facing_many(centers, ax, ay, lx, ly, **kw)
+            times.append(time.perf_counter() - t0)
+        times = times[1:]
+        rows.append((label, statistics.median(times), min(times), max(times), int(res.culled.sum())))
+    full = front_facing_many(centers, ax, ay, lx, ly)
+    visible = full.solid_angle
+    culled = front_facing_many(centers, ax, ay, lx, ly, want="solid_angle", min_solid_angle=threshold)
+    skipped_energy = float(visible[culled.culled].sum())
+    lines = ["Scene %s: %d observers x %d lights = %d ellipses; %d repetitions per row "
+             "(median wall time per ellipse, min-max)." % (path, n_obs, n_l, n, repeat), ""]
+    lines.append("| configuration | ns per ellipse (min-max) | relative to full | culled |")
+    lines.append("|---|---|---|---|")
+    base = rows[0][1]
+    for label, med, lo, hi, nc in rows:
+        lines.append("| %s | %.0f (%.0f-%.0f) | %.2f | %s |" % (
+            label, med / n * 1e9, lo / n * 1e9, hi / n * 1e9, med / base,
+            "%d (%.1f%%)" % (nc, 100.0 * nc / n) if nc else "-"))
+    lines.append("")
+    lines.append("Culling at %g sr skipped %d of %d ellipses; their true solid angles (computed in full "
+                 "for this check) add up to %.3g sr, %.2g%% of the %.4g sr total, and the largest of them "
+                 "is %.3g sr < %g (the bound is conservative)." % (
+                     threshold, int(culled.culled.sum()), n, skipped_energy,
+                     100 * skipped_energy / float(visible.sum()), float(visible.sum()),
+                     float(visible[culled.culled].max()) if culled.culled.any() else 0.0, threshold))
+    text = "\n".join(lines) + "\n"
+    if out is not None:
+        out.write(text)
+    return rows, text
