@@ -23,11 +23,13 @@ Q = sp.Matrix([[z ** 2 / a1, 0, -z * x / a1],
 results = []
 
 
-def check(label, statement, expr_is_zero):
+def check(label, statement, expr_is_zero, tool="sympy"):
+    """Record one check; tool names the machine that decides it (sympy: exact
+    symbolic arithmetic; mpmath: high-precision numerics; gappa)."""
     ok = sp.simplify(expr_is_zero) == 0 if not isinstance(expr_is_zero, bool) else expr_is_zero
     if isinstance(ok, sp.MatrixBase):
         ok = all(sp.simplify(e) == 0 for e in ok)
-    results.append((label, statement, bool(ok)))
+    results.append((label, statement, bool(ok), tool))
 
 
 def zero_matrix(M):
@@ -109,9 +111,9 @@ def numeric_checks(formula=None):
                             t = omega_textbook(A, Bv)
                         worst_textbook = max(worst_textbook, abs(w / t - 1))
         check("W-3", "Omega = (4/3) A B R_J(0,1+A^2,1+B^2,1) equals the polar integral (grid, |rel| < 1e-30): %s"
-              % mp.nstr(worst_polar, 3), worst_polar < mp.mpf(10) ** -30)
+              % mp.nstr(worst_polar, 3), worst_polar < mp.mpf(10) ** -30, tool="mpmath")
         check("W-2", "... and the textbook 2pi - (4B/(A sqrt(1+A^2))) PI(n|m) (grid, |rel| < 1e-25): %s"
-              % mp.nstr(worst_textbook, 3), worst_textbook < mp.mpf(10) ** -25)
+              % mp.nstr(worst_textbook, 3), worst_textbook < mp.mpf(10) ** -25, tool="mpmath")
         # W-4: the wedge limit bound at the threshold A = 2^64
         worst = mp.mpf(0)
         for e in (-300, -20, -1, 0, 1, 20, 63):
@@ -123,7 +125,7 @@ def numeric_checks(formula=None):
                 worst = mp.inf
             worst = max(worst, rel)
         check("W-4", "0 <= 4 atan(B)/Omega - 1 <= (4 + 2 ln 2A)/(pi A) < 2^-58 at A = 2^64: max %s"
-              % mp.nstr(worst, 3), worst < mp.mpf(2) ** -58)
+              % mp.nstr(worst, 3), worst < mp.mpf(2) ** -58, tool="mpmath")
         # W-6: the small-cone series at the threshold A <= 2^-26
         worst = mp.mpf(0)
         for e in (0, -1, -10, -40, -200):
@@ -132,7 +134,7 @@ def numeric_checks(formula=None):
             series = mp.pi * A * Bv * (1 - mp.mpf(3) / 8 * (A ** 2 + Bv ** 2))
             worst = max(worst, abs(series / formula(A, Bv) - 1))
         check("W-6", "small cones: |pi A B (1 - 3(A^2+B^2)/8) / Omega - 1| < 2^-100 for A <= 2^-26: %s"
-              % mp.nstr(worst, 3), worst < mp.mpf(2) ** -100)
+              % mp.nstr(worst, 3), worst < mp.mpf(2) ** -100, tool="mpmath")
         # W-7: the AGM form on the region (1+A^2)(1+B^2) <= 9
         worst = mp.mpf(0)
         min_sum = mp.mpf(2)
@@ -156,7 +158,7 @@ def numeric_checks(formula=None):
                 worst = max(worst, abs(agm / formula(A, Bv) - 1))
                 min_sum = min(min_sum, s)
         check("W-7", "AGM form = (4/3) A B R_J on the region (|rel| < 1e-30): %s; sum Q >= 1/2: min %s"
-              % (mp.nstr(worst, 3), mp.nstr(min_sum, 4)), worst < mp.mpf(10) ** -30 and min_sum >= 0.5)
+              % (mp.nstr(worst, 3), mp.nstr(min_sum, 4)), worst < mp.mpf(10) ** -30 and min_sum >= 0.5, tool="mpmath")
         # W-5: R_C series truncation for |t| < 2^-10: remainder |t|^5/11 < 2^-53
         check("W-5", "R_C(1,1+t) series: (2^-10)^5/11 < 2^-53", mp.mpf(2) ** -50 / 11 < mp.mpf(2) ** -53)
 
@@ -201,7 +203,7 @@ def far_field_checks(det_scale=1):
             err = max(abs(t_major / mp.sqrt(E[0] / -E[2]) - 1), abs(t_minor / mp.sqrt(E[1] / -E[2]) - 1))
             worst = max(worst, err / eta)
     check("S-11", "closed-form tangents within 1.51 eta of the exact ones (40 cases, l1/d 1e-12..1e-1): "
-          "max error/eta %s" % mp.nstr(worst, 3), worst <= mp.mpf("1.51"))
+          "max error/eta %s" % mp.nstr(worst, 3), worst <= mp.mpf("1.51"), tool="mpmath")
 
 
 def bounds_checks(cap=None):
@@ -243,28 +245,67 @@ def bounds_checks(cap=None):
             cone = 4 * A_ * B_ / 3 * mp.elliprj(0, 1 + A_ ** 2, 1 + B_ ** 2, 1)
             worst = max(worst, abs(area_integral / cone - 1))
     check("B-1", "Omega = int_E h / r^3 dA equals the cone formula (2 ellipses, |rel| < 1e-20): %s"
-          % mp.nstr(worst, 3), worst < mp.mpf(10) ** -20)
+          % mp.nstr(worst, 3), worst < mp.mpf(10) ** -20, tool="mpmath")
+
+
+GAPPA_FILES = ("secular.g", "bounds.g")
+
+
+def gappa_checks(tighten=False):
+    """The Gappa proofs (proofs/*.g): each must be proved by gappa. With
+    tighten=True every bound 3.3307e-16 (gamma_3) is replaced by 3.30e-16, a
+    false statement that gappa must refuse."""
+    import os
+    import shutil
+    import subprocess
+    import tempfile
+    here = os.path.dirname(os.path.abspath(__file__))
+    gappa = shutil.which("gappa")
+    for name in GAPPA_FILES:
+        text = open(os.path.join(here, name)).read()
+        if tighten:
+            text = text.replace("3.3307e-16", "3.30e-16")
+        if gappa is None:
+            check("gappa", "%s: gappa is not installed (make setup installs it)" % name, False, tool="gappa")
+            continue
+        with tempfile.NamedTemporaryFile("w", suffix=".g", delete=False) as f:
+            f.write(text)
+        r = subprocess.run([gappa, f.name], capture_output=True, text=True, timeout=300)
+        os.unlink(f.name)
+        detail = (r.stderr.strip().splitlines() or ["proved"])[-1]
+        check("gappa", "%s: %s" % (name, "all properties proved" if r.returncode == 0 else detail),
+              r.returncode == 0, tool="gappa")
 
 
 def main():
     if "--self-test" in sys.argv:
         # A wrong statement must fail: a sign flipped in Q's (3,3) entry, a
-        # wrong solid-angle formula (2/3 instead of 4/3) and a wrong cap form.
+        # wrong solid-angle formula (2/3 instead of 4/3), a wrong cap form, a
+        # wrong determinant (S-11) and rounding bounds below gamma_3 (gappa).
         bad_Q = Q.copy()
         bad_Q[2, 2] = x ** 2 / a1 + y ** 2 / a2 + 1
         symbolic_checks(Qm=bad_Q)
         numeric_checks(lambda A, B: 2 * A * B / 3 * mp.elliprj(0, 1 + A ** 2, 1 + B ** 2, 1))
         bounds_checks(cap=lambda s_: 2 * sp.pi * s_ ** 2 / (2 + sp.sqrt(1 - s_ ** 2)))
         far_field_checks(det_scale=2)
+        gappa_checks(tighten=True)
         failed = [r for r in results if not r[2]]
-        print("self-test: %d of %d checks fail on the wrong statements" % (len(failed), len(results)))
-        return 0 if failed else 1
+        per_tool = {}
+        for r in results:
+            n_fail, n = per_tool.get(r[3], (0, 0))
+            per_tool[r[3]] = (n_fail + (not r[2]), n + 1)
+        print("self-test: %d of %d checks fail on the wrong statements (%s)" % (
+            len(failed), len(results),
+            ", ".join("%s %d of %d" % (t, f, n) for t, (f, n) in sorted(per_tool.items()))))
+        # every tool must reject at least one of its wrong statements
+        return 0 if all(f > 0 for f, _ in per_tool.values()) else 1
     symbolic_checks()
     numeric_checks()
     bounds_checks()
     far_field_checks()
-    for label, statement, ok in results:
-        print("%-4s %-5s %s" % (label, "ok" if ok else "FAIL", statement))
+    gappa_checks()
+    for label, statement, ok, tool in results:
+        print("%-5s %-6s %-5s %s" % (label, tool, "ok" if ok else "FAIL", statement))
     nfail = sum(1 for r in results if not r[2])
     print("%d passed, %d failed" % (len(results) - nfail, nfail))
     return 1 if nfail else 0

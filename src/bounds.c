@@ -20,7 +20,8 @@
 #include "vec3.h"
 
 /* Relative widening of a chain of at most 16 correctly rounded operations on
- * positive operands: (1 + u)^16 - 1 < 2^-48 < 2^-40 (B-4). */
+ * positive operands: (1 + u)^16 - 1 < 2^-48 < 2^-40 (B-4; the chains of the area
+ * and cap bounds are proved below 2^-48 by Gappa in proofs/bounds.g). */
 static const double rel_margin = 0x1p-40;
 
 /* Absolute widening covering underflow in the products below (each operand is

@@ -27,7 +27,9 @@
  * equation whose weights are perturbed by at most 10u relatively, and no
  * further step can be trusted to improve it.
  */
-static const double secular_residual_bound = 0x1.4p-51; /* 5u, u = 2^-53 */
+static const double secular_residual_bound = 0x1.4p-51; /* 5u, u = 2^-53; the per-term
+                                                           rounding bound is proved by Gappa
+                                                           in proofs/secular.g */
 
 /* Iteration cap: the rational model converges quadratically from the start of
  * S-5; the cap is only reached through bisection steps (each halves the

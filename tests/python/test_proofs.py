@@ -14,6 +14,10 @@ def test_proof_checks_pass_and_can_fail():
     assert r.returncode == 0, r.stdout + r.stderr
     r = subprocess.run([sys.executable, script, "--self-test"], capture_output=True, text=True)
     assert r.returncode == 0 and "checks fail on the wrong statements" in r.stdout, r.stdout
+    # once per tool: each of sympy, mpmath and gappa rejects a wrong statement
+    for tool in ("sympy", "mpmath", "gappa"):
+        m = re.search(r"%s (\d+) of (\d+)" % tool, r.stdout)
+        assert m and int(m.group(1)) >= 1, (tool, r.stdout)
 
 
 def test_cited_proofs_exist():
