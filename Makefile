@@ -17,7 +17,7 @@ OBJ := $(SRC:src/%.c=build/obj/%.o)
 PIC_OBJ := $(SRC:src/%.c=build/pic/%.o)
 
 .PHONY: all lib python setup demo proofs test test-c test-python test-example test-thorough \
-        accuracy bench bench-quick sanitize tsan fuzz fuzz-regressions install uninstall clean help
+        accuracy bench bench-quick sanitize sanitize-python tsan fuzz fuzz-regressions install uninstall clean help
 
 all: lib python
 
@@ -147,8 +147,21 @@ build/test_ffe_sanitized: tests/test_ffe.c $(SRC) src/internal.h src/eft.h src/v
 	$(CC) -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer \
 	    $(FFE_CFLAGS) -Isrc -Itests tests/test_ffe.c $(SRC) -lm -pthread -o $@
 
-sanitize: build/test_ffe_sanitized
+sanitize: build/test_ffe_sanitized sanitize-python
 	ASAN_OPTIONS=detect_leaks=1 ./build/test_ffe_sanitized
+
+# The pytest suite against the extension built with ASan + UBSan (the Python
+# interpreter itself is not instrumented: the ASan runtime is preloaded, leak
+# detection is off because CPython keeps its objects alive at exit).
+build/asan-python/ffe/.built: .venv/.requirements-installed $(SRC) src/internal.h src/eft.h src/vec3.h include/ffe.h python/ffe/_build_cffi.py python/ffe/*.py
+	$(PYTHON) python/ffe/_build_cffi.py --sanitize --outdir build/asan-python
+	@touch $@
+
+sanitize-python: build/asan-python/ffe/.built
+	FFE_SANITIZED=1 FFE_PYTHONPATH=$(CURDIR)/build/asan-python \
+	LD_PRELOAD="$$($(CC) -print-file-name=libasan.so) $$($(CC) -print-file-name=libubsan.so)" \
+	ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+	  $(PYTHON) -m pytest -q -p no:cacheprovider tests/python
 
 # libFuzzer harness (clang from Debian) over every public entry; a bounded
 # run, FUZZ_SECONDS (default 60). Findings become regression tests.

@@ -28,7 +28,22 @@ def cdef_from_header(path):
     return "\n".join(lines).replace("FFE_API ", "")
 
 
-def main():
+def main(argv=None):
+    """--sanitize builds with AddressSanitizer + UndefinedBehaviorSanitizer;
+    --outdir DIR places the package (the .py files and the module) in DIR/ffe
+    instead of next to this file (used by `make sanitize`)."""
+    import argparse
+    import shutil
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--sanitize", action="store_true")
+    ap.add_argument("--outdir")
+    args = ap.parse_args(argv)
+    flags = ["-std=c99", "-O2", "-ffp-contract=off", "-fvisibility=hidden"]
+    link = []
+    if args.sanitize:
+        flags = ["-std=c99", "-O1", "-g", "-ffp-contract=off", "-fvisibility=hidden",
+                 "-fsanitize=address,undefined", "-fno-sanitize-recover=all", "-fno-omit-frame-pointer"]
+        link = ["-fsanitize=address,undefined"]
     ffi = FFI()
     ffi.cdef(cdef_from_header(os.path.join(ROOT, "include", "ffe.h")))
     ffi.set_source(
@@ -36,13 +51,21 @@ def main():
         '#include "ffe.h"',
         sources=[os.path.join(ROOT, s) for s in SOURCES],
         include_dirs=[os.path.join(ROOT, "include"), os.path.join(ROOT, "src")],
-        extra_compile_args=["-std=c99", "-O2", "-ffp-contract=off", "-fvisibility=hidden"],
+        extra_compile_args=flags,
+        extra_link_args=link,
         libraries=["m"],
     )
-    build_dir = os.path.join(ROOT, "build", "cffi")
+    build_dir = os.path.join(ROOT, "build", "cffi-sanitized" if args.sanitize else "cffi")
     os.makedirs(build_dir, exist_ok=True)
     so = ffi.compile(tmpdir=build_dir, verbose=False)
-    target = os.path.join(HERE, os.path.basename(so))
+    dest = HERE
+    if args.outdir:
+        dest = os.path.join(os.path.abspath(args.outdir), "ffe")
+        os.makedirs(dest, exist_ok=True)
+        for name in os.listdir(HERE):
+            if name.endswith(".py"):
+                shutil.copy(os.path.join(HERE, name), os.path.join(dest, name))
+    target = os.path.join(dest, os.path.basename(so))
     os.replace(so, target)
     print("built", os.path.relpath(target, ROOT))
 

@@ -11,7 +11,8 @@ from hypothesis import HealthCheck, settings
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
-sys.path.insert(0, os.path.join(ROOT, "python"))
+# FFE_PYTHONPATH: test another build of the package (make sanitize)
+sys.path.insert(0, os.environ.get("FFE_PYTHONPATH") or os.path.join(ROOT, "python"))
 sys.path.insert(0, HERE)
 
 settings.register_profile(
