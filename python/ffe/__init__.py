@@ -263,9 +263,10 @@ class ConeArrays:
     status: int array (0 ok; CULLED for items skipped by min_solid_angle; else
     the element's error status, see status_message). kind: int array, an index
     into KINDS, -1 where status is not ok. dir, major, minor: (n, 3);
-    tan_major, tan_minor, solid_angle: (n,). A field not selected by `want` is
-    None. Items whose status is not ok hold NaN in every float field (never a
-    value that looks valid).
+    tan_major, tan_minor, solid_angle: (n,); they are views into one record
+    array (np.ascontiguousarray(r.dir) for a contiguous copy). A field not
+    selected by `want` is None. Items whose status is not ok hold NaN in every
+    float field (never a value that looks valid).
     """
 
     status: np.ndarray
@@ -335,11 +336,8 @@ def front_facing_many(centers, axes_x, axes_y, len_x, len_y, want="all",
         raise ValueError("threads: must be an integer >= 1, got %r" % (threads,))
     if errors not in ("raise", "mark"):
         raise ValueError("errors: must be 'raise' or 'mark', got %r" % (errors,))
-    out = np.zeros(n, dtype=_CONE_DTYPE)
-    for f in ("dir", "major", "minor", "tan_major", "tan_minor", "solid_angle"):
-        out[f] = np.nan
-    out["kind"] = -1
-    status = np.zeros(n, dtype=_STATUS_DTYPE)
+    out = np.empty(n, dtype=_CONE_DTYPE)  # every field that is returned is written below
+    status = np.empty(n, dtype=_STATUS_DTYPE)
     opt = ffi.new("ffe_batch_options *", {"want": flags, "min_solid_angle": msa,
                                           "threads": int(threads)})
     ptrs = [ffi.cast("const double *", ffi.from_buffer(a)) for a in arrays]
@@ -361,13 +359,15 @@ def front_facing_many(centers, axes_x, axes_y, len_x, len_y, want="all",
                          % (field, i, _message(int(status[i])), bad.size))
     axes = bool(flags & lib.FFE_WANT_AXES)
     tangents = bool(flags & lib.FFE_WANT_TANGENTS)
-    return ConeArrays(
-        status=status.astype(np.int64),
-        kind=out["kind"].astype(np.int64),
-        dir=out["dir"].copy() if flags & lib.FFE_WANT_DIR else None,
-        major=out["major"].copy() if axes else None,
-        minor=out["minor"].copy() if axes else None,
-        tan_major=out["tan_major"].copy() if tangents else None,
-        tan_minor=out["tan_minor"].copy() if tangents else None,
-        solid_angle=out["solid_angle"].copy() if flags & lib.FFE_WANT_SOLID_ANGLE else None,
-    )
+    wanted = {"dir": bool(flags & lib.FFE_WANT_DIR), "major": axes, "minor": axes,
+              "tan_major": tangents, "tan_minor": tangents,
+              "solid_angle": bool(flags & lib.FFE_WANT_SOLID_ANGLE)}
+    not_ok = status != lib.FFE_OK
+    kind = out["kind"].astype(np.int64)
+    fields = {}
+    for f, w in wanted.items():
+        fields[f] = out[f] if w else None  # views into one array, no copies
+        if w and not_ok.any():
+            fields[f][not_ok] = np.nan  # never a value that looks valid
+    kind[not_ok] = -1
+    return ConeArrays(status=status.astype(np.int64), kind=kind, **fields)
