@@ -17,7 +17,7 @@ OBJ := $(SRC:src/%.c=build/obj/%.o)
 PIC_OBJ := $(SRC:src/%.c=build/pic/%.o)
 
 .PHONY: all lib python setup demo proofs test test-c test-python test-example test-thorough \
-        accuracy bench bench-quick sanitize sanitize-python tsan fuzz fuzz-regressions install uninstall clean help
+        accuracy bench bench-quick report stress sanitize sanitize-python tsan fuzz fuzz-regressions install uninstall clean help
 
 all: lib python
 
@@ -37,6 +37,8 @@ help:
 	@echo "make test-thorough  the pytest suite with the Hypothesis 'thorough' profile"
 	@echo "make accuracy   measure the worst error per input family (writes build/accuracy.md)"
 	@echo "make proofs     run the machine checks of proofs/"
+	@echo "make stress     the stress driver (STRESS_N inputs), its worst cases against the oracle, and test-thorough"
+	@echo "make report     the degenerate-case report (sweeps) in build/report"
 	@echo "make bench      the benchmark: build/bench/results.md, results.json, pareto.png (about 4 min)"
 	@echo "make install    install headers, libraries and ffe.pc (PREFIX, DESTDIR)"
 	@echo "make clean      remove build/ and the Python extension"
@@ -179,6 +181,26 @@ build/fuzz_replay: tests/fuzz/replay.c tests/fuzz/fuzz_ffe.c $(SRC) src/internal
 
 fuzz-regressions: build/fuzz_replay
 	./build/fuzz_replay tests/fuzz/regressions/* tests/fuzz/corpus/*
+
+report: python
+	$(PYTHON) -m ffe report --out build/report
+
+# Stress (issue 6): STRESS_N random inputs across exponents, orientations and
+# near-degenerate constructions (every result checked for consistency), the
+# worst candidates measured against the oracle into build/stress/worst.wc
+# (copy it to tests/stress/worst.wc to keep them), then the Hypothesis
+# thorough profile. Bounded: the driver runs about 1.3 s per million inputs.
+STRESS_N ?= 20000000
+STRESS_SEED ?= 1
+build/stress/stress: tests/stress/stress.c tests/random_frame.h build/libffe.a
+	@mkdir -p build/stress
+	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Itests $< build/libffe.a -lm -pthread -o $@
+
+stress: python build/stress/stress
+	./build/stress/stress $(STRESS_N) $(STRESS_SEED) build/stress/candidates.txt
+	cd tests/python && ../../$(PYTHON) ../stress/select_worst.py ../../build/stress/candidates.txt \
+	    ../../build/stress/worst.wc --how "make stress STRESS_N=$(STRESS_N) STRESS_SEED=$(STRESS_SEED)"
+	$(MAKE) --no-print-directory test-thorough
 
 # Concurrent calls under ThreadSanitizer, compared bit for bit (part of `make test`).
 build/test_threads: tests/test_threads.c tests/random_frame.h $(SRC) src/internal.h src/eft.h src/vec3.h include/ffe.h

@@ -398,6 +398,16 @@ static void solve_segment(const ffe_local_problem *p, ffe_local_cone *out)
     if (!orthogonal_part(out->major, out->dir))
         canonical_major(out->dir, out->major);
     out->tan_major = (mu_pos / p->l1) / sqrt(rho2);
+    if (p->l2 > 0.0 && z != 0.0) {
+        /* a thin ellipse whose alpha2 = l2^2 underflowed (S-12): to first
+         * order in alpha2, mu2 = alpha2 z^2 / (y^2 + z^2), so
+         * tan_minor = (l2 / l1) (|z| / (y^2 + z^2)) sqrt(mu_pos) */
+        double t2 = (p->l2 / p->l1) * (fabs(z) / rho2) * sqrt(mu_pos);
+        if (t2 > 0.0) {
+            out->kind = FFE_KIND_GENERIC;
+            out->tan_minor = t2 < out->tan_major ? t2 : out->tan_major;
+        }
+    }
 }
 
 void ffe_solve_local(const ffe_local_problem *p, ffe_local_cone *out)
@@ -431,7 +441,8 @@ void ffe_solve_local(const ffe_local_problem *p, ffe_local_cone *out)
     }
     if (a2 == 0.0) {
         /* a segment, or (outside the far field) ly/lx below ~2^-500, whose
-         * square underflows: the segment is its limit (README, "Range") */
+         * square underflows: the segment's cone with tan_minor to first
+         * order (S-12) */
         solve_segment(p, out);
         return;
     }

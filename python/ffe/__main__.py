@@ -1,6 +1,8 @@
 """Command line: `python -m ffe solve SCENE.json [--json]`, and
 `python -m ffe savings [ROOM.json]` (what output flags, culling and threads
-save on a room of many lights; see ffe/savings.py).
+save on a room of many lights; see ffe/savings.py), and
+`python -m ffe report [CASES.json] --out DIR` (the degenerate-case report; see
+ffe/report.py).
 
 SCENE.json holds {"observer": [x, y, z], "ellipses": [...]} (observer
 optional, default the origin). Each ellipse is an object with a "name" and
@@ -112,9 +114,23 @@ def main(argv=None):
     sv.add_argument("scene", nargs="?", default=None, help="room JSON (observers, lights)")
     sv.add_argument("--threshold", type=float, default=1e-3, help="culling threshold in sr (default 1e-3)")
     sv.add_argument("--repeat", type=int, default=7, help="timed repetitions per row (default 7)")
+    rp = sub.add_parser("report", help="the degenerate-case report: a cases file, or the built-in sweeps")
+    rp.add_argument("cases", nargs="?", default=None,
+                    help="JSON list of {center, axis_x, axis_y, len_x, len_y[, name]} (hex floats allowed)")
+    rp.add_argument("--out", default="build/report", help="output directory (default build/report)")
     args = ap.parse_args(argv)
     if args.command == "savings":
         return _savings(args)
+    if args.command == "report":
+        from .report import main as report_main
+        try:
+            lines = report_main(args.cases, args.out)
+        except (OSError, json.JSONDecodeError, ValueError) as exc:
+            sys.stderr.write("error: %s: %s\n" % (args.cases, exc))
+            return 2
+        sys.stdout.write("\n".join(lines[:8 + lines.count("")]) + "\n")
+        sys.stdout.write("(full report: %s/report.md, report.json and the plots)\n" % args.out)
+        return 0
     try:
         with open(args.scene) as f:
             scene = json.load(f)

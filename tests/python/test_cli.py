@@ -9,7 +9,8 @@ SCENE = os.path.join(ROOT, "examples", "scene.json")
 
 
 def run(*args):
-    env = dict(os.environ, PYTHONPATH=os.path.join(ROOT, "python"))
+    # the package under test (conftest: FFE_PYTHONPATH selects another build)
+    env = dict(os.environ, PYTHONPATH=os.environ.get("FFE_PYTHONPATH") or os.path.join(ROOT, "python"))
     return subprocess.run([sys.executable, "-m", "ffe", *args], capture_output=True, text=True,
                           env=env, cwd=ROOT)
 

@@ -1,0 +1,344 @@
+"""`python -m ffe report [CASES.json] --out DIR`: the degenerate-case report.
+
+CASES.json is a JSON list of objects with "center", "axis_x", "axis_y" (3
+numbers each), "len_x", "len_y" and optionally "name"; numbers may be JSON
+numbers or hex-float strings ("0x1.8p+1"). Each case is reported with its
+exact kind (ffe.exact_kind: rational arithmetic, no rounding), the robust and
+the seed (published) results, the reference (ffe.reference: mpmath with as
+many digits as the case's range needs), the errors in ulp and the condition
+numbers. Invalid cases are reported with the reason and do not stop the
+report. Without a file the built-in sweeps toward each degeneracy run, with
+one plot each.
+
+Writes DIR/report.md, DIR/report.json and DIR/*.png.
+"""
+import json
+import math
+import os
+
+import mpmath as mp
+
+from . import SeedBreakdown, front_facing
+from . import reference as oracle
+from .exact_kind import classify
+
+NO_DIGIT = 2.0 ** 52
+FINITE_KINDS = ("generic", "circular_cone")
+
+
+def ulp_error(got, ref):
+    if got is None or not math.isfinite(got):
+        return NO_DIGIT
+    ref = mp.mpf(ref)
+    if ref == 0:
+        return 0.0 if got == 0 else NO_DIGIT
+    e = max(mp.floor(mp.log(abs(ref), 2)) - 52, -1074)
+    return min(NO_DIGIT, float(abs(mp.mpf(got) - ref) / mp.mpf(2) ** e))
+
+
+def _limit_values(kind):
+    """Documented values of the kinds without a finite cone (README, Kinds)."""
+    return {"observer_inside": (math.inf, math.inf, 2 * math.pi),
+            "observer_on_rim": (math.inf, 1.0, math.pi),
+            "point": (0.0, 0.0, 0.0)}.get(kind)
+
+
+def _result(cone):
+    return {"kind": cone.kind, "tan_major": cone.tan_major, "tan_minor": cone.tan_minor,
+            "solid_angle": cone.solid_angle}
+
+
+def analyze(case):
+    """One case: a dict with the exact kind, each method's result and errors."""
+    c, vx, vy, lx, ly = case
+    row = {"input": [list(c), list(vx), list(vy), lx, ly]}
+    try:
+        robust = front_facing(*case)
+    except ValueError as exc:
+        row["invalid"] = str(exc)
+        return row
+    kind = classify(*case)
+    row["exact_kind"] = kind
+    row["robust"] = _result(robust)
+    try:
+        row["seed"] = _result(front_facing(*case, method="seed"))
+    except SeedBreakdown:
+        row["seed"] = {"kind": "breakdown"}
+    ref = None
+    if kind in FINITE_KINDS:
+        r = oracle.reference(*case)
+        om = oracle.cone_solid_angle(r.tan_major, r.tan_minor)
+        ref = (r.tan_major, r.tan_minor, om)
+        row["kappa"] = max(r.kappa_major, r.kappa_minor, oracle.solid_angle_kappa(r))
+    elif kind in ("edge_on", "segment"):
+        # the wedge: tan_minor = 0 and no area; tan_major compared only for the flat kinds'
+        # tangents' finiteness (its reference needs the in-plane 2x2 problem)
+        ref = (None, 0.0, 0.0)
+        row["kappa"] = None
+    else:
+        ref = _limit_values(kind)
+        row["kappa"] = None
+    row["reference"] = [None if v is None else float(v) for v in ref]
+    for m in ("robust", "seed"):
+        res = row[m]
+        if res["kind"] == "breakdown":
+            res["errors_ulp"] = [NO_DIGIT] * 3
+            res["max_error_ulp"] = NO_DIGIT
+            res["kind_ok"] = False
+            continue
+        errs = []
+        for key, rv in zip(("tan_major", "tan_minor", "solid_angle"), ref):
+            if rv is None:
+                continue
+            got = res[key]
+            if isinstance(rv, float) and math.isinf(rv):
+                errs.append(0.0 if got == rv else NO_DIGIT)
+            else:
+                errs.append(ulp_error(got, rv))
+        res["errors_ulp"] = errs
+        res["max_error_ulp"] = max(errs) if errs else 0.0
+        res["kind_ok"] = res["kind"] == kind or (kind == "circular_cone" and res["kind"] == "generic")
+    row["certified_fallback"] = "n/a (the certified path is issue 3)"
+    return row
+
+
+def _number(v, where):
+    if isinstance(v, bool):
+        raise ValueError("%s: expected a number, got %r" % (where, v))
+    if isinstance(v, (int, float)):
+        return float(v)
+    if isinstance(v, str):
+        try:
+            return float.fromhex(v) if "0x" in v.lower() else float(v)
+        except ValueError:
+            pass
+    raise ValueError("%s: expected a number or a hex-float string, got %r" % (where, v))
+
+
+def parse_case(obj, i):
+    name = str(obj.get("name", "case %d" % i)) if isinstance(obj, dict) else "case %d" % i
+    if not isinstance(obj, dict):
+        raise ValueError("expected an object with center, axis_x, axis_y, len_x, len_y")
+    out = []
+    for f in ("center", "axis_x", "axis_y"):
+        v = obj.get(f)
+        if not isinstance(v, list) or len(v) != 3:
+            raise ValueError("%s: expected a list of 3 numbers" % f)
+        out.append(tuple(_number(t, "%s[%d]" % (f, k)) for k, t in enumerate(v)))
+    for f in ("len_x", "len_y"):
+        if f not in obj:
+            raise ValueError("%s: missing" % f)
+        out.append(_number(obj[f], f))
+    return name, tuple(out)
+
+
+# ---------------------------------------------------------------- sweeps
+
+EX, EY = (1.0, 0.0, 0.0), (0.0, 1.0, 0.0)
+LX, LY = 1.0, 0.5
+
+
+def _rot(theta):
+    """Frame tilted by theta about the x axis (exact at theta = pi/2 is not
+    representable; the sweep parameter is the angle to edge-on)."""
+    return (1.0, 0.0, 0.0), (0.0, math.cos(theta), math.sin(theta))
+
+
+def sweeps():
+    """(name, title, parameter label, [(curve label, [(param, case)])])"""
+    hs = [10.0 ** -k for k in range(1, 61, 3)]
+    out = []
+    out.append(("height", "observer height above the plane -> 0 (distance about 1)",
+                "height / distance", [
+                    ("projection inside", [(h, ((0.3, 0.1, h), EX, EY, LX, LY)) for h in hs]),
+                    ("projection outside", [(h / 2.0, ((2.0, 0.0, h), EX, EY, LX, LY)) for h in hs]),
+                    ("projection on the rim", [(h, ((1.0, 0.0, h), EX, EY, LX, LY)) for h in hs]),
+                ]))
+    ds = [10.0 ** k for k in range(0, 301, 15)]
+    out.append(("distance", "distance -> infinity (oblique view)", "distance / size",
+                [("oblique", [(d, ((0.6 * d, 0.3 * d, 0.74 * d), EX, EY, LX, LY)) for d in ds])]))
+    es = [10.0 ** -k for k in range(1, 17)]
+    out.append(("circle", "lx / ly -> 1 (near-circles), oblique view", "1 - ly / lx",
+                [("oblique", [(e, ((0.7, 0.4, 1.5), EX, EY, 1.0, 1.0 - e)) for e in es])]))
+    rs = [10.0 ** -k for k in range(1, 301, 15)]
+    out.append(("thin", "ly -> 0 (thin ellipses), oblique view", "ly / lx",
+                [("oblique", [(r, ((0.7, 0.4, 1.5), EX, EY, 1.0, r)) for r in rs])]))
+    zs = [10.0 ** -k for k in range(0, 301, 15)]
+    out.append(("center", "observer approaching the center along the normal", "height / lx",
+                [("on the normal", [(z, ((0.0, 0.0, z), EX, EY, LX, LY)) for z in zs])]))
+    ts = [10.0 ** -k for k in range(1, 17)]
+    cases = []
+    for t in ts:
+        vx, vy = _rot(math.pi / 2 - t)
+        cases.append((t, ((0.2, 0.1, 3.0), vx, vy, LX, LY)))
+    out.append(("rotation", "ellipse rotating through edge-on (observer above, tilt toward 90 degrees)",
+                "angle to edge-on [rad]", [("tilting", cases)]))
+    return out
+
+
+def _first_failure(points, method):
+    for p, row in points:
+        res = row.get(method, {})
+        if res.get("kind") == "breakdown" or not res.get("kind_ok", True) \
+                or res.get("max_error_ulp", 0.0) >= NO_DIGIT:
+            return p
+    return None
+
+
+def _plot(sweep, rows, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    name, title, xlabel, curves = sweep
+    fig, ax = plt.subplots(figsize=(8, 5))
+    styles = {"robust": ("o", "-"), "seed": ("s", "--")}
+    colors = ["#1f77b4", "#ff7f0e", "#2ca02c"]
+    for ci, (label, _) in enumerate(curves):
+        pts = rows[label]
+        for m in ("robust", "seed"):
+            xs = [p for p, r in pts if "invalid" not in r]
+            ys = [max(0.5, r[m]["max_error_ulp"]) for p, r in pts if "invalid" not in r]
+            mk, ls = styles[m]
+            ax.plot(xs, ys, marker=mk, linestyle=ls, color=colors[ci], markersize=4,
+                    label="%s, %s" % ("robust" if m == "robust" else "seed (published)", label))
+            first = _first_failure(pts, m)
+            if first is not None:
+                ax.axvline(first, color=colors[ci], linestyle=ls, alpha=0.3)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.axhline(NO_DIGIT, color="grey", linestyle=":")
+    ax.annotate("2^52 ulp: no correct digit, no result or wrong kind", xy=(0.01, NO_DIGIT),
+                xycoords=("axes fraction", "data"), xytext=(0, -12), textcoords="offset points",
+                fontsize=8, color="grey")
+    ax.set_ylim(0.3, NO_DIGIT * 30)
+    ax.set_xlabel(xlabel + " (log scale)")
+    ax.set_ylabel("worst error of tan_major, tan_minor, solid angle [ulp]")
+    ax.set_title(title + "\n(vertical lines: first value where a method fails)", fontsize=10)
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    ax.grid(True, alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def _fmt(v):
+    if v is None:
+        return "-"
+    if v >= NO_DIGIT:
+        return "no digit"
+    return "%.3g" % v
+
+
+def run_sweeps(outdir):
+    data = []
+    lines = []
+    summary = []
+    worst_robust = 0.0
+    for sweep in sweeps():
+        name, title, xlabel, curves = sweep
+        rows = {}
+        for label, pts in curves:
+            rows[label] = [(p, analyze(case)) for p, case in pts]
+        png = "sweep-%s.png" % name
+        _plot(sweep, rows, os.path.join(outdir, png))
+        lines.append("## %s\n\n![%s](%s)\n" % (title, name, png))
+        lines.append("| curve | %s | exact kind | robust kind | robust worst ulp | seed kind | seed worst ulp |" % xlabel)
+        lines.append("|---|---|---|---|---|---|---|")
+        for label, pts in rows.items():
+            fr, fs = _first_failure(pts, "robust"), _first_failure(pts, "seed")
+            summary.append((title, label, fr, fs))
+            for p, r in pts:
+                if "invalid" in r:
+                    lines.append("| %s | %.3g | invalid: %s | | | | |" % (label, p, r["invalid"]))
+                    continue
+                worst_robust = max(worst_robust, r["robust"]["max_error_ulp"])
+                lines.append("| %s | %.3g | %s | %s | %s | %s | %s |" % (
+                    label, p, r["exact_kind"], r["robust"]["kind"], _fmt(r["robust"]["max_error_ulp"]),
+                    r["seed"]["kind"], _fmt(r["seed"].get("max_error_ulp"))))
+                data.append({"sweep": name, "curve": label, "parameter": p, **r})
+        lines.append("")
+    head = ["# Degenerate-case report (built-in sweeps)", ""]
+    robust_fail = [s for s in summary if s[2] is not None]
+    head.append("**Findings.** Over %d sweep points toward six degeneracies, the robust path's worst "
+                "error is %s ulp and it %s. The published (seed) method fails (no result, a "
+                "non-finite value, no correct digit or the wrong kind) on %d of the %d curves; "
+                "where it first fails:" % (
+                    len(data), _fmt(worst_robust),
+                    "never fails" if not robust_fail else "fails on %d curves" % len(robust_fail),
+                    sum(1 for s in summary if s[3] is not None), len(summary)))
+    head.append("")
+    head.append("| sweep | curve | robust first fails at | seed first fails at |")
+    head.append("|---|---|---|---|")
+    for title, label, fr, fs in summary:
+        head.append("| %s | %s | %s | %s |" % (title, label, "never" if fr is None else "%.3g" % fr,
+                                              "never" if fs is None else "%.3g" % fs))
+    head.append("")
+    head.append("Errors are relative, in ulp of the reference (mpmath, `ffe.reference`, with the digits "
+                "the case needs); the kinds are checked against the exact classification in rational "
+                "arithmetic (`ffe.exact_kind`); 'no digit' is 2^52 ulp. The certified path and its "
+                "fallback column belong to issue 3 and are not built yet.")
+    head.append("")
+    return head + lines, data
+
+
+def run_cases(cases_path):
+    with open(cases_path) as f:
+        raw = json.load(f)
+    if not isinstance(raw, list):
+        raise ValueError("the cases file must hold a JSON list of objects")
+    data, lines = [], []
+    n_invalid = 0
+    for i, obj in enumerate(raw):
+        try:
+            name, case = parse_case(obj, i)
+            row = analyze(case)
+        except ValueError as exc:
+            name, row = (obj.get("name", "case %d" % i) if isinstance(obj, dict) else "case %d" % i), {"invalid": str(exc)}
+        row["name"] = name
+        data.append(row)
+        if "invalid" in row:
+            n_invalid += 1
+    worst = max((r["robust"]["max_error_ulp"] for r in data if "robust" in r), default=0.0)
+    kind_bad = [r["name"] for r in data if "robust" in r and not r["robust"]["kind_ok"]]
+    lines += ["# Degenerate-case report (%s)" % cases_path, ""]
+    lines.append("**Findings.** %d cases, %d invalid (reported with the reason). Robust path: worst error "
+                 "%s ulp; kind different from the exact one on %d case(s)%s." % (
+                     len(data), n_invalid, _fmt(worst), len(kind_bad),
+                     (": " + ", ".join(kind_bad)) if kind_bad else ""))
+    lines.append("")
+    lines.append("| case | exact kind | robust kind | robust tan_major, tan_minor, solid angle | robust ulp | kappa | seed kind | seed ulp | certified fallback |")
+    lines.append("|---|---|---|---|---|---|---|---|---|")
+    for r in data:
+        if "invalid" in r:
+            lines.append("| %s | invalid: %s | | | | | | | |" % (r["name"], r["invalid"]))
+            continue
+        rb = r["robust"]
+        lines.append("| %s | %s | %s | %.17g, %.17g, %.17g | %s | %s | %s | %s | %s |" % (
+            r["name"], r["exact_kind"], rb["kind"], rb["tan_major"], rb["tan_minor"], rb["solid_angle"],
+            _fmt(rb["max_error_ulp"]), _fmt(r["kappa"]), r["seed"]["kind"], _fmt(r["seed"].get("max_error_ulp")),
+            r["certified_fallback"]))
+    lines.append("")
+    return lines, data
+
+
+def _json_safe(v):
+    if isinstance(v, float) and not math.isfinite(v):
+        return "inf" if v > 0 else ("-inf" if v < 0 else "nan")
+    if isinstance(v, dict):
+        return {k: _json_safe(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple)):
+        return [_json_safe(x) for x in v]
+    return v
+
+
+def main(cases_path, outdir):
+    os.makedirs(outdir, exist_ok=True)
+    if cases_path:
+        lines, data = run_cases(cases_path)
+    else:
+        lines, data = run_sweeps(outdir)
+    with open(os.path.join(outdir, "report.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    with open(os.path.join(outdir, "report.json"), "w") as f:
+        json.dump(_json_safe(data), f, indent=1)
+    return lines
