@@ -17,7 +17,7 @@ OBJ := $(SRC:src/%.c=build/obj/%.o)
 PIC_OBJ := $(SRC:src/%.c=build/pic/%.o)
 
 .PHONY: all lib python setup demo proofs test test-c test-python test-example test-thorough \
-        accuracy bench bench-quick report stress sanitize sanitize-python tsan fuzz fuzz-regressions install uninstall clean help
+        accuracy bench bench-quick report stress coverage sanitize sanitize-python tsan fuzz fuzz-regressions install uninstall clean help
 
 all: lib python
 
@@ -201,6 +201,20 @@ stress: python build/stress/stress
 	cd tests/python && ../../$(PYTHON) ../stress/select_worst.py ../../build/stress/candidates.txt \
 	    ../../build/stress/worst.wc --how "make stress STRESS_N=$(STRESS_N) STRESS_SEED=$(STRESS_SEED)"
 	$(MAKE) --no-print-directory test-thorough
+
+# Line coverage of src/ (gcov) by the C tests and the fuzz corpus replay
+# (tests/fuzz/corpus, regressions, and build/fuzz-corpus if a fuzz run left one).
+coverage:
+	rm -rf build/cov && mkdir -p build/cov
+	cd build/cov && for f in $(SRC); do \
+	    $(CC) -O0 --coverage $(FFE_CFLAGS:-Iinclude=-I../../include) -I../../src -c ../../$$f || exit 1; done \
+	  && $(CC) -O0 $(FFE_CFLAGS:-Iinclude=-I../../include) -I../../src -I../../tests -c ../../tests/test_ffe.c \
+	  && $(CC) -O0 $(FFE_CFLAGS:-Iinclude=-I../../include) -I../../src -c ../../tests/fuzz/replay.c ../../tests/fuzz/fuzz_ffe.c \
+	  && $(CC) --coverage test_ffe.o $(notdir $(SRC:.c=.o)) -lm -pthread -o test_ffe \
+	  && $(CC) --coverage replay.o fuzz_ffe.o $(notdir $(SRC:.c=.o)) -lm -pthread -o replay \
+	  && ./test_ffe > /dev/null \
+	  && ./replay ../../tests/fuzz/regressions/* ../../tests/fuzz/corpus/* $$(ls -d ../fuzz-corpus/* 2>/dev/null | head -5000) > /dev/null \
+	  && gcov -n $(notdir $(SRC:.c=.o)) | grep -A1 "^File '../../src" | grep -v "^--"
 
 # Concurrent calls under ThreadSanitizer, compared bit for bit (part of `make test`).
 build/test_threads: tests/test_threads.c tests/random_frame.h $(SRC) src/internal.h src/eft.h src/vec3.h include/ffe.h

@@ -76,6 +76,73 @@ def symbolic_checks(Pm=P, Qm=Q):
           sp.expand((tr / 2) ** 2 - det - ((aa - bb) / 2) ** 2 - ab ** 2) == 0)
 
 
+def derivation_checks():
+    """The remaining steps of the derivation (S-1, S-7, S-10, S-12): the
+    report's typo in Q, P = a a^T + b b^T - c c^T, the circle reduction, that
+    the front-facing ellipse spans the same cone, and the degenerate limits."""
+    # S-1: the report prints Q's (3,2) entry as -z y / lx^2; that matrix is not symmetric
+    # and does not give the ellipse equation (the symmetric Q above does)
+    typo = Q.copy()
+    typo[2, 1] = -z * y / a1
+    X, Y = sp.symbols("X Y", real=True)
+    p_ = sp.Matrix([X, Y, 1])
+    ell = (z * X - x) ** 2 / a1 + (z * Y - y) ** 2 / a2 - 1
+    check("S-1", "the report's typo (Q32 = -z y/lx^2) breaks symmetry and the ellipse equation; Q does not",
+          (typo - typo.T) != sp.zeros(3, 3) and sp.simplify((p_.T * typo * p_)[0] - ell) != 0
+          and sp.simplify((p_.T * Q * p_)[0] - ell) == 0)
+    av, bv = sp.Matrix([lx, 0, 0]), sp.Matrix([0, ly, 0])
+    check("S-1", "P = a a^T + b b^T - c c^T with a = lx e1, b = ly e2 (the dual cone of the ellipse)",
+          zero_matrix(av * av.T + bv * bv.T - c * c.T - P))
+    # S-7: a circle (a1 = a2 = alpha) factors the characteristic polynomial
+    al = sp.symbols("alpha", positive=True)
+    Pc = sp.diag(al, al, 0) - c * c.T
+    charp = sp.expand((Pc - mu * sp.eye(3)).det())
+    two_pole = mu ** 2 - (al - (x ** 2 + y ** 2) - z ** 2) * mu - al * z ** 2
+    check("S-7", "circle: det(P - mu I) = (alpha - mu)(mu^2 - (alpha - x^2 - y^2 - z^2) mu - alpha z^2)",
+          sp.expand(charp - (al - mu) * two_pole) == 0)
+    # S-10: the height below the underflow threshold: mu2 ~ z^2 a1 a2 / (-rim) to first order
+    eps = sp.symbols("epsilon", positive=True)
+    f_outside = 1 - x ** 2 / (a1 - mu) - y ** 2 / (a2 - mu) + (eps * z) ** 2 / mu
+    rim = (lx * ly) ** 2 - (x * ly) ** 2 - (y * lx) ** 2
+    mu2_first = eps ** 2 * z ** 2 * a1 * a2 / (-rim)
+    resid = sp.series(f_outside.subs(mu, mu2_first * (1 + sp.Symbol("k") * eps ** 2)), eps, 0, 2).removeO()
+    check("S-10", "f(z^2 a1 a2/(-rim) (1 + O(z^2))) = O(z^2): the first-order small root",
+          sp.simplify(resid) == 0)
+    # S-12: ly^2 -> 0: mu2 = alpha2 z^2/(y^2 + z^2) (1 + O(alpha2))
+    a2s = sp.symbols("alpha_2", positive=True)
+    t_ = z ** 2 / (y ** 2 + z ** 2)
+    f_thin = 1 - x ** 2 / (a1 - mu) - y ** 2 / (a2s - mu) + z ** 2 / mu
+    lead = sp.limit(sp.simplify(f_thin.subs(mu, a2s * t_) * a2s), a2s, 0)
+    check("S-12", "a thin ellipse: alpha2 f(alpha2 z^2/(y^2+z^2)) -> 0 as alpha2 -> 0", sp.simplify(lead) == 0)
+
+
+def same_cone_checks():
+    """S-1/S-4: the front-facing ellipse (axis, principal directions, tangents
+    from the eigen-decomposition of P) spans the same cone as the ellipse: its
+    rim rays satisfy p^T Q p = 0 (mpmath, random ellipses)."""
+    worst = mp.mpf(0)
+    rng = __import__("random").Random(3)
+    with mp.workdps(50):
+        for _ in range(20):
+            l1, l2 = mp.mpf(rng.uniform(0.2, 2)), mp.mpf(rng.uniform(0.05, 0.2))
+            cx, cy, cz = (mp.mpf(rng.uniform(-2, 2)) for _ in range(3))
+            Pm = mp.matrix([[l1 ** 2 - cx * cx, -cx * cy, -cx * cz], [-cx * cy, l2 ** 2 - cy * cy, -cy * cz],
+                            [-cx * cz, -cy * cz, -cz * cz]])
+            E, V = mp.eigsy(Pm)
+            order = sorted(range(3), key=lambda k: -E[k])
+            e1, e2, e3 = (V[:, k] for k in order)
+            t1, t2 = mp.sqrt(E[order[0]] / -E[order[2]]), mp.sqrt(E[order[1]] / -E[order[2]])
+            Qm = mp.matrix([[cz ** 2 / l1 ** 2, 0, -cz * cx / l1 ** 2], [0, cz ** 2 / l2 ** 2, -cz * cy / l2 ** 2],
+                            [-cz * cx / l1 ** 2, -cz * cy / l2 ** 2, cx ** 2 / l1 ** 2 + cy ** 2 / l2 ** 2 - 1]])
+            for k in range(8):
+                phi = 2 * mp.pi * k / 8
+                ray = e3 + t1 * mp.cos(phi) * e1 + t2 * mp.sin(phi) * e2
+                val = (ray.T * Qm * ray)[0] / (ray.T * ray)[0] / mp.norm(Qm)
+                worst = max(worst, abs(val))
+    check("S-4", "the front-facing ellipse's rim rays lie on the cone p^T Q p = 0 (20 ellipses x 8 rays): %s"
+          % mp.nstr(worst, 3), worst < mp.mpf(10) ** -40, tool="mpmath")
+
+
 def omega_polar(A, B):
     """Omega = int_0^{2pi} (1 - 1/sqrt(1 + R(phi)^2)) dphi over the front-facing
     ellipse at unit distance (W-1), written as A B int dtheta/(s(1+s))."""
@@ -300,6 +367,8 @@ def main():
         # every tool must reject at least one of its wrong statements
         return 0 if all(f > 0 for f, _ in per_tool.values()) else 1
     symbolic_checks()
+    derivation_checks()
+    same_cone_checks()
     numeric_checks()
     bounds_checks()
     far_field_checks()

@@ -403,6 +403,15 @@ static void test_batch(void)
     CHECK(ffe_front_facing_batch(0, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL) == FFE_OK, "n = 0");
     CHECK(ffe_front_facing_batch(BATCH_N, c, vx, vy, lx, ly, NULL, out, st) == FFE_OK
           && st[0] == single_st[0], "NULL options: all outputs, one thread");
+    /* more threads than elements, and than the cap of 64: still identical */
+    ffe_batch_options many = {FFE_WANT_ALL, 0.0, 1000};
+    ffe_cone two[2], one;
+    ffe_status two_st[2];
+    CHECK(ffe_front_facing_batch(2, c, vx, vy, lx, ly, &many, two, two_st) == FFE_OK, "1000 threads, n = 2");
+    ffe_front_facing(c + 3, vx + 3, vy + 3, lx[1], ly[1], &one);
+    CHECK(two_st[1] == FFE_OK && same_selected(&two[1], &one, FFE_WANT_ALL), "threads > n: identical");
+    CHECK(strstr(ffe_strerror(FFE_ERR_BAD_OPTION), "option") != NULL
+          && strstr(ffe_strerror(FFE_CULLED), "not an error") != NULL, "messages of the new statuses");
 }
 
 int main(void)
