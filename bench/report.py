@@ -92,13 +92,7 @@ def reference(item):
 
 
 def ulp_error(got, ref):
-    if not math.isfinite(got):
-        return NO_DIGIT
-    ref = mp.mpf(ref)
-    if ref == 0:
-        return 0.0 if got == 0 else NO_DIGIT
-    e = max(mp.floor(mp.log(abs(ref), 2)) - 52, -1074)
-    return min(NO_DIGIT, float(abs(mp.mpf(got) - ref) / mp.mpf(2) ** e))
+    return oracle.ulp_error(got, ref, cap=NO_DIGIT)
 
 
 def errors(cases, refs, method):

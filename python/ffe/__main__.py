@@ -18,25 +18,7 @@ import math
 import sys
 
 from . import SeedBreakdown, front_facing, front_facing_conjugate
-
-
-def _number(v, where):
-    if isinstance(v, bool):
-        raise ValueError("%s: expected a number, got %r" % (where, v))
-    if isinstance(v, (int, float)):
-        return float(v)
-    if isinstance(v, str):
-        try:
-            return float.fromhex(v) if "0x" in v.lower() else float(v)
-        except ValueError:
-            pass
-    raise ValueError("%s: expected a number or a hex-float string, got %r" % (where, v))
-
-
-def _vector(v, where):
-    if not isinstance(v, list) or len(v) != 3:
-        raise ValueError("%s: expected a list of 3 numbers, got %r" % (where, v))
-    return [_number(t, "%s[%d]" % (where, i)) for i, t in enumerate(v)]
+from ._numbers import number as _number, vector as _vector
 
 
 def solve_scene(scene, method="robust"):

@@ -185,3 +185,19 @@ def solid_angle_quadrature(center, a, b, dps=40):
         pts = mp.linspace(0, 2 * mp.pi, 33)
         val = mp.quad(radial, pts)
         return +(height * area * val)
+
+
+def ulp_error(got, ref, cap=None):
+    """|got - ref| in ulp of ref, ulp(v) = 2^max(floor(log2 |v|) - 52, -1074)
+    (the spacing of binary64 at v, subnormals included). A non-finite got is
+    inf, or cap when given; cap also bounds the result."""
+    import math
+    if got is None or not math.isfinite(got):
+        return math.inf if cap is None else cap
+    ref = mp.mpf(ref)
+    if ref == 0:
+        err = 0.0 if got == 0 else math.inf
+    else:
+        e = max(mp.floor(mp.log(abs(ref), 2)) - 52, -1074)
+        err = float(abs(mp.mpf(got) - ref) / mp.mpf(2) ** e)
+    return err if cap is None else min(cap, err)

@@ -20,20 +20,15 @@ import mpmath as mp
 
 from . import SeedBreakdown, front_facing
 from . import reference as oracle
+from ._numbers import number as _number
 from .exact_kind import classify
-
-NO_DIGIT = 2.0 ** 52
-FINITE_KINDS = ("generic", "circular_cone")
 
 
 def ulp_error(got, ref):
-    if got is None or not math.isfinite(got):
-        return NO_DIGIT
-    ref = mp.mpf(ref)
-    if ref == 0:
-        return 0.0 if got == 0 else NO_DIGIT
-    e = max(mp.floor(mp.log(abs(ref), 2)) - 52, -1074)
-    return min(NO_DIGIT, float(abs(mp.mpf(got) - ref) / mp.mpf(2) ** e))
+    return oracle.ulp_error(got, ref, cap=NO_DIGIT)
+
+NO_DIGIT = 2.0 ** 52
+FINITE_KINDS = ("generic", "circular_cone")
 
 
 def _limit_values(kind):
@@ -100,19 +95,6 @@ def analyze(case):
         res["kind_ok"] = res["kind"] == kind or (kind == "circular_cone" and res["kind"] == "generic")
     row["certified_fallback"] = "n/a (the certified path is issue 3)"
     return row
-
-
-def _number(v, where):
-    if isinstance(v, bool):
-        raise ValueError("%s: expected a number, got %r" % (where, v))
-    if isinstance(v, (int, float)):
-        return float(v)
-    if isinstance(v, str):
-        try:
-            return float.fromhex(v) if "0x" in v.lower() else float(v)
-        except ValueError:
-            pass
-    raise ValueError("%s: expected a number or a hex-float string, got %r" % (where, v))
 
 
 def parse_case(obj, i):

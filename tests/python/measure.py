@@ -12,13 +12,7 @@ import oracle
 
 
 def ulp_error(got, ref):
-    ref = mp.mpf(ref)
-    if ref == 0:
-        return 0.0 if got == 0 else math.inf
-    if not math.isfinite(got):
-        return math.inf
-    e = max(mp.floor(mp.log(abs(ref), 2)) - 52, -1074)  # subnormal: the spacing is 2^-1074
-    return float(abs(mp.mpf(got) - ref) / mp.mpf(2) ** e)
+    return oracle.ulp_error(got, ref)
 
 
 def angle_ulps(ref_vec, got_vec, up_to_sign=False):
