@@ -70,8 +70,12 @@ def _savings(args):
     import os
 
     from .savings import run
-    path = args.scene or os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
-        os.path.abspath(__file__)))), "examples", "room.json")
+    path = args.scene
+    if path is None:
+        # the bundled room: from the current directory, else from this checkout
+        here = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+        candidates = [os.path.join("examples", "room.json"), os.path.join(here, "examples", "room.json")]
+        path = next((c for c in candidates if os.path.exists(c)), candidates[-1])
     if not args.threshold >= 0 or args.repeat < 1:
         sys.stderr.write("error: --threshold must be >= 0 and --repeat >= 1\n")
         return 2
