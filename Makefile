@@ -16,7 +16,7 @@ SRC := src/ffe.c src/secular.c src/solid_angle.c src/seed.c src/bounds.c src/bat
 OBJ := $(SRC:src/%.c=build/obj/%.o)
 PIC_OBJ := $(SRC:src/%.c=build/pic/%.o)
 
-.PHONY: all lib python setup demo proofs test test-c test-python test-example test-thorough \
+.PHONY: .deps-exact all lib python setup demo proofs test test-c test-python test-example test-thorough \
         accuracy bench bench-quick report stress coverage sanitize sanitize-python tsan fuzz fuzz-regressions install uninstall clean help
 
 all: lib python
@@ -43,7 +43,25 @@ help:
 	@echo "make install    install headers, libraries and ffe.pc (PREFIX, DESTDIR)"
 	@echo "make clean      remove build/ and the Python extension"
 
-lib: build/libffe.a build/libffe.so build/ffe.pc
+lib: build/libffe.a build/libffe.so build/ffe.pc build/libffe_exact.so
+
+# The exact path (C++17 on CGAL, GMP, MPFR; only this library links C++).
+CXX ?= g++
+build/exact/exact.o: src/exact/exact.cpp include/ffe_exact.h include/ffe.h | .deps-exact
+	@mkdir -p build/exact
+	$(CXX) -std=c++17 -O2 -fPIC -fvisibility=hidden -Wall -Iinclude -Isrc -c $< -o $@
+
+# CGAL, GMP and MPFR from Debian (only if missing), like scripts/setup.sh
+.deps-exact:
+	bash scripts/setup-exact.sh
+
+build/libffe_exact.so.$(VERSION): build/exact/exact.o build/libffe.so
+	$(CXX) -shared -Wl,-soname,libffe_exact.so.$(SOVERSION) -o $@ build/exact/exact.o \
+	    -Lbuild -lffe -lmpfr -lgmp -lm -Wl,-rpath,'$$ORIGIN'
+
+build/libffe_exact.so: build/libffe_exact.so.$(VERSION)
+	ln -sf libffe_exact.so.$(VERSION) build/libffe_exact.so.$(SOVERSION)
+	ln -sf libffe_exact.so.$(VERSION) build/libffe_exact.so
 
 PC_SED = sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@LIBDIR@|$(LIBDIR)|g' \
 	     -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|g' -e 's|@VERSION@|$(VERSION)|g'
@@ -71,9 +89,12 @@ build/ffe.pc: ffe.pc.in Makefile
 	$(PC_SED) $< > $@
 
 # The cffi extension (API mode) is compiled from the same sources.
-python: setup python/ffe/.built
+python: setup python/ffe/.built python/ffe/.built-exact
 python/ffe/.built: .venv/.requirements-installed $(SRC) src/internal.h src/eft.h src/vec3.h include/ffe.h python/ffe/_build_cffi.py
 	$(PYTHON) python/ffe/_build_cffi.py
+	@touch $@
+python/ffe/.built-exact: .venv/.requirements-installed build/libffe_exact.so include/ffe_exact.h include/ffe.h python/ffe/_build_exact_cffi.py
+	$(PYTHON) python/ffe/_build_exact_cffi.py
 	@touch $@
 
 build/test_ffe: tests/test_ffe.c tests/random_frame.h build/libffe.a
@@ -108,6 +129,10 @@ test: test-c sanitize tsan fuzz-regressions test-example proofs test-python
 install: lib
 	install -d $(DESTDIR)$(INCLUDEDIR) $(DESTDIR)$(LIBDIR) $(DESTDIR)$(LIBDIR)/pkgconfig
 	install -m 644 include/ffe.h $(DESTDIR)$(INCLUDEDIR)/ffe.h
+	install -m 644 include/ffe_exact.h $(DESTDIR)$(INCLUDEDIR)/ffe_exact.h
+	install -m 755 build/libffe_exact.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libffe_exact.so.$(VERSION)
+	ln -sf libffe_exact.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libffe_exact.so.$(SOVERSION)
+	ln -sf libffe_exact.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libffe_exact.so
 	install -m 644 build/libffe.a $(DESTDIR)$(LIBDIR)/libffe.a
 	install -m 755 build/libffe.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libffe.so.$(VERSION)
 	ln -sf libffe.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libffe.so.$(SOVERSION)
@@ -115,11 +140,13 @@ install: lib
 	$(PC_SED) ffe.pc.in > $(DESTDIR)$(LIBDIR)/pkgconfig/ffe.pc
 
 uninstall:
-	rm -f $(DESTDIR)$(INCLUDEDIR)/ffe.h $(DESTDIR)$(LIBDIR)/libffe.a \
+	rm -f $(DESTDIR)$(INCLUDEDIR)/ffe.h $(DESTDIR)$(INCLUDEDIR)/ffe_exact.h $(DESTDIR)$(LIBDIR)/libffe_exact.so* \
+	      $(DESTDIR)$(LIBDIR)/libffe.a \
 	      $(DESTDIR)$(LIBDIR)/libffe.so* $(DESTDIR)$(LIBDIR)/pkgconfig/ffe.pc
 
 clean:
-	rm -rf build python/ffe/_ffe_cffi*.so python/ffe/_ffe_cffi.c python/ffe/_ffe_cffi.o python/ffe/.built
+	rm -rf build python/ffe/_ffe_cffi*.so python/ffe/_ffe_cffi.c python/ffe/_ffe_cffi.o python/ffe/.built \
+	      python/ffe/_ffe_exact_cffi*.so python/ffe/.built-exact
 
 # The benchmark (issue 4): every method on the same inputs in the same run,
 # same compiler and flags as the library; errors against the mpmath oracle;
@@ -155,7 +182,7 @@ sanitize: build/test_ffe_sanitized sanitize-python
 # The pytest suite against the extension built with ASan + UBSan (the Python
 # interpreter itself is not instrumented: the ASan runtime is preloaded, leak
 # detection is off because CPython keeps its objects alive at exit).
-build/asan-python/ffe/.built: .venv/.requirements-installed $(SRC) src/internal.h src/eft.h src/vec3.h include/ffe.h python/ffe/_build_cffi.py python/ffe/*.py
+build/asan-python/ffe/.built: .venv/.requirements-installed python/ffe/.built-exact $(SRC) src/internal.h src/eft.h src/vec3.h include/ffe.h python/ffe/_build_cffi.py python/ffe/*.py
 	$(PYTHON) python/ffe/_build_cffi.py --sanitize --outdir build/asan-python
 	@touch $@
 

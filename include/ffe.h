@@ -56,8 +56,10 @@ typedef enum ffe_status {
     FFE_ERR_SEED_BREAKDOWN = 9,    /* ffe_front_facing_seed only: the published method produced non-finite
                                       values or the wrong eigenvalue signs (it is not robust; see README) */
     FFE_ERR_BAD_OPTION = 10,       /* want has bits outside FFE_WANT_ALL, or a batch option is out of range */
-    FFE_CULLED = 11                /* not an error, batch item status only: skipped because its solid angle
+    FFE_CULLED = 11,               /* not an error, batch item status only: skipped because its solid angle
                                       is provably below options.min_solid_angle; the item is not written */
+    FFE_ERR_EXACT_LIMIT = 12       /* exact path only (ffe_exact.h): the roundings were not decided within
+                                      the precision limit, or the exact numbers exceed the size limit */
 } ffe_status;
 
 /* Output selection (ffe_front_facing_want, ffe_front_facing_batch): any

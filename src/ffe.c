@@ -470,6 +470,7 @@ const char *ffe_strerror(ffe_status status)
     case FFE_ERR_SEED_BREAKDOWN: return "the published (seed) method broke down on this input (non-finite values or wrong eigenvalue signs)";
     case FFE_ERR_BAD_OPTION: return "an option is out of range (want bits outside FFE_WANT_ALL, min_solid_angle NaN or negative, threads negative)";
     case FFE_CULLED: return "culled: the solid angle is provably below min_solid_angle (not an error)";
+    case FFE_ERR_EXACT_LIMIT: return "exact path: precision or size limit reached before the result was decided";
     }
     return "unknown status";
 }

@@ -63,7 +63,8 @@ def main(argv=None):
         dest = os.path.join(os.path.abspath(args.outdir), "ffe")
         os.makedirs(dest, exist_ok=True)
         for name in os.listdir(HERE):
-            if name.endswith(".py"):
+            # the .py files, and the exact path's extension (not sanitized: C++ on CGAL)
+            if name.endswith(".py") or name.startswith("_ffe_exact_cffi"):
                 shutil.copy(os.path.join(HERE, name), os.path.join(dest, name))
     target = os.path.join(dest, os.path.basename(so))
     os.replace(so, target)

@@ -22,14 +22,16 @@ def test_proof_checks_pass_and_can_fail():
 
 def test_cited_proofs_exist():
     cited = 0
-    for d in ("src", "include"):
-        for name in os.listdir(os.path.join(ROOT, d)):
-            text = open(os.path.join(ROOT, d, name)).read()
+    sources = [os.path.join(dp, f) for d in ("src", "include")
+               for dp, _, files in os.walk(os.path.join(ROOT, d)) for f in files]
+    for name in sources:
+        if True:
+            text = open(name).read()
             for path in re.findall(r"proofs/[\w.]+\.(?:md|py|g)", text):
                 assert os.path.exists(os.path.join(ROOT, path)), (name, path)
                 cited += 1
             # lemma labels: every "X-n" cited next to a proofs/ file exists in one
-            for label in set(re.findall(r"\b((?:S|W|EFT|B)-\d+)\b", text)):
+            for label in set(re.findall(r"\b((?:S|W|EFT|B|X)-\d+)\b", text)):
                 found = any(label in open(os.path.join(ROOT, "proofs", p)).read()
                             for p in os.listdir(os.path.join(ROOT, "proofs")) if p.endswith(".md"))
                 assert found, (name, label)

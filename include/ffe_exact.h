@@ -1,0 +1,71 @@
+/*
+ * ffe_exact: the exact path of ffe (C++17 on CGAL, GMP and MPFR behind a C
+ * API; link with -lffe_exact). The float64 inputs are taken as exact
+ * rationals, with the same reading as the robust path (ffe.h): local
+ * coordinates x = C.Vx, y = C.Vy, z = det[C, Vx, Vy], the axes used as given.
+ *
+ * Reentrant and thread-safe (no global state); it allocates (GMP/MPFR
+ * numbers) and is about a thousand times slower than the float path: it is
+ * the reference and the decision procedure, not the renderer's path.
+ */
+#ifndef FFE_EXACT_H
+#define FFE_EXACT_H
+#include "ffe.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The stage that decided a classification: interval arithmetic
+ * (CGAL::Interval_nt on the float inputs) or exact rationals (CGAL::Gmpq). */
+typedef enum ffe_exact_stage {
+    FFE_STAGE_INTERVAL = 1,
+    FFE_STAGE_EXACT = 2
+} ffe_exact_stage;
+
+typedef struct ffe_exact_classification {
+    ffe_kind kind;     /* the exact kind (circular_cone: a repeated positive eigenvalue) */
+    int exact_circle;  /* 1 if len_x == len_y > 0 */
+    int stage;         /* the last stage needed by any of the decisions (ffe_exact_stage) */
+    int stage_height;  /* the stage that decided the sign of z */
+    int stage_rim;     /* for z == 0: the stage that decided inside / rim / outside; 0 if not needed */
+    int stage_circular;/* for z != 0: the stage that decided circular or not; 0 if not needed */
+} ffe_exact_classification;
+
+/* Certified classification of every input (same inputs and checks as
+ * ffe_front_facing). */
+FFE_API ffe_status ffe_exact_classify(const double center[3], const double axis_x[3],
+                              const double axis_y[3], double len_x, double len_y,
+                              ffe_exact_classification *out);
+
+/* Correctly rounded tangents and solid angle with enclosures.
+ * tan_major, tan_minor: the exact values rounded to nearest (roots of the
+ * characteristic polynomial isolated by CGAL's univariate algebraic kernel and
+ * refined until the rounding is decided: Ziv's strategy from 120 bits up to
+ * max_bits); [lo, hi] enclose the exact values. solid_angle: Carlson's R_J in
+ * MPFR with the truncation and rounding bound of proofs/exact.md (X-3): the
+ * enclosure is rigorous under that bound, the value its rounding to nearest.
+ * For the kinds without a finite cone the documented values are returned
+ * (tangents +inf or 0, solid angle 2 pi, pi or 0) with point enclosures.
+ * FFE_ERR_EXACT_LIMIT if the roundings are not decided at max_bits (ties of
+ * hostile inputs) or the numbers exceed the size limits (proofs/exact.md). */
+typedef struct ffe_exact_cone {
+    ffe_kind kind;
+    double tan_major, tan_minor, solid_angle;
+    double tan_major_lo, tan_major_hi;
+    double tan_minor_lo, tan_minor_hi;
+    double solid_angle_lo, solid_angle_hi;
+    int bits;          /* the working precision at which all roundings were decided */
+    int stage;         /* the classification's deciding stage */
+} ffe_exact_cone;
+
+#define FFE_EXACT_DEFAULT_MAX_BITS 4096
+
+FFE_API ffe_status ffe_exact_front_facing(const double center[3], const double axis_x[3],
+                                  const double axis_y[3], double len_x, double len_y,
+                                  int max_bits, ffe_exact_cone *out);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* FFE_EXACT_H */

@@ -1,0 +1,82 @@
+"""The exact path (libffe_exact: C++17 on CGAL, GMP, MPFR), from Python.
+
+classify(...)      the certified kind, deciding stage by stage (interval
+                   arithmetic, then exact rationals), as a dict.
+front_facing(...)  correctly rounded tangents and solid angle with their
+                   enclosures, as an ExactCone (the fields of Cone; the
+                   directions are not computed by the exact path yet: None).
+
+The inputs are read as by ffe.front_facing (the float64 values as exact
+rationals, the axes used as given); bad input raises ValueError naming the
+field, and a precision or size limit raises ffe.exact.ExactLimit.
+"""
+import math
+from dataclasses import dataclass
+from typing import Optional, Tuple
+
+from . import Cone, _ellipse_args, _FIELDS_ELLIPSE, _message
+from ._ffe_exact_cffi import ffi, lib
+
+__all__ = ["classify", "front_facing", "ExactCone", "ExactLimit", "STAGES"]
+
+STAGES = {1: "interval", 2: "exact"}
+
+
+class ExactLimit(ArithmeticError):
+    """The exact path reached its precision or size limit (FFE_ERR_EXACT_LIMIT)."""
+
+
+@dataclass(frozen=True)
+class ExactCone(Cone):
+    """Cone with the enclosures of the exact values: tan_major in
+    [tan_major_lo, tan_major_hi], etc.; the values are those enclosed exact
+    values rounded to nearest. bits: the precision that decided the roundings."""
+
+    tan_major_enclosure: Tuple[float, float] = (math.nan, math.nan)
+    tan_minor_enclosure: Tuple[float, float] = (math.nan, math.nan)
+    solid_angle_enclosure: Tuple[float, float] = (math.nan, math.nan)
+    bits: int = 0
+    stage: Optional[str] = None
+
+
+def _kind(k):
+    return ffi.string(lib.ffe_kind_name(k)).decode()
+
+
+def _check(st, args):
+    if st == lib.FFE_OK:
+        return
+    if st == lib.FFE_ERR_EXACT_LIMIT:
+        raise ExactLimit(_message(st))
+    bad = ffi.new("int *")
+    lib.ffe_check_ellipse(*args, bad)
+    field = _FIELDS_ELLIPSE[bad[0]] if 0 <= bad[0] < len(_FIELDS_ELLIPSE) else "input"
+    raise ValueError("%s: %s" % (field, _message(st)))
+
+
+def classify(center, axis_x, axis_y, len_x, len_y):
+    """{'kind', 'exact_circle', 'stage', 'stage_height', 'stage_rim',
+    'stage_circular'}: the exact kind and which stage decided each part
+    ('interval' or 'exact'; None where a decision was not needed)."""
+    args = _ellipse_args(center, axis_x, axis_y, len_x, len_y)
+    out = ffi.new("ffe_exact_classification *")
+    _check(lib.ffe_exact_classify(*args, out), args)
+    return {"kind": _kind(out.kind), "exact_circle": bool(out.exact_circle),
+            "stage": STAGES[out.stage], "stage_height": STAGES[out.stage_height],
+            "stage_rim": STAGES.get(out.stage_rim), "stage_circular": STAGES.get(out.stage_circular)}
+
+
+def front_facing(center, axis_x, axis_y, len_x, len_y, max_bits=None) -> ExactCone:
+    args = _ellipse_args(center, axis_x, axis_y, len_x, len_y)
+    bits = lib.FFE_EXACT_DEFAULT_MAX_BITS if max_bits is None else int(max_bits)
+    if not 120 <= bits <= 1 << 20:
+        raise ValueError("max_bits: must be in [120, 2^20], got %r" % (max_bits,))
+    out = ffi.new("ffe_exact_cone *")
+    _check(lib.ffe_exact_front_facing(*args, bits, out), args)
+    return ExactCone(
+        kind=_kind(out.kind), dir=None, major=None, minor=None,
+        tan_major=out.tan_major, tan_minor=out.tan_minor, solid_angle=out.solid_angle,
+        tan_major_enclosure=(out.tan_major_lo, out.tan_major_hi),
+        tan_minor_enclosure=(out.tan_minor_lo, out.tan_minor_hi),
+        solid_angle_enclosure=(out.solid_angle_lo, out.solid_angle_hi),
+        bits=out.bits, stage=STAGES.get(out.stage))

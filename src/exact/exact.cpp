@@ -1,0 +1,541 @@
+// The exact path (include/ffe_exact.h): certified classification in filtered
+// stages, correctly rounded tangents and a solid angle with a justified
+// enclosure. Lemmas: proofs/exact.md (X-1 .. X-4).
+// (classification X-1, Ziv rounding X-2, the solid angle bound X-3, limits X-4)
+#include <CGAL/Algebraic_kernel_d_1.h>
+#include <CGAL/Gmpq.h>
+#include <CGAL/Gmpz.h>
+#include <CGAL/Interval_nt.h>
+#include <mpfr.h>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+extern "C" {
+#include "ffe_exact.h"
+}
+
+namespace {
+
+typedef CGAL::Interval_nt<true> Iv;  // protected: sets and restores the rounding mode itself
+typedef CGAL::Gmpq Q;
+typedef CGAL::Algebraic_kernel_d_1<CGAL::Gmpz> AK;
+typedef AK::Polynomial_1 Poly;
+typedef AK::Algebraic_real_1 Root;
+typedef AK::Bound Bound;
+
+// Size limit on the exact rationals: the bits of a numerator or a
+// denominator. Products of the inputs stay far below it for any finite
+// input (at most ~2 * (2 * 1074 + 53) * 4 bits); it bounds the work of a call.
+const size_t max_rational_bits = 40000;
+
+template <class T>
+struct Local {
+    T x, y, z, l1, l2;
+};
+
+template <class T>
+Local<T> local_coordinates(const double c[3], const double u[3], const double v[3], double lx, double ly)
+{
+    T C[3] = {T(c[0]), T(c[1]), T(c[2])}, U[3] = {T(u[0]), T(u[1]), T(u[2])},
+      V[3] = {T(v[0]), T(v[1]), T(v[2])};
+    T n0 = U[1] * V[2] - U[2] * V[1], n1 = U[2] * V[0] - U[0] * V[2], n2 = U[0] * V[1] - U[1] * V[0];
+    Local<T> L;
+    L.x = C[0] * U[0] + C[1] * U[1] + C[2] * U[2];
+    L.y = C[0] * V[0] + C[1] * V[1] + C[2] * V[2];
+    L.z = C[0] * n0 + C[1] * n1 + C[2] * n2;
+    L.l1 = T(lx);
+    L.l2 = T(ly);
+    if (ly > lx) {  // the principal order of the robust path: the longer axis first
+        std::swap(L.l1, L.l2);
+        std::swap(L.x, L.y);
+    }
+    return L;
+}
+
+// the rim measure (l1 l2)^2 - (x l2)^2 - (y l1)^2 (S-8)
+template <class T>
+T rim_measure(const Local<T> &L)
+{
+    T a = L.l1 * L.l2, b = L.x * L.l2, c = L.y * L.l1;
+    return a * a - b * b - c * c;
+}
+
+// coefficients of det(mu I - P) = mu^3 + c2 mu^2 + c1 mu + c0, P = diag(l1^2, l2^2, 0) - c c^T
+template <class T>
+void char_poly(const Local<T> &L, T &c2, T &c1, T &c0)
+{
+    T a1 = L.l1 * L.l1, a2 = L.l2 * L.l2;
+    T p00 = a1 - L.x * L.x, p11 = a2 - L.y * L.y, p22 = -(L.z * L.z);
+    T p01 = -(L.x * L.y), p02 = -(L.x * L.z), p12 = -(L.y * L.z);
+    T tr = p00 + p11 + p22;
+    T m2 = (p00 * p11 - p01 * p01) + (p00 * p22 - p02 * p02) + (p11 * p22 - p12 * p12);
+    T det = -(a1 * a2 * L.z * L.z);
+    c2 = -tr;
+    c1 = m2;
+    c0 = -det;
+}
+
+template <class T>
+T cubic_discriminant(const T &c2, const T &c1, const T &c0)
+{
+    // of mu^3 + c2 mu^2 + c1 mu + c0
+    return T(18) * c2 * c1 * c0 - T(4) * c2 * c2 * c2 * c0 + c2 * c2 * c1 * c1 - T(4) * c1 * c1 * c1
+           - T(27) * c0 * c0;
+}
+
+int sign_iv(const Iv &v)
+{
+    if (v.inf() > 0) return 1;
+    if (v.sup() < 0) return -1;
+    return 2;  // undecided
+}
+
+int sign_q(const Q &v)
+{
+    return CGAL::sign(v) == CGAL::POSITIVE ? 1 : (CGAL::sign(v) == CGAL::NEGATIVE ? -1 : 0);
+}
+
+bool too_big(const Q &v)
+{
+    return mpz_sizeinbase(mpq_numref(v.mpq()), 2) > max_rational_bits
+           || mpz_sizeinbase(mpq_denref(v.mpq()), 2) > max_rational_bits;
+}
+
+struct Classified {
+    ffe_exact_classification c;
+    bool limit;
+};
+
+Classified classify(const double c[3], const double u[3], const double v[3], double lx, double ly)
+{
+    Classified r;
+    r.limit = false;
+    ffe_exact_classification &o = r.c;
+    o.exact_circle = lx == ly && lx > 0;
+    o.stage_rim = 0;
+    o.stage_circular = 0;
+    o.stage_height = FFE_STAGE_INTERVAL;
+    if (std::max(lx, ly) == 0) { o.kind = FFE_KIND_POINT; o.stage = FFE_STAGE_INTERVAL; return r; }
+    if (std::min(lx, ly) == 0) { o.kind = FFE_KIND_SEGMENT; o.stage = FFE_STAGE_INTERVAL; return r; }
+    Local<Iv> Li = local_coordinates<Iv>(c, u, v, lx, ly);
+    int sz = sign_iv(Li.z);
+    Local<Q> Lq;
+    bool have_q = false;
+    if (sz == 2) {
+        Lq = local_coordinates<Q>(c, u, v, lx, ly);
+        have_q = true;
+        sz = sign_q(Lq.z);
+        o.stage_height = FFE_STAGE_EXACT;
+    }
+    if (sz == 0) {
+        int sr = sign_iv(rim_measure(Li));
+        o.stage_rim = FFE_STAGE_INTERVAL;
+        if (sr == 2) {
+            if (!have_q) { Lq = local_coordinates<Q>(c, u, v, lx, ly); have_q = true; }
+            sr = sign_q(rim_measure(Lq));
+            o.stage_rim = FFE_STAGE_EXACT;
+        }
+        o.kind = sr > 0 ? FFE_KIND_OBSERVER_INSIDE : (sr == 0 ? FFE_KIND_OBSERVER_ON_RIM : FFE_KIND_EDGE_ON);
+    } else {
+        Iv c2, c1, c0;
+        char_poly(Li, c2, c1, c0);
+        int sd = sign_iv(cubic_discriminant(c2, c1, c0));
+        o.stage_circular = FFE_STAGE_INTERVAL;
+        if (sd == 2) {
+            if (!have_q) { Lq = local_coordinates<Q>(c, u, v, lx, ly); have_q = true; }
+            Q q2, q1, q0;
+            char_poly(Lq, q2, q1, q0);
+            Q disc = cubic_discriminant(q2, q1, q0);
+            r.limit = too_big(disc);
+            sd = sign_q(disc);
+            o.stage_circular = FFE_STAGE_EXACT;
+        }
+        // the discriminant of the characteristic polynomial of a symmetric
+        // matrix is >= 0; zero iff a repeated eigenvalue, here the positive one
+        o.kind = sd == 0 ? FFE_KIND_CIRCULAR_CONE : FFE_KIND_GENERIC;
+    }
+    o.stage = std::max(o.stage_height, std::max(o.stage_rim, o.stage_circular));
+    return r;
+}
+
+// ---------------------------------------------------------------- rounding
+
+struct Mp {
+    mpfr_t v;
+    explicit Mp(int bits) { mpfr_init2(v, bits); }
+    ~Mp() { mpfr_clear(v); }
+    Mp(const Mp &) = delete;
+    Mp &operator=(const Mp &) = delete;
+};
+
+void set_q(mpfr_t out, const Q &q, mpfr_rnd_t rnd) { mpfr_set_q(out, q.mpq(), rnd); }
+
+// An enclosure [lo, hi] of a positive real and whether its rounding to
+// nearest binary64 is decided.
+struct Enclosure {
+    double lo, hi, nearest;
+    bool decided;
+};
+
+Enclosure decide(const mpfr_t lo, const mpfr_t hi)
+{
+    Enclosure e;
+    e.lo = mpfr_get_d(lo, MPFR_RNDD);
+    e.hi = mpfr_get_d(hi, MPFR_RNDU);
+    double a = mpfr_get_d(lo, MPFR_RNDN), b = mpfr_get_d(hi, MPFR_RNDN);
+    e.decided = a == b;  // RN is monotonic: the exact value in [lo, hi] rounds to it too
+    e.nearest = a;
+    return e;
+}
+
+// sqrt(num / den) for rational enclosures num in [nl, nh], den in [dl, dh], all > 0
+Enclosure sqrt_ratio(const Q &nl, const Q &nh, const Q &dl, const Q &dh, int bits)
+{
+    Q qlo = nl / dh, qhi = nh / dl;
+    Mp lo(bits), hi(bits);
+    set_q(lo.v, qlo, MPFR_RNDD);
+    set_q(hi.v, qhi, MPFR_RNDU);
+    mpfr_sqrt(lo.v, lo.v, MPFR_RNDD);
+    mpfr_sqrt(hi.v, hi.v, MPFR_RNDU);
+    return decide(lo.v, hi.v);
+}
+
+// Carlson's R_J(0, y, z, p) in MPFR at `bits` bits (the algorithm of
+// src/solid_angle.c), and the number of duplication steps it took.
+void carlson_rj0(mpfr_t out, const mpfr_t y0, const mpfr_t z0, const mpfr_t p0, const mpfr_t delta,
+                 int bits, int *steps)
+{
+    Mp x(bits), y(bits), z(bits), p(bits), a(bits), a0(bits), sum(bits), scale(bits), t(bits), sx(bits),
+        sy(bits), sz(bits), sp(bits), lam(bits), d(bits), e(bits), dev(bits), rc(bits), s(bits);
+    mpfr_set_ui(x.v, 0, MPFR_RNDN);
+    mpfr_set(y.v, y0, MPFR_RNDN);
+    mpfr_set(z.v, z0, MPFR_RNDN);
+    mpfr_set(p.v, p0, MPFR_RNDN);
+    // a0 = (y + z + 2p) / 5
+    mpfr_add(a0.v, y.v, z.v, MPFR_RNDN);
+    mpfr_add(a0.v, a0.v, p.v, MPFR_RNDN);
+    mpfr_add(a0.v, a0.v, p.v, MPFR_RNDN);
+    mpfr_div_ui(a0.v, a0.v, 5, MPFR_RNDN);
+    mpfr_set(a.v, a0.v, MPFR_RNDN);
+    // dev = max |a0 - v|
+    mpfr_set(dev.v, a0.v, MPFR_RNDN);  // |a0 - 0|
+    for (mpfr_srcptr w : {y.v, z.v, p.v}) {
+        mpfr_sub(t.v, a0.v, w, MPFR_RNDN);
+        mpfr_abs(t.v, t.v, MPFR_RNDN);
+        mpfr_max(dev.v, dev.v, t.v, MPFR_RNDN);
+    }
+    mpfr_set_ui(sum.v, 0, MPFR_RNDN);
+    mpfr_set_ui(scale.v, 1, MPFR_RNDN);
+    const long stop_exp = -(bits / 6 + 4);  // deviations below 2^stop_exp of A
+    int m = 0;
+    for (; m < 100000; ++m) {
+        mpfr_mul(t.v, scale.v, dev.v, MPFR_RNDN);
+        mpfr_div(t.v, t.v, a.v, MPFR_RNDN);
+        if (mpfr_cmp_si_2exp(t.v, 1, stop_exp) <= 0)
+            break;
+        mpfr_sqrt(sx.v, x.v, MPFR_RNDN);
+        mpfr_sqrt(sy.v, y.v, MPFR_RNDN);
+        mpfr_sqrt(sz.v, z.v, MPFR_RNDN);
+        mpfr_sqrt(sp.v, p.v, MPFR_RNDN);
+        mpfr_mul(lam.v, sx.v, sy.v, MPFR_RNDN);
+        mpfr_fma(lam.v, sx.v, sz.v, lam.v, MPFR_RNDN);
+        mpfr_fma(lam.v, sy.v, sz.v, lam.v, MPFR_RNDN);
+        mpfr_add(d.v, sp.v, sx.v, MPFR_RNDN);
+        mpfr_add(t.v, sp.v, sy.v, MPFR_RNDN);
+        mpfr_mul(d.v, d.v, t.v, MPFR_RNDN);
+        mpfr_add(t.v, sp.v, sz.v, MPFR_RNDN);
+        mpfr_mul(d.v, d.v, t.v, MPFR_RNDN);
+        // e = scale^3 delta / d^2, R_C(1, 1 + e) = atan(sqrt e) / sqrt e (e > 0)
+        mpfr_mul(e.v, scale.v, scale.v, MPFR_RNDN);
+        mpfr_mul(e.v, e.v, scale.v, MPFR_RNDN);
+        mpfr_mul(e.v, e.v, delta, MPFR_RNDN);
+        mpfr_div(e.v, e.v, d.v, MPFR_RNDN);
+        mpfr_div(e.v, e.v, d.v, MPFR_RNDN);
+        if (mpfr_zero_p(e.v)) {
+            mpfr_set_ui(rc.v, 1, MPFR_RNDN);
+        } else {
+            mpfr_sqrt(s.v, e.v, MPFR_RNDN);
+            mpfr_atan(rc.v, s.v, MPFR_RNDN);
+            mpfr_div(rc.v, rc.v, s.v, MPFR_RNDN);
+        }
+        mpfr_mul(t.v, scale.v, rc.v, MPFR_RNDN);
+        mpfr_div(t.v, t.v, d.v, MPFR_RNDN);
+        mpfr_add(sum.v, sum.v, t.v, MPFR_RNDN);
+        for (mpfr_ptr w : {a.v, x.v, y.v, z.v, p.v}) {
+            mpfr_add(w, w, lam.v, MPFR_RNDN);
+            mpfr_div_ui(w, w, 4, MPFR_RNDN);
+        }
+        mpfr_div_ui(scale.v, scale.v, 4, MPFR_RNDN);
+    }
+    *steps = m;
+    // the fifth-order series in X, Y, Z, P (Carlson 1995)
+    Mp inv(bits), X(bits), Y(bits), Z(bits), P(bits), E2(bits), E3(bits), E4(bits), E5(bits), ser(bits),
+        u(bits);
+    mpfr_div(inv.v, scale.v, a.v, MPFR_RNDN);
+    mpfr_mul(X.v, a0.v, inv.v, MPFR_RNDN);  // (a0 - x0) inv with x0 = 0
+    mpfr_sub(Y.v, a0.v, y0, MPFR_RNDN);
+    mpfr_mul(Y.v, Y.v, inv.v, MPFR_RNDN);
+    mpfr_sub(Z.v, a0.v, z0, MPFR_RNDN);
+    mpfr_mul(Z.v, Z.v, inv.v, MPFR_RNDN);
+    mpfr_add(P.v, X.v, Y.v, MPFR_RNDN);
+    mpfr_add(P.v, P.v, Z.v, MPFR_RNDN);
+    mpfr_div_si(P.v, P.v, -2, MPFR_RNDN);
+    // E2 = XY + XZ + YZ - 3P^2
+    mpfr_mul(E2.v, X.v, Y.v, MPFR_RNDN);
+    mpfr_fma(E2.v, X.v, Z.v, E2.v, MPFR_RNDN);
+    mpfr_fma(E2.v, Y.v, Z.v, E2.v, MPFR_RNDN);
+    mpfr_sqr(u.v, P.v, MPFR_RNDN);
+    mpfr_mul_ui(u.v, u.v, 3, MPFR_RNDN);
+    mpfr_sub(E2.v, E2.v, u.v, MPFR_RNDN);
+    // xyz = X Y Z; E3 = xyz + 2 E2 P + 4 P^3
+    Mp xyz(bits), p3(bits);
+    mpfr_mul(xyz.v, X.v, Y.v, MPFR_RNDN);
+    mpfr_mul(xyz.v, xyz.v, Z.v, MPFR_RNDN);
+    mpfr_sqr(p3.v, P.v, MPFR_RNDN);
+    mpfr_mul(p3.v, p3.v, P.v, MPFR_RNDN);
+    mpfr_mul(E3.v, E2.v, P.v, MPFR_RNDN);
+    mpfr_mul_ui(E3.v, E3.v, 2, MPFR_RNDN);
+    mpfr_add(E3.v, E3.v, xyz.v, MPFR_RNDN);
+    mpfr_mul_ui(u.v, p3.v, 4, MPFR_RNDN);
+    mpfr_add(E3.v, E3.v, u.v, MPFR_RNDN);
+    // E4 = (2 xyz + E2 P + 3 P^3) P
+    mpfr_mul_ui(E4.v, xyz.v, 2, MPFR_RNDN);
+    mpfr_fma(E4.v, E2.v, P.v, E4.v, MPFR_RNDN);
+    mpfr_mul_ui(u.v, p3.v, 3, MPFR_RNDN);
+    mpfr_add(E4.v, E4.v, u.v, MPFR_RNDN);
+    mpfr_mul(E4.v, E4.v, P.v, MPFR_RNDN);
+    // E5 = xyz P^2
+    mpfr_sqr(E5.v, P.v, MPFR_RNDN);
+    mpfr_mul(E5.v, E5.v, xyz.v, MPFR_RNDN);
+    // series = 1 - 3E2/14 + E3/6 + 9E2^2/88 - 3E4/22 - 9E2E3/52 + 3E5/26
+    mpfr_set_ui(ser.v, 1, MPFR_RNDN);
+    mpfr_mul_si(u.v, E2.v, -3, MPFR_RNDN); mpfr_div_ui(u.v, u.v, 14, MPFR_RNDN); mpfr_add(ser.v, ser.v, u.v, MPFR_RNDN);
+    mpfr_div_ui(u.v, E3.v, 6, MPFR_RNDN); mpfr_add(ser.v, ser.v, u.v, MPFR_RNDN);
+    mpfr_sqr(u.v, E2.v, MPFR_RNDN); mpfr_mul_ui(u.v, u.v, 9, MPFR_RNDN); mpfr_div_ui(u.v, u.v, 88, MPFR_RNDN);
+    mpfr_add(ser.v, ser.v, u.v, MPFR_RNDN);
+    mpfr_mul_si(u.v, E4.v, -3, MPFR_RNDN); mpfr_div_ui(u.v, u.v, 22, MPFR_RNDN); mpfr_add(ser.v, ser.v, u.v, MPFR_RNDN);
+    mpfr_mul(u.v, E2.v, E3.v, MPFR_RNDN); mpfr_mul_si(u.v, u.v, -9, MPFR_RNDN); mpfr_div_ui(u.v, u.v, 52, MPFR_RNDN);
+    mpfr_add(ser.v, ser.v, u.v, MPFR_RNDN);
+    mpfr_mul_ui(u.v, E5.v, 3, MPFR_RNDN); mpfr_div_ui(u.v, u.v, 26, MPFR_RNDN); mpfr_add(ser.v, ser.v, u.v, MPFR_RNDN);
+    // out = scale series / (a sqrt a) + 6 sum
+    mpfr_sqrt(u.v, a.v, MPFR_RNDN);
+    mpfr_mul(u.v, u.v, a.v, MPFR_RNDN);
+    mpfr_mul(out, scale.v, ser.v, MPFR_RNDN);
+    mpfr_div(out, out, u.v, MPFR_RNDN);
+    mpfr_mul_ui(t.v, sum.v, 6, MPFR_RNDN);
+    mpfr_add(out, out, t.v, MPFR_RNDN);
+}
+
+// Omega(A, B) = (4/3) A B R_J(0, 1 + A^2, 1 + B^2, 1) for the float-free
+// MPFR values A >= B > 0, with the relative error radius of X-3.
+void omega_mpfr(mpfr_t out, const mpfr_t A, const mpfr_t B, int bits, double *radius)
+{
+    Mp y(bits), z(bits), p(bits), delta(bits), t(bits);
+    mpfr_sqr(y.v, B, MPFR_RNDN);
+    mpfr_add_ui(y.v, y.v, 1, MPFR_RNDN);
+    mpfr_sqr(z.v, A, MPFR_RNDN);
+    mpfr_add_ui(z.v, z.v, 1, MPFR_RNDN);
+    mpfr_set_ui(p.v, 1, MPFR_RNDN);
+    mpfr_mul(delta.v, A, B, MPFR_RNDN);
+    mpfr_sqr(delta.v, delta.v, MPFR_RNDN);
+    int steps = 0;
+    carlson_rj0(t.v, y.v, z.v, p.v, delta.v, bits, &steps);
+    mpfr_mul(out, A, B, MPFR_RNDN);
+    mpfr_mul(out, out, t.v, MPFR_RNDN);
+    mpfr_mul_ui(out, out, 4, MPFR_RNDN);
+    mpfr_div_ui(out, out, 3, MPFR_RNDN);
+    // 40 roundings per duplication step and 120 for the rest, each at most
+    // 2^-bits relative, on positive terms (the series is 1 + O(2^-4)); the
+    // truncation of the series is below 4 eps^6 <= 2^-(bits + 22)
+    *radius = std::ldexp(40.0 * steps + 120.0, -bits) + std::ldexp(1.0, -(bits + 22));
+}
+
+void set_constant(ffe_exact_cone *o, double tmaj, double tmin, double om)
+{
+    o->tan_major = o->tan_major_lo = o->tan_major_hi = tmaj;
+    o->tan_minor = o->tan_minor_lo = o->tan_minor_hi = tmin;
+    o->solid_angle = o->solid_angle_lo = o->solid_angle_hi = om;
+}
+
+std::vector<std::pair<Root, unsigned>> real_roots(const Q &c2, const Q &c1, const Q &c0, int degree)
+{
+    // clear the denominators (powers of two for float-derived rationals)
+    mpz_t l, n;
+    mpz_init_set_ui(l, 1);
+    mpz_init(n);
+    for (const Q *q : {&c2, &c1, &c0})
+        mpz_lcm(l, l, mpq_denref(q->mpq()));
+    auto num = [&](const Q &q) {
+        mpz_divexact(n, l, mpq_denref(q.mpq()));
+        mpz_mul(n, n, mpq_numref(q.mpq()));
+        CGAL::Gmpz g;
+        mpz_set(g.mpz(), n);
+        return g;
+    };
+    CGAL::Gmpz lead;
+    mpz_set(lead.mpz(), l);
+    std::vector<CGAL::Gmpz> coeffs;
+    if (degree == 3)
+        coeffs = {num(c0), num(c1), num(c2), lead};
+    else
+        coeffs = {num(c0), num(c1), lead};  // mu^2 + c1 mu + c0
+    mpz_clear(l);
+    mpz_clear(n);
+    typedef CGAL::Polynomial_traits_d<Poly> PT;
+    Poly poly = PT::Construct_polynomial()(coeffs.begin(), coeffs.end());
+    std::vector<std::pair<Root, unsigned>> roots;
+    AK ak;
+    ak.solve_1_object()(poly, std::back_inserter(roots));
+    return roots;
+}
+
+std::pair<Q, Q> approx(const Root &r, int bits)
+{
+    AK ak;
+    std::pair<Bound, Bound> iv = ak.approximate_relative_1_object()(r, bits);
+    return std::make_pair(Q(iv.first), Q(iv.second));
+}
+
+}  // namespace
+
+extern "C" ffe_status ffe_exact_classify(const double center[3], const double axis_x[3],
+                                         const double axis_y[3], double len_x, double len_y,
+                                         ffe_exact_classification *out)
+{
+    ffe_status st = ffe_check_ellipse(center, axis_x, axis_y, len_x, len_y, nullptr);
+    if (st != FFE_OK)
+        return st;
+    if (!out)
+        return FFE_ERR_NULL_POINTER;
+    try {
+        Classified c = classify(center, axis_x, axis_y, len_x, len_y);
+        if (c.limit)
+            return FFE_ERR_EXACT_LIMIT;
+        *out = c.c;
+    } catch (...) {
+        return FFE_ERR_EXACT_LIMIT;
+    }
+    return FFE_OK;
+}
+
+extern "C" ffe_status ffe_exact_front_facing(const double center[3], const double axis_x[3],
+                                             const double axis_y[3], double len_x, double len_y,
+                                             int max_bits, ffe_exact_cone *out)
+{
+    ffe_status st = ffe_check_ellipse(center, axis_x, axis_y, len_x, len_y, nullptr);
+    if (st != FFE_OK)
+        return st;
+    if (!out)
+        return FFE_ERR_NULL_POINTER;
+    if (max_bits < 120 || max_bits > 1 << 20)
+        return FFE_ERR_BAD_OPTION;
+    try {
+        Classified cl = classify(center, axis_x, axis_y, len_x, len_y);
+        if (cl.limit)
+            return FFE_ERR_EXACT_LIMIT;
+        ffe_exact_cone o;
+        o.kind = cl.c.kind;
+        o.stage = cl.c.stage;
+        o.bits = 0;
+        const double two_pi = 6.283185307179586, pi = 3.141592653589793;
+        switch (o.kind) {
+        case FFE_KIND_POINT: set_constant(&o, 0, 0, 0); *out = o; return FFE_OK;
+        case FFE_KIND_OBSERVER_INSIDE: set_constant(&o, INFINITY, INFINITY, two_pi); *out = o; return FFE_OK;
+        case FFE_KIND_OBSERVER_ON_RIM: set_constant(&o, INFINITY, 1.0, pi); *out = o; return FFE_OK;
+        default: break;
+        }
+        Local<Q> L = local_coordinates<Q>(center, axis_x, axis_y, len_x, len_y);
+        if (o.kind == FFE_KIND_SEGMENT || o.kind == FFE_KIND_EDGE_ON) {
+            // flat kinds: tan_minor = 0, solid angle 0; tan_major from the 2x2 problem:
+            // segment: mu^2 - (a1 - x^2 - rho^2) mu - a1 rho^2 = 0, tan = mu+ / (l1 rho);
+            // edge-on: mu^2 - tr B mu + det B = 0,  tan = mu+ / sqrt(-det B)
+            Q a1 = L.l1 * L.l1, lin, cst, norm2;
+            if (o.kind == FFE_KIND_SEGMENT) {
+                Q rho2 = L.y * L.y + L.z * L.z;
+                if (CGAL::sign(rho2) == CGAL::ZERO) {  // on the segment's line
+                    bool outside = CGAL::abs(L.x) > L.l1;
+                    set_constant(&o, outside ? 0.0 : INFINITY, 0, 0);
+                    *out = o;
+                    return FFE_OK;
+                }
+                lin = -(a1 - L.x * L.x - rho2);
+                cst = -(a1 * rho2);
+                norm2 = a1 * rho2;
+            } else {
+                Q a2 = L.l2 * L.l2;
+                Q detB = (a1 - L.x * L.x) * (a2 - L.y * L.y) - (L.x * L.y) * (L.x * L.y);
+                lin = -((a1 - L.x * L.x) + (a2 - L.y * L.y));
+                cst = detB;
+                norm2 = -detB;
+            }
+            auto roots = real_roots(Q(0), lin, cst, 2);
+            const Root &pos = roots.back().first;  // the largest root: mu+ > 0
+            for (int bits = 120; bits <= max_bits; bits *= 2) {
+                std::pair<Q, Q> m = approx(pos, bits);
+                // tan^2 = mu+^2 / norm2
+                Enclosure e = sqrt_ratio(m.first * m.first, m.second * m.second, norm2, norm2, bits + 16);
+                if (e.decided) {
+                    o.tan_major = e.nearest; o.tan_major_lo = e.lo; o.tan_major_hi = e.hi;
+                    o.tan_minor = o.tan_minor_lo = o.tan_minor_hi = 0;
+                    o.solid_angle = o.solid_angle_lo = o.solid_angle_hi = 0;
+                    o.bits = bits;
+                    *out = o;
+                    return FFE_OK;
+                }
+            }
+            return FFE_ERR_EXACT_LIMIT;
+        }
+        // generic and circular cones: the roots of det(mu I - P)
+        Q c2, c1, c0;
+        char_poly(L, c2, c1, c0);
+        if (too_big(c2) || too_big(c1) || too_big(c0))
+            return FFE_ERR_EXACT_LIMIT;  // X-4 (not reached by finite float64 inputs)
+        auto roots = real_roots(c2, c1, c0, 3);
+        // order: mu3 < 0 < mu2 <= mu1
+        std::vector<Root> mu;
+        for (auto &r : roots)
+            for (unsigned k = 0; k < r.second; ++k)
+                mu.push_back(r.first);
+        if (mu.size() != 3)
+            return FFE_ERR_EXACT_LIMIT;  // unreachable: three real roots (S-2)
+        for (int bits = 120; bits <= max_bits; bits *= 2) {
+            std::pair<Q, Q> m3 = approx(mu[0], bits), m2 = approx(mu[1], bits), m1 = approx(mu[2], bits);
+            Q n3lo = -m3.second, n3hi = -m3.first;  // -mu3 in [n3lo, n3hi], > 0
+            if (CGAL::sign(n3lo) != CGAL::POSITIVE || CGAL::sign(m2.first) != CGAL::POSITIVE)
+                continue;  // not yet separated from 0 at this precision
+            Enclosure tmaj = sqrt_ratio(m1.first, m1.second, n3lo, n3hi, bits + 16);
+            Enclosure tmin = sqrt_ratio(m2.first, m2.second, n3lo, n3hi, bits + 16);
+            // the solid angle, increasing in A and B: Omega(lo, lo) .. Omega(hi, hi)
+            int wb = bits + 32;
+            Mp Alo(wb), Ahi(wb), Blo(wb), Bhi(wb), olo(wb), ohi(wb);
+            set_q(Alo.v, m1.first / n3hi, MPFR_RNDD); mpfr_sqrt(Alo.v, Alo.v, MPFR_RNDD);
+            set_q(Ahi.v, m1.second / n3lo, MPFR_RNDU); mpfr_sqrt(Ahi.v, Ahi.v, MPFR_RNDU);
+            set_q(Blo.v, m2.first / n3hi, MPFR_RNDD); mpfr_sqrt(Blo.v, Blo.v, MPFR_RNDD);
+            set_q(Bhi.v, m2.second / n3lo, MPFR_RNDU); mpfr_sqrt(Bhi.v, Bhi.v, MPFR_RNDU);
+            double rlo = 0, rhi = 0;
+            omega_mpfr(olo.v, Alo.v, Blo.v, wb, &rlo);
+            omega_mpfr(ohi.v, Ahi.v, Bhi.v, wb, &rhi);
+            // widen by the radius of X-3 (and one more ulp of the working precision)
+            Mp w(wb);
+            mpfr_mul_d(w.v, olo.v, -(rlo + std::ldexp(1.0, -wb + 1)), MPFR_RNDD);
+            mpfr_add(olo.v, olo.v, w.v, MPFR_RNDD);
+            mpfr_mul_d(w.v, ohi.v, rhi + std::ldexp(1.0, -wb + 1), MPFR_RNDU);
+            mpfr_add(ohi.v, ohi.v, w.v, MPFR_RNDU);
+            Enclosure om = decide(olo.v, ohi.v);
+            if (tmaj.decided && tmin.decided && om.decided) {
+                o.tan_major = tmaj.nearest; o.tan_major_lo = tmaj.lo; o.tan_major_hi = tmaj.hi;
+                o.tan_minor = tmin.nearest; o.tan_minor_lo = tmin.lo; o.tan_minor_hi = tmin.hi;
+                o.solid_angle = om.nearest; o.solid_angle_lo = om.lo; o.solid_angle_hi = om.hi;
+                o.bits = bits;
+                *out = o;
+                return FFE_OK;
+            }
+        }
+        return FFE_ERR_EXACT_LIMIT;
+    } catch (...) {
+        return FFE_ERR_EXACT_LIMIT;
+    }
+}

@@ -1,0 +1,131 @@
+"""The exact path (libffe_exact, ffe.exact) against the independent mpmath
+oracle and on exactly degenerate inputs (issue 3, first part: certified
+classification and correctly rounded references)."""
+import math
+import time
+
+import mpmath as mp
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+import ffe
+import ffe.exact as exact
+import oracle
+from cases import FAMILIES, GENERATORS, sample
+from ffe.exact_kind import classify as rational_classify
+from measure import ulp_error
+
+EX, EY = (1.0, 0.0, 0.0), (0.0, 1.0, 0.0)
+
+
+@pytest.mark.parametrize("family", sorted(GENERATORS))
+def test_correctly_rounded_against_the_oracle(family):
+    """Rounded to nearest: within 0.5 ulp of the oracle; the enclosures
+    contain the oracle's values."""
+    for case in sample(family, 15, seed=31):
+        try:
+            ref = oracle.reference(*case)
+        except ValueError:
+            continue
+        e = exact.front_facing(*case)
+        om = oracle.cone_solid_angle(ref.tan_major, ref.tan_minor)
+        for got, enc, r in ((e.tan_major, e.tan_major_enclosure, ref.tan_major),
+                            (e.tan_minor, e.tan_minor_enclosure, ref.tan_minor),
+                            (e.solid_angle, e.solid_angle_enclosure, om)):
+            assert ulp_error(got, r) <= 0.5, (case, got, mp.nstr(r, 20))
+            assert mp.mpf(enc[0]) <= r <= mp.mpf(enc[1]), (case, enc, mp.nstr(r, 20))
+
+
+def test_exactly_degenerate_inputs_and_one_ulp_moves():
+    up = math.nextafter
+    kinds = [
+        (((0.5, 0.25, 0.0), EX, EY, 2.0, 1.0), "observer_inside"),
+        (((2.0, 0.0, 0.0), EX, EY, 2.0, 1.0), "observer_on_rim"),
+        (((up(2.0, 0), 0.0, 0.0), EX, EY, 2.0, 1.0), "observer_inside"),
+        (((up(2.0, 3), 0.0, 0.0), EX, EY, 2.0, 1.0), "edge_on"),
+        (((0.5, 0.25, 5e-324), EX, EY, 2.0, 1.0), "generic"),
+        (((0.0, 0.0, 2.0), EX, EY, 1.0, 1.0), "circular_cone"),
+        (((0.0, 0.0, 2.0), EX, EY, 1.0, up(1.0, 0)), "generic"),
+        (((3.75, 0.0, 3.0), EX, EY, 5.0, 4.0), "circular_cone"),
+        (((up(3.75, 4), 0.0, 3.0), EX, EY, 5.0, 4.0), "generic"),
+        (((0.3, 0.2, 2.0), EX, EY, 1.0, 0.0), "segment"),
+        (((0.3, 0.2, 2.0), EX, EY, 0.0, 0.0), "point"),
+        # an axis-aligned frame other than the identity: the plane x = 0
+        (((0.0, 0.5, 0.25), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0), 2.0, 1.0), "observer_inside"),
+        (((5e-324, 0.5, 0.25), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0), 2.0, 1.0), "generic"),
+    ]
+    for case, kind in kinds:
+        c = exact.classify(*case)
+        assert c["kind"] == kind, (case, c)
+        assert rational_classify(*case) == kind  # the independent Python classifier agrees
+        assert exact.front_facing(*case).kind == kind
+
+
+def test_stages_decide_and_are_counted():
+    stages = {"interval": 0, "exact": 0}
+    for name in GENERATORS:
+        for case in sample(name, 20, seed=5):
+            stages[exact.classify(*case)["stage"]] += 1
+    # generic positions are decided by intervals; exact rationals only where needed
+    assert stages["interval"] > 0
+    c = exact.classify((0.5, 0.25, 0.0), EX, EY, 2.0, 1.0)
+    assert c["stage_height"] == "exact" and c["stage_rim"] in ("interval", "exact")
+    assert exact.classify((0.3, 0.2, 2.0), EX, EY, 1.0, 0.5)["stage"] == "interval"
+
+
+# degenerate and near-degenerate inputs built from exactly representable parts
+near = st.builds(
+    lambda x, y, z, lx, ly, frame: ((x, y, z), frame[0], frame[1], lx, ly),
+    st.sampled_from([0.0, 0.5, 1.0, 2.0, 3.75, math.nextafter(2.0, 3), 1e-300]),
+    st.sampled_from([0.0, 0.25, 0.5, -1.0, 5e-324]),
+    st.sampled_from([0.0, 5e-324, 1e-300, 1e-20, 3.0, -2.0]),
+    st.sampled_from([1.0, 2.0, 5.0]),
+    st.sampled_from([0.0, 1.0, 0.5, 4.0]),
+    st.sampled_from([(EX, EY), (EY, EX), ((0.0, 0.0, 1.0), EX), ((0.0, -1.0, 0.0), (0.0, 0.0, 1.0))]))
+
+
+@given(st.one_of(near, *FAMILIES.values()))
+def test_float_classification_against_the_exact_one(case):
+    """The float path's kind equals the exact one, except the documented
+    differences (README, Kinds), each checked against the exact values:
+    an exactly circular cone can come out as generic (the float decision
+    compares the computed tangents); a height so small that the exact
+    tangents round to +inf (resp. tan_minor to 0) gives the in-plane limit
+    kind observer_inside (resp. edge_on)."""
+    e = exact.classify(*case)["kind"]
+    f = ffe.front_facing(*case).kind
+    assert e == rational_classify(*case)
+    if f == e or (e == "circular_cone" and f == "generic"):
+        return
+    x = exact.front_facing(*case)
+    assert e in ("generic", "circular_cone"), (case, e, f)
+    if f == "observer_inside":
+        assert math.isinf(x.tan_major), (case, x)
+    elif f == "edge_on":
+        assert x.tan_minor == 0.0 and x.solid_angle == 0.0, (case, x)
+    else:
+        raise AssertionError((case, e, f))
+
+
+@pytest.mark.parametrize("case", [
+    ((1e300, -3e299, 7e299), EX, EY, 1e-300, 5e-301),
+    ((1e-300, 2e-300, 5e-324), EX, EY, 1e300, 1e299),
+    ((1.7976931348623157e308, 1e308, 1e308), EX, EY, 5e-324, 5e-324),
+    ((5e-324, 5e-324, 5e-324), EX, EY, 1.7976931348623157e308, 1e308),
+])
+def test_hostile_inputs_take_bounded_time(case):
+    t0 = time.perf_counter()
+    try:
+        exact.classify(*case)
+        exact.front_facing(*case)
+    except exact.ExactLimit:
+        pass
+    assert time.perf_counter() - t0 < 10.0
+
+
+def test_errors_name_the_field():
+    with pytest.raises(ValueError, match="^len_y:"):
+        exact.front_facing((0, 0, 2), EX, EY, 1.0, -1.0)
+    with pytest.raises(ValueError, match="^max_bits:"):
+        exact.front_facing((0, 0, 2), EX, EY, 1.0, 0.5, max_bits=10)
