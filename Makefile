@@ -17,7 +17,7 @@ OBJ := $(SRC:src/%.c=build/obj/%.o)
 PIC_OBJ := $(SRC:src/%.c=build/pic/%.o)
 
 .PHONY: .deps-exact all lib python setup demo proofs test test-c test-python test-example test-thorough \
-        accuracy bench bench-quick report stress coverage sanitize sanitize-python tsan fuzz fuzz-regressions install uninstall clean help
+        accuracy bench bench-quick report stress coverage sanitize sanitize-python tsan fuzz fuzz-exact fuzz-regressions install uninstall clean help
 
 all: lib python
 
@@ -153,11 +153,11 @@ clean:
 # writes build/bench/results.{json,md} and build/bench/pareto.png.
 BENCH_N ?= 100000
 BENCH_REPS ?= 7
-build/bench/bench_ffe: bench/bench.c bench/baselines.c bench/baselines.h tests/random_frame.h $(SRC) src/internal.h src/eft.h src/vec3.h include/ffe.h
+build/bench/bench_ffe: bench/bench.c bench/baselines.c bench/baselines.h tests/random_frame.h $(SRC) src/internal.h src/eft.h src/vec3.h include/ffe.h build/libffe_exact.so
 	@mkdir -p build/bench
 	bash scripts/setup-bench.sh
 	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Isrc -Itests -Ibench bench/bench.c bench/baselines.c $(SRC) \
-	    -llapacke -lm -pthread -o $@
+	    -Lbuild -lffe_exact -Wl,-rpath,$(CURDIR)/build -llapacke -lm -pthread -o $@
 
 bench: setup build/bench/bench_ffe
 	./build/bench/bench_ffe build/bench $(BENCH_N) $(BENCH_REPS)
@@ -200,6 +200,30 @@ build/fuzz_ffe: tests/fuzz/fuzz_ffe.c $(SRC) src/internal.h src/eft.h src/vec3.h
 	bash scripts/setup-fuzz.sh
 	clang -g -O1 -std=c99 -ffp-contract=off -fsanitize=fuzzer,address,undefined \
 	    -fno-sanitize-recover=all -Iinclude -Isrc tests/fuzz/fuzz_ffe.c $(SRC) -lm -pthread -o $@
+
+# The exact path has its own target: under the sanitizers it runs about 20
+# inputs per second (CGAL and GMP arithmetic), far too slow to share the main one.
+build/fuzz_exact: tests/fuzz/fuzz_ffe.c $(SRC) src/internal.h src/eft.h src/vec3.h include/ffe.h src/exact/exact.cpp include/ffe_exact.h
+	@mkdir -p build/fuzzobj
+	bash scripts/setup-fuzz.sh
+	bash scripts/setup-exact.sh
+	clang++ -g -O1 -std=c++17 -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all \
+	    -Iinclude -Isrc -c src/exact/exact.cpp -o build/fuzzobj/exact.o
+	clang -g -O1 -std=c99 -ffp-contract=off -fsanitize=fuzzer-no-link,address,undefined -DFFE_FUZZ_EXACT \
+	    -fno-sanitize-recover=all -Iinclude -Isrc -c tests/fuzz/fuzz_ffe.c -o build/fuzzobj/fuzz_exact_main.o
+	for f in $(SRC); do clang -g -O1 -std=c99 -ffp-contract=off -fsanitize=fuzzer-no-link,address,undefined \
+	    -fno-sanitize-recover=all -Iinclude -Isrc -c $$f -o build/fuzzobj/$$(basename $$f .c).o || exit 1; done
+	clang++ -g -O1 -fsanitize=fuzzer,address,undefined build/fuzzobj/fuzz_exact_main.o build/fuzzobj/exact.o \
+	    $(SRC:src/%.c=build/fuzzobj/%.o) -lmpfr -lgmp -lm -pthread -o $@
+
+FUZZ_EXACT_SECONDS ?= 60
+fuzz-exact: build/fuzz_exact
+	@mkdir -p build/fuzz-exact-corpus
+	@echo "fuzzing the exact path for $(FUZZ_EXACT_SECONDS) s (log: build/fuzz-exact.log)"
+	@./build/fuzz_exact -max_total_time=$(FUZZ_EXACT_SECONDS) -print_final_stats=1 -artifact_prefix=build/exact- \
+	    -rss_limit_mb=4096 build/fuzz-exact-corpus tests/fuzz/corpus > build/fuzz-exact.log 2>&1 \
+	  || { tail -n 40 build/fuzz-exact.log; echo "fuzz-exact: FAILED, the input is in build/exact-crash-*"; exit 1; }
+	@grep -E '^(stat::number_of_executed_units|Done)' build/fuzz-exact.log; grep -E ' DONE ' build/fuzz-exact.log | tail -n 1
 
 build/fuzz_replay: tests/fuzz/replay.c tests/fuzz/fuzz_ffe.c $(SRC) src/internal.h src/eft.h src/vec3.h include/ffe.h
 	@mkdir -p build

@@ -25,6 +25,7 @@
 #include <time.h>
 #include "baselines.h"
 #include "ffe.h"
+#include "ffe_exact.h"
 #include "random_frame.h"
 
 enum { SAMPLE = 1000, MAX_REPS = 31 };
@@ -125,6 +126,22 @@ static ffe_status robust_tangents_sa_dir(const double *c, const double *x, const
     return ffe_front_facing_want(c, x, y, a, b,
                                  FFE_WANT_TANGENTS | FFE_WANT_SOLID_ANGLE | FFE_WANT_DIR, o);
 }
+/* The exact path (libffe_exact): its values into the cone's fields. */
+static ffe_status exact_path(const double *c, const double *x, const double *y, double a, double b,
+                             ffe_cone *o)
+{
+    ffe_exact_cone e;
+    ffe_status st = ffe_exact_front_facing(c, x, y, a, b, FFE_EXACT_DEFAULT_MAX_BITS, &e);
+    if (st != FFE_OK)
+        return st;
+    memset(o, 0, sizeof *o);
+    o->kind = e.kind;
+    o->tan_major = e.tan_major;
+    o->tan_minor = e.tan_minor;
+    o->solid_angle = e.solid_angle;
+    return FFE_OK;
+}
+
 static ffe_status bounds_only(const double *c, const double *x, const double *y, double a,
                               double b, ffe_cone *o)
 {
@@ -147,7 +164,11 @@ static const struct {
     {"seed_jacobi", bench_seed_jacobi, 1},
     {"seed_dsyevr", bench_seed_dsyevr, 1},
     {"ltc_blinn", bench_ltc_blinn, 1},
+    {"exact", exact_path, 1},
 };
+/* the exact path is timed on the first EXACT_TIMED inputs only (about a
+ * millisecond each) */
+enum { EXACT_TIMED = 300 };
 enum { NMETHODS = sizeof methods / sizeof methods[0] };
 
 static double fold(const ffe_cone *c)
@@ -273,12 +294,12 @@ int main(int argc, char **argv)
         write_sample(dir, s, in, SAMPLE);
         double t[NMETHODS + 2][MAX_REPS];
         for (int m = 0; m < NMETHODS; ++m) /* warm-up */
-            (void)time_method(methods[m].fn, in, n, &sink);
+            (void)time_method(methods[m].fn, in, methods[m].fn == exact_path ? EXACT_TIMED : n, &sink);
         (void)time_batch(&a, n, 1, &sink);
         (void)time_batch(&a, n, 2, &sink);
         for (int r = 0; r < reps; ++r) {
             for (int m = 0; m < NMETHODS; ++m)
-                t[m][r] = time_method(methods[m].fn, in, n, &sink);
+                t[m][r] = time_method(methods[m].fn, in, methods[m].fn == exact_path ? EXACT_TIMED : n, &sink);
             t[NMETHODS][r] = time_batch(&a, n, 1, &sink);
             t[NMETHODS + 1][r] = time_batch(&a, n, 2, &sink);
         }
@@ -288,7 +309,7 @@ int main(int argc, char **argv)
             const char *name = m < NMETHODS ? methods[m].name
                                             : (m == NMETHODS ? "batch_1_thread" : "batch_2_threads");
             fprintf(tf, "%s\t%s\t%.2f\t%.2f\t%.2f\t%d\t%zu\n", name, scenes[s], st[0], st[1], st[2],
-                    reps, n);
+                    reps, m < NMETHODS && methods[m].fn == exact_path ? (size_t)EXACT_TIMED : n);
         }
         fflush(tf);
         fprintf(stderr, "bench: scene %s done\n", scenes[s]);

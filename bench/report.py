@@ -35,7 +35,7 @@ import oracle  # noqa: E402
 
 NO_DIGIT = 2.0 ** 52
 SCENES = ["generic", "far", "near_edge_on", "disks", "near_circles", "thin"]
-SAMPLED = ["robust", "seed_analytic", "seed_jacobi", "seed_dsyevr", "ltc_blinn"]
+SAMPLED = ["robust", "seed_analytic", "seed_jacobi", "seed_dsyevr", "ltc_blinn", "exact"]
 LABELS = {
     "robust": "robust (this library)",
     "robust_tangents": "robust, tangents only",
@@ -46,6 +46,7 @@ LABELS = {
     "seed_jacobi": "published, cyclic Jacobi",
     "seed_dsyevr": "published, LAPACK dsyevr",
     "ltc_blinn": "LTC shaders, Blinn cubic",
+    "exact": "exact path (libffe_exact, CGAL)",
     "batch_1_thread": "robust batch, 1 thread",
     "batch_2_threads": "robust batch, 2 threads",
 }
@@ -142,7 +143,7 @@ def plot(results, path):
     import matplotlib.pyplot as plt
 
     markers = {"robust": "o", "seed_analytic": "s", "seed_jacobi": "^", "seed_dsyevr": "D",
-               "ltc_blinn": "v"}
+               "ltc_blinn": "v", "exact": "*"}
     colors = dict(zip(SCENES, ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b"]))
     fig, ax = plt.subplots(figsize=(11, 6.2))
     for r in results["errors"]:

@@ -194,10 +194,13 @@ def ulp_error(got, ref, cap=None):
     import math
     if got is None or not math.isfinite(got):
         return math.inf if cap is None else cap
-    ref = mp.mpf(ref)
-    if ref == 0:
-        err = 0.0 if got == 0 else math.inf
-    else:
-        e = max(mp.floor(mp.log(abs(ref), 2)) - 52, -1074)
-        err = float(abs(mp.mpf(got) - ref) / mp.mpf(2) ** e)
+    # at 60 digits, not mpmath's default 15: the reference must not be
+    # rounded to binary64 before the difference is taken
+    with mp.workdps(60):
+        ref = mp.mpf(ref)
+        if ref == 0:
+            err = 0.0 if got == 0 else math.inf
+        else:
+            e = max(mp.floor(mp.log(abs(ref), 2)) - 52, -1074)
+            err = float(abs(mp.mpf(got) - ref) / mp.mpf(2) ** e)
     return err if cap is None else min(cap, err)

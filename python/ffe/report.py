@@ -52,7 +52,23 @@ def analyze(case):
     except ValueError as exc:
         row["invalid"] = str(exc)
         return row
-    kind = classify(*case)
+    try:
+        from . import exact as exact_path
+    except ImportError:  # the exact library is not built: the rational classifier
+        exact_path = None
+    if exact_path is not None:
+        cls = exact_path.classify(*case)
+        kind = cls["kind"]
+        row["exact_stage"] = cls["stage"]
+        assert kind == classify(*case)  # the CGAL path and the Python rationals agree
+        try:
+            e = exact_path.front_facing(*case)
+            row["exact"] = {"kind": e.kind, "tan_major": e.tan_major, "tan_minor": e.tan_minor,
+                            "solid_angle": e.solid_angle, "bits": e.bits}
+        except exact_path.ExactLimit as exc:
+            row["exact"] = {"kind": "limit: %s" % exc}
+    else:
+        kind = classify(*case)
     row["exact_kind"] = kind
     row["robust"] = _result(robust)
     try:
@@ -74,8 +90,13 @@ def analyze(case):
         ref = _limit_values(kind)
         row["kappa"] = None
     row["reference"] = [None if v is None else float(v) for v in ref]
-    for m in ("robust", "seed"):
+    for m in ("robust", "seed", "exact"):
+        if m not in row:
+            continue
         res = row[m]
+        if res["kind"].startswith("limit"):
+            res["errors_ulp"], res["max_error_ulp"], res["kind_ok"] = [NO_DIGIT] * 3, NO_DIGIT, False
+            continue
         if res["kind"] == "breakdown":
             res["errors_ulp"] = [NO_DIGIT] * 3
             res["max_error_ulp"] = NO_DIGIT
@@ -256,9 +277,10 @@ def run_sweeps(outdir):
                                               "never" if fs is None else "%.3g" % fs))
     head.append("")
     head.append("Errors are relative, in ulp of the reference (mpmath, `ffe.reference`, with the digits "
-                "the case needs); the kinds are checked against the exact classification in rational "
-                "arithmetic (`ffe.exact_kind`); 'no digit' is 2^52 ulp. The certified path and its "
-                "fallback column belong to issue 3 and are not built yet.")
+                "the case needs); the kinds are checked against the certified classification of the "
+                "exact path (`ffe.exact`, CGAL; cross-checked by the rational classifier `ffe.exact_kind`), "
+                "whose correctly rounded values are in report.json; 'no digit' is 2^52 ulp. The certified "
+                "path and its fallback column belong to issue 3 and are not built yet.")
     head.append("")
     return head + lines, data
 
@@ -288,16 +310,17 @@ def run_cases(cases_path):
                      len(data), n_invalid, _fmt(worst), len(kind_bad),
                      (": " + ", ".join(kind_bad)) if kind_bad else ""))
     lines.append("")
-    lines.append("| case | exact kind | robust kind | robust tan_major, tan_minor, solid angle | robust ulp | kappa | seed kind | seed ulp | certified fallback |")
-    lines.append("|---|---|---|---|---|---|---|---|---|")
+    lines.append("| case | exact kind (stage) | robust kind | robust tan_major, tan_minor, solid angle | robust ulp | kappa | seed kind | seed ulp | exact ulp | certified fallback |")
+    lines.append("|---|---|---|---|---|---|---|---|---|---|")
     for r in data:
         if "invalid" in r:
-            lines.append("| %s | invalid: %s | | | | | | | |" % (r["name"], r["invalid"]))
+            lines.append("| %s | invalid: %s | | | | | | | | |" % (r["name"], r["invalid"]))
             continue
         rb = r["robust"]
-        lines.append("| %s | %s | %s | %.17g, %.17g, %.17g | %s | %s | %s | %s | %s |" % (
-            r["name"], r["exact_kind"], rb["kind"], rb["tan_major"], rb["tan_minor"], rb["solid_angle"],
-            _fmt(rb["max_error_ulp"]), _fmt(r["kappa"]), r["seed"]["kind"], _fmt(r["seed"].get("max_error_ulp")),
+        lines.append("| %s | %s (%s) | %s | %.17g, %.17g, %.17g | %s | %s | %s | %s | %s | %s |" % (
+            r["name"], r["exact_kind"], r.get("exact_stage", "rational"), rb["kind"], rb["tan_major"],
+            rb["tan_minor"], rb["solid_angle"], _fmt(rb["max_error_ulp"]), _fmt(r["kappa"]), r["seed"]["kind"],
+            _fmt(r["seed"].get("max_error_ulp")), _fmt(r.get("exact", {}).get("max_error_ulp")),
             r["certified_fallback"]))
     lines.append("")
     return lines, data

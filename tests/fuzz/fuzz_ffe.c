@@ -20,6 +20,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include "ffe.h"
+#ifdef FFE_FUZZ_EXACT
+#include "ffe_exact.h"
+#endif
 
 static const double TWO_PI = 6.283185307179586476925;
 
@@ -101,6 +104,35 @@ static int orthonormalize(double *u, double *v)
     for (int i = 0; i < 3; ++i) v[i] /= nv;
     return 1;
 }
+
+#ifdef FFE_FUZZ_EXACT
+
+/* The exact path on the same input (make fuzz-exact; at most 512 bits):
+ * the same status as the float path's checks, kind of classify equal to that
+ * of front_facing, enclosures ordered around the values, values in range. */
+static void check_exact(const double *c, const double *u, const double *v, double lx, double ly,
+                        ffe_status float_status)
+{
+    ffe_exact_classification k;
+    ffe_exact_cone e;
+    ffe_status sk = ffe_exact_classify(c, u, v, lx, ly, &k);
+    ffe_status se = ffe_exact_front_facing(c, u, v, lx, ly, 512, &e);
+    if (sk != float_status && sk != FFE_ERR_EXACT_LIMIT)
+        fail("exact classify status differs from the float path's", NULL);
+    if (se != float_status && se != FFE_ERR_EXACT_LIMIT)
+        fail("exact front_facing status differs", NULL);
+    if (sk != FFE_OK || se != FFE_OK)
+        return;
+    if (e.kind != k.kind || k.stage < 1 || k.stage > 2)
+        fail("exact kinds or stage inconsistent", NULL);
+    if (!(e.tan_major_lo <= e.tan_major && e.tan_major <= e.tan_major_hi)
+        || !(e.tan_minor_lo <= e.tan_minor && e.tan_minor <= e.tan_minor_hi)
+        || !(e.solid_angle_lo <= e.solid_angle && e.solid_angle <= e.solid_angle_hi))
+        fail("exact enclosure does not contain its value", NULL);
+    if (!(e.tan_minor >= 0 && e.tan_minor <= e.tan_major) || !(e.solid_angle >= 0 && e.solid_angle <= TWO_PI + 1e-15))
+        fail("exact values out of range", NULL);
+}
+#endif
 
 /* The output flags, the bounds and the batch entry against the full result
  * `full` (status st) of ffe_front_facing on the same input. */
@@ -189,6 +221,9 @@ static void run_entry(ffe_status (*fn)(const double *, const double *, const dou
         if (ffe_check_ellipse(c, u, v, lx, ly, &bad) != st || (st != FFE_OK) != (bad >= 0))
             fail("ffe_check_ellipse disagrees", NULL);
         check_variants(mode, c, u, v, lx, ly, st, &out);
+#ifdef FFE_FUZZ_EXACT
+        check_exact(c, u, v, lx, ly, st); /* the exact target (make fuzz-exact) */
+#endif
     }
 }
 
