@@ -163,10 +163,13 @@ def plot(results, path):
     ax.annotate("2^52 ulp: no correct digit, or no result", xy=(0.01, NO_DIGIT), xycoords=("axes fraction", "data"),
                 xytext=(0, -12), textcoords="offset points", fontsize=8, color="grey")
     from matplotlib.ticker import FuncFormatter, LogLocator
-    ax.xaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 3.0, 5.0)))
-    ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: "%g" % v))
+    ax.xaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 3.0)))
+
+    def _ns(v, _):
+        return "%g ns" % v if v < 1e3 else ("%g µs" % (v / 1e3) if v < 1e6 else "%g ms" % (v / 1e6))
+    ax.xaxis.set_major_formatter(FuncFormatter(_ns))
     ax.xaxis.set_minor_formatter(FuncFormatter(lambda v, _: ""))
-    ax.set_xlabel("run time per ellipse [ns] (median of the rounds; bars: min to max)")
+    ax.set_xlabel("run time per ellipse (median of the rounds; bars: min to max)")
     ax.set_ylabel("relative error [ulp] (filled: worst case; hollow: median)")
     ax.set_title("Front-facing ellipse: run time against error, %d-case samples per scene"
                  % results["sample_size"])
