@@ -341,9 +341,9 @@ ffe_status ffe_front_facing_conjugate(const double center[3], const double a[3],
          * with alpha1 alpha2 = |a x b|^2 and alpha1 - alpha2 = 2 hypot((a.a - b.b)/2, a.b).
          * The frame is computed from a, b scaled by their own magnitude (so
          * that diameters tiny next to the distance cannot underflow it); the
-         * squared lengths are then brought to the scene's scale. */
-        /* from the inputs themselves, not the scene-scaled copies (which
-         * may be subnormal): max(|au|, |bu|) in [1/2, 1) */
+         * squared lengths are then brought to the scene's scale. The
+         * diameters' own scale comes from the inputs themselves, not the
+         * scene-scaled copies (which may be subnormal): max(|au|, |bu|) in [1/2, 1). */
         eab = scale_exponent(vec3_max2(vec3_max_abs(a), vec3_max_abs(b)));
         scale3(a, eab, au);
         scale3(b, eab, bu);
@@ -390,9 +390,7 @@ ffe_status ffe_front_facing_conjugate(const double center[3], const double a[3],
         p.alpha2 = scale1((ncr / alpha1) * ncr, 2 * back);
         p.gap = scale1(2.0 * hyp, 2 * back);
         double g0, g1;
-        if (half_diff >= 0.0) { g0 = half_diff + hyp; g1 = ab; }
-        else                  { g0 = ab; g1 = hyp - half_diff; }
-        if (g0 == 0.0 && g1 == 0.0) g0 = 1.0;
+        sym2_top_eigenvector(half_diff, ab, hyp, &g0, &g1);
         if (vec3_max2(fabs(g0), fabs(g1)) < 0x1p-900) { /* subnormal: scale up exactly */
             g0 *= 0x1p+1000;
             g1 *= 0x1p+1000;

@@ -7,15 +7,6 @@
 #define FFE_HIDDEN __attribute__((visibility("hidden")))
 #else
 #define FFE_HIDDEN
-/* The published method with a pluggable symmetric 3x3 eigensolver (the
- * benchmark compares the analytic cubic with Jacobi and LAPACK on the same
- * explicit Q): fills ev in decreasing order and unit eigenvectors of ev[1]
- * and ev[2]; returns 0 if it fails. q may be overwritten. */
-typedef int (*ffe_sym3_eigensolver)(double q[3][3], double ev[3], double v_mid[3], double v_neg[3]);
-FFE_HIDDEN ffe_status ffe_seed_with_eigensolver(const double center[3], const double axis_x[3],
-                                                const double axis_y[3], double len_x, double len_y,
-                                                ffe_sym3_eigensolver eigensolver, ffe_cone *out);
-
 #endif
 
 #define FFE_TWO_PI 0x1.921fb54442d18p+2 /* fl(2 pi) */

@@ -292,9 +292,7 @@ static void solve_in_plane(const ffe_local_problem *p, ffe_local_cone *out)
         double b11 = a1 - x * x, b22 = a2 - y * y, b12 = -x * y;
         double h = 0.5 * (b11 - b22), hyp = hypot(h, b12);
         double v0, v1;
-        if (h >= 0.0) { v0 = h + hyp; v1 = b12; }
-        else          { v0 = b12; v1 = hyp - h; }
-        if (v0 == 0.0 && v1 == 0.0) v0 = 1.0;
+        sym2_top_eigenvector(h, b12, hyp, &v0, &v1);
         set3(out->dir, 0.0, 0.0, p->z < 0.0 ? -1.0 : 1.0);
         set3(out->major, v0, v1, 0.0);
         vec3_normalize(out->major);
@@ -358,9 +356,7 @@ static void solve_far_field(const ffe_local_problem *p, ffe_local_cone *out)
         set3(out->dir, x, y, z);
         /* eigenvector (v0, v1) of N for lambda1, in the stable form */
         double v0, v1;
-        if (h >= 0.0) { v0 = h + hyp; v1 = n12; }
-        else          { v0 = n12; v1 = hyp - h; }
-        if (v0 == 0.0 && v1 == 0.0) v0 = 1.0;
+        sym2_top_eigenvector(h, n12, hyp, &v0, &v1);
         double rs = sqrt(s), pa = v0 / rs, qa = v1 / (d * rs);
         set3(out->major, -s * qa, z * pa + x * y * qa, -y * pa + x * z * qa);
     }

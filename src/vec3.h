@@ -53,6 +53,17 @@ static inline int vec3_normalize(double v[3])
     return 1;
 }
 
+/* The eigenvector (v0, v1), not normalized, of the larger eigenvalue of the
+ * symmetric 2x2 matrix [[m + h, off], [off, m - h]], given hyp = hypot(h, off):
+ * formed from the side that adds terms of one sign (no cancellation); (1, 0)
+ * for a multiple of the identity. */
+static inline void sym2_top_eigenvector(double h, double off, double hyp, double *v0, double *v1)
+{
+    if (h >= 0.0) { *v0 = h + hyp; *v1 = off; }
+    else          { *v0 = off; *v1 = hyp - h; }
+    if (*v0 == 0.0 && *v1 == 0.0) *v0 = 1.0;
+}
+
 /* 2^e for -1022 <= e <= 1023, from its bits (exact; cheaper than ldexp). */
 static inline double vec3_pow2(int e)
 {

@@ -14,7 +14,8 @@ import math
 from dataclasses import dataclass
 from typing import Optional, Tuple
 
-from . import Cone, _ellipse_args, _FIELDS_ELLIPSE, _message
+from . import Cone, _ellipse_args, _FIELDS_ELLIPSE, _message, _raise
+from . import lib as _core
 from ._ffe_exact_cffi import ffi, lib
 
 __all__ = ["classify", "front_facing", "ExactCone", "ExactLimit", "STAGES"]
@@ -48,10 +49,7 @@ def _check(st, args):
         return
     if st == lib.FFE_ERR_EXACT_LIMIT:
         raise ExactLimit(_message(st))
-    bad = ffi.new("int *")
-    lib.ffe_check_ellipse(*args, bad)
-    field = _FIELDS_ELLIPSE[bad[0]] if 0 <= bad[0] < len(_FIELDS_ELLIPSE) else "input"
-    raise ValueError("%s: %s" % (field, _message(st)))
+    _raise(st, _FIELDS_ELLIPSE, _core.ffe_check_ellipse, args)
 
 
 def classify(center, axis_x, axis_y, len_x, len_y):
