@@ -144,6 +144,29 @@ FFE_API ffe_status ffe_front_facing_batch(size_t n, const double *centers,
                                   const ffe_batch_options *options, ffe_cone *out,
                                   ffe_status *item_status);
 
+/* Rigorous relative error bounds of a result (ffe_front_facing_bounded). */
+typedef struct ffe_error_bound {
+    int certified;      /* 1: the kind is proved to be the exact kind and the three bounds hold;
+                           0: nothing is proved (the bounds are +inf) */
+    double tan_major;   /* |computed - exact| <= tan_major * exact */
+    double tan_minor;
+    double solid_angle;
+} ffe_error_bound;
+
+/* The robust result with an a-posteriori error bound computed alongside it
+ * (proofs/certify.md): the exact eigenvalues of the dual cone are enclosed by
+ * interval sign tests of the secular function around the eigenvalues implied
+ * by the computed tangents, which bounds the tangents, the solid angle and
+ * the kind rigorously (the inputs read as exact rationals, as by the exact
+ * path, ffe_exact.h). Only the generic kind can be certified: circular cones,
+ * the observer in the plane, segments and points are left to the exact path
+ * (certified = 0). Values as ffe_front_facing, except that the solid angle is
+ * evaluated by the branches with a written rounding bound (W-8), which may
+ * differ from ffe_front_facing's in the last bits. Same inputs and checks. */
+FFE_API ffe_status ffe_front_facing_bounded(const double center[3], const double axis_x[3],
+                                    const double axis_y[3], double len_x, double len_y,
+                                    ffe_cone *out, ffe_error_bound *bound);
+
 /* Solid angle only (same inputs and checks as ffe_front_facing). */
 FFE_API ffe_status ffe_solid_angle(const double center[3], const double axis_x[3],
                            const double axis_y[3], double len_x, double len_y,

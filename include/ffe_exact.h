@@ -65,6 +65,29 @@ FFE_API ffe_status ffe_exact_front_facing(const double center[3], const double a
                                   const double axis_y[3], double len_x, double len_y,
                                   int max_bits, ffe_exact_cone *out);
 
+/* The certified path: the robust float64 result when its a-posteriori bound
+ * (ffe_front_facing_bounded, proofs/certify.md) proves the kind and a relative
+ * error of at most `tolerance` for tan_major, tan_minor and solid_angle;
+ * otherwise kind, tangents and solid angle from ffe_exact_front_facing
+ * (correctly rounded tangents; the solid angle within its X-3 enclosure).
+ * Either way the kind is the exact kind and the three values are within
+ * tolerance of the exact values, relatively; info->bound holds the bounds
+ * achieved. The directions are the robust path's in both cases (not covered
+ * by the bound). tolerance: 0 for FFE_CERTIFIED_DEFAULT_TOLERANCE, else in
+ * [2^-52, 2^-10] (FFE_ERR_BAD_OPTION otherwise; below about 2^-43 every
+ * generic input falls back to the exact path). info may be NULL.
+ * FFE_ERR_EXACT_LIMIT as ffe_exact_front_facing (fallback only). */
+#define FFE_CERTIFIED_DEFAULT_TOLERANCE 0x1p-40
+
+typedef struct ffe_certified_info {
+    ffe_error_bound bound; /* the relative bounds that hold for the returned values */
+    int fallback;          /* 0: the float result was certified; 1: the exact path answered */
+} ffe_certified_info;
+
+FFE_API ffe_status ffe_front_facing_certified(const double center[3], const double axis_x[3],
+                                      const double axis_y[3], double len_x, double len_y,
+                                      double tolerance, ffe_cone *out, ffe_certified_info *info);
+
 #ifdef __cplusplus
 }
 #endif

@@ -5,6 +5,7 @@ integral). Run by `make proofs` and `make test`; exits non-zero on failure.
 Each check names its lemma. `python proofs/check.py --self-test` also shows
 that a deliberately wrong statement fails (the checker can fail).
 """
+import math
 import sys
 
 import mpmath as mp
@@ -315,6 +316,70 @@ def bounds_checks(cap=None):
           % mp.nstr(worst, 3), worst < mp.mpf(10) ** -20, tool="mpmath")
 
 
+def certify_checks(rule_shift=0, widen=2.0 ** -51, power=2):
+    """C-1, C-3, C-5 (proofs/certify.md). rule_shift, widen and power make the
+    statements wrong for the self-test: the counting rule shifted by one, the
+    outward step 2^-53 instead of 2^-51, the scaling exponent 1 instead of 2."""
+    import random
+    from fractions import Fraction
+    rng = random.Random(1)
+    # C-1: N(mu) = n_D(mu) + [f(mu) < 0] on exact rational data (eigenvalues by
+    # sympy's exact real-root isolation), zero weights and equal poles included
+    bad = 0
+    for trial in range(60):
+        q = lambda: sp.Rational(rng.randint(-9, 9), rng.randint(1, 5))
+        dd = [sp.Rational(rng.randint(1, 9), rng.randint(1, 3)) for _ in range(2)]
+        dd.sort(reverse=True)
+        if trial % 5 == 0:
+            dd[1] = dd[0]
+        cc = [q(), q() if trial % 7 else 0, q() or 1]
+        Pn = sp.diag(dd[0], dd[1], 0) - sp.Matrix(cc) * sp.Matrix(cc).T
+        lam = sp.symbols("lam")
+        roots = sp.Poly((Pn - lam * sp.eye(3)).det(), lam).real_roots()
+        for _ in range(6):
+            m_ = sp.Rational(rng.randint(-40, 40), rng.randint(1, 7))
+            if m_ in (dd[0], dd[1], 0):
+                continue
+            fv = 1 - sum(ci ** 2 / (di - m_) for ci, di in zip(cc, dd + [0]))
+            if fv == 0:
+                continue
+            n_d = sum(1 for di in dd + [0] if di < m_)
+            predicted = n_d + (1 if fv < 0 else 0) + rule_shift * (1 if fv > 0 else 0)
+            actual = sum(1 for r in roots if r < m_)
+            bad += predicted != actual
+    check("C-1", "eigenvalues below mu = #poles below mu + [f(mu) < 0] (360 exact rational cases)",
+          bad == 0)
+    # C-3: down(fl(r)) <= r <= up(fl(r)) for exact rationals r near and across
+    # doubles, subnormals included (Fraction: exact)
+    def down(v):
+        return v - (abs(v) * widen + 2.0 ** -1073)
+    def up(v):
+        return v + (abs(v) * widen + 2.0 ** -1073)
+    bad = 0
+    for k in range(20000):
+        e = rng.choice([0, -3, 40, -1000, -1022, -1060, -1074, 1000])
+        v = rng.uniform(1, 2) * 2.0 ** e * rng.choice([1, -1])
+        frac = Fraction(rng.randint(-2 ** 20, 2 ** 20), 2 ** 21)  # within half an ulp
+        ulp = Fraction(math.ulp(v))
+        r = Fraction(v) + frac * ulp
+        x_ = float(r)
+        bad += not (Fraction(down(x_)) <= r <= Fraction(up(x_)))
+    check("C-3", "down(fl(r)) <= r <= up(fl(r)) on 20000 exact rationals (normal and subnormal)",
+          bad == 0)
+    # C-5: Omega(s A, s B) <= s^2 Omega(A, B) for s >= 1 (and >= for s <= 1)
+    om = lambda A, B: 4 * A * B / 3 * mp.elliprj(0, 1 + A ** 2, 1 + B ** 2, 1)
+    worst = mp.mpf(-1)
+    with mp.workdps(30):
+        for A in (mp.mpf("1e-3"), mp.mpf("0.5"), mp.mpf(2), mp.mpf(50)):
+            for ratio in (mp.mpf(1), mp.mpf("0.3"), mp.mpf("1e-4")):
+                for s_ in (mp.mpf("1.001"), mp.mpf("1.5"), mp.mpf(3), mp.mpf("0.999"), mp.mpf("0.4")):
+                    B = A * ratio
+                    lhs, rhs = om(s_ * A, s_ * B), s_ ** power * om(A, B)
+                    worst = max(worst, (lhs - rhs) if s_ > 1 else (rhs - lhs))
+    check("C-5", "Omega(sR) <= s^2 Omega(R) for s > 1, >= for s < 1 (60 grid points)",
+          worst <= 0, tool="mpmath")
+
+
 GAPPA_FILES = ("secular.g", "bounds.g")
 
 
@@ -355,6 +420,7 @@ def main():
         numeric_checks(lambda A, B: 2 * A * B / 3 * mp.elliprj(0, 1 + A ** 2, 1 + B ** 2, 1))
         bounds_checks(cap=lambda s_: 2 * sp.pi * s_ ** 2 / (2 + sp.sqrt(1 - s_ ** 2)))
         far_field_checks(det_scale=2)
+        certify_checks(rule_shift=1, widen=2.0 ** -60, power=1)
         gappa_checks(tighten=True)
         failed = [r for r in results if not r[2]]
         per_tool = {}
@@ -372,6 +438,7 @@ def main():
     numeric_checks()
     bounds_checks()
     far_field_checks()
+    certify_checks()
     gappa_checks()
     for label, statement, ok, tool in results:
         print("%-5s %-6s %-5s %s" % (label, tool, "ok" if ok else "FAIL", statement))

@@ -231,12 +231,21 @@ ffe_status ffe_front_facing_want(const double center[3], const double axis_x[3],
         return FFE_ERR_NULL_POINTER;
     if (want & ~FFE_WANT_ALL)
         return FFE_ERR_BAD_OPTION;
+    ffe_local_problem p;
+    ffe_robust_local(center, axis_x, axis_y, len_x, len_y, want, out, &p);
+    return FFE_OK;
+}
+
+int ffe_robust_local(const double center[3], const double axis_x[3], const double axis_y[3],
+                     double len_x, double len_y, unsigned want, ffe_cone *out,
+                     ffe_local_problem *p)
+{
     double normal[3];
     vec3_cross(axis_x, axis_y, normal);
     double m = vec3_max2(vec3_max_abs(center), vec3_max2(len_x, len_y));
     if (m == 0.0) {
         observer_at_point(axis_x, normal, want, out);
-        return FFE_OK;
+        return 0;
     }
     int e = scale_exponent(m);
     double c[3];
@@ -246,27 +255,26 @@ ffe_status ffe_front_facing_want(const double center[3], const double axis_x[3],
     double y = accurate_dot3(c, axis_y);
     double z = ffe_accurate_det3(c, axis_x, axis_y);
 
-    ffe_local_problem p;
     const double *e1 = axis_x, *e2 = axis_y;
     double e3[3] = {normal[0], normal[1], normal[2]};
     if (ly > lx) {
         /* principal order: (Vy, Vx, -Vz) keeps the frame right-handed */
         e1 = axis_y; e2 = axis_x;
         e3[0] = -e3[0]; e3[1] = -e3[1]; e3[2] = -e3[2];
-        p.l1 = ly; p.l2 = lx; p.x = y; p.y = x; p.z = -z;
+        p->l1 = ly; p->l2 = lx; p->x = y; p->y = x; p->z = -z;
     } else {
-        p.l1 = lx; p.l2 = ly; p.x = x; p.y = y; p.z = z;
+        p->l1 = lx; p->l2 = ly; p->x = x; p->y = y; p->z = z;
     }
-    p.alpha1 = p.l1 * p.l1;
-    p.alpha2 = p.l2 * p.l2;
-    p.gap = (p.l1 - p.l2) * (p.l1 + p.l2);
-    p.rim = (p.z * p.z < FFE_NEGLIGIBLE_SQUARE) ? rim_measure(p.l1, p.l2, p.x, p.y) : 0.0;
-    p.want = want;
+    p->alpha1 = p->l1 * p->l1;
+    p->alpha2 = p->l2 * p->l2;
+    p->gap = (p->l1 - p->l2) * (p->l1 + p->l2);
+    p->rim = (p->z * p->z < FFE_NEGLIGIBLE_SQUARE) ? rim_measure(p->l1, p->l2, p->x, p->y) : 0.0;
+    p->want = want;
 
     ffe_local_cone lc;
-    ffe_solve_local(&p, &lc);
+    ffe_solve_local(p, &lc);
     to_world(&lc, e1, e2, e3, want, out);
-    return FFE_OK;
+    return 1;
 }
 
 ffe_status ffe_check_conjugate(const double center[3], const double a[3], const double b[3],

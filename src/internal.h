@@ -7,6 +7,14 @@
 #define FFE_HIDDEN __attribute__((visibility("hidden")))
 #else
 #define FFE_HIDDEN
+/* The certificate of ffe_front_facing_bounded (proofs/certify.md): given the
+ * scaled local problem and the computed tangents t1 >= t2 of a result of the
+ * generic kind, writes the proved relative bounds (certified = 1), or
+ * certified = 0 when they cannot be proved; omega_error is the solid-angle
+ * kernel's own rounding bound (W-8). */
+FFE_HIDDEN void ffe_certify_tangents(const ffe_local_problem *p, double t1, double t2,
+                                     double omega_error, ffe_error_bound *bound);
+
 #endif
 
 #define FFE_TWO_PI 0x1.921fb54442d18p+2 /* fl(2 pi) */
@@ -49,7 +57,18 @@ FFE_HIDDEN double ffe_cone_omega(double tan_major, double tan_minor);
 
 /* Carlson's R_J(0, y, z, p) for y, z, p > 0, given delta = (p - y)(p - z)
  * (passed in so callers can form it without cancellation). */
-FFE_HIDDEN double ffe_carlson_rj0(double y, double z, double p, double delta);
+FFE_HIDDEN double ffe_carlson_rj0(double y, double z, double p, double delta, int *steps);
+
+/* ffe_cone_omega by the branches with a written rounding bound (W-8), for
+ * A >= B > 0 finite; *rel_error receives that bound. */
+FFE_HIDDEN double ffe_cone_omega_bounded(double tan_major, double tan_minor, double *rel_error);
+
+/* The robust path after validation (ffe_front_facing_want): solves and writes
+ * out; returns 1 with the scaled local problem in *p, or 0 if the observer is
+ * at a point-sized ellipse's center (no local problem). */
+FFE_HIDDEN int ffe_robust_local(const double center[3], const double axis_x[3],
+                                const double axis_y[3], double len_x, double len_y,
+                                unsigned want, ffe_cone *out, ffe_local_problem *p);
 
 /* The published method with a pluggable symmetric 3x3 eigensolver (the
  * benchmark compares the analytic cubic with Jacobi and LAPACK on the same
@@ -59,5 +78,13 @@ typedef int (*ffe_sym3_eigensolver)(double q[3][3], double ev[3], double v_mid[3
 FFE_HIDDEN ffe_status ffe_seed_with_eigensolver(const double center[3], const double axis_x[3],
                                                 const double axis_y[3], double len_x, double len_y,
                                                 ffe_sym3_eigensolver eigensolver, ffe_cone *out);
+
+/* The certificate of ffe_front_facing_bounded (proofs/certify.md): given the
+ * scaled local problem and the computed tangents t1 >= t2 of a result of the
+ * generic kind, writes the proved relative bounds (certified = 1), or
+ * certified = 0 when they cannot be proved; omega_error is the solid-angle
+ * kernel's own rounding bound (W-8). */
+FFE_HIDDEN void ffe_certify_tangents(const ffe_local_problem *p, double t1, double t2,
+                                     double omega_error, ffe_error_bound *bound);
 
 #endif

@@ -37,7 +37,7 @@ static double carlson_rc1(double t)
  */
 static const double rj_deviation_bound = 0x1p-10;
 
-double ffe_carlson_rj0(double y, double z, double p, double delta)
+double ffe_carlson_rj0(double y, double z, double p, double delta, int *steps)
 {
     double x = 0.0;
     double a0 = (x + y + z + 2.0 * p) / 5.0;
@@ -45,7 +45,8 @@ double ffe_carlson_rj0(double y, double z, double p, double delta)
     double dev = fmax(fmax(fabs(a0 - x), fabs(a0 - y)), fmax(fabs(a0 - z), fabs(a0 - p)));
     double x0 = x, y0 = y, z0 = z;
     double sum = 0.0, scale = 1.0; /* scale = 4^-m */
-    for (int m = 0; m < 200; ++m) {
+    int m = 0;
+    for (; m < 200; ++m) {
         if (scale * dev <= rj_deviation_bound * fabs(a))
             break;
         double sx = sqrt(x), sy = sqrt(y), sz = sqrt(z), sp = sqrt(p);
@@ -60,6 +61,8 @@ double ffe_carlson_rj0(double y, double z, double p, double delta)
         p = 0.25 * (p + lambda);
         scale *= 0.25;
     }
+    if (steps)
+        *steps = m;
     double inv = scale / a;
     double X = (a0 - x0) * inv, Y = (a0 - y0) * inv, Z = (a0 - z0) * inv;
     double P = -0.5 * (X + Y + Z);
@@ -148,6 +151,33 @@ static double cone_omega_unclamped(double A, double B)
     if ((1.0 + A * A) * (1.0 + B * B) <= agm_region)
         return omega_agm(A, B);
     /* delta = (p - y)(p - z) with p = 1: (-B^2)(-A^2), formed without cancellation. */
-    double rj = ffe_carlson_rj0(1.0 + B * B, 1.0 + A * A, 1.0, (A * A) * (B * B));
+    double rj = ffe_carlson_rj0(1.0 + B * B, 1.0 + A * A, 1.0, (A * A) * (B * B), NULL);
     return (4.0 / 3.0) * A * B * rj;
+}
+
+/*
+ * The solid angle by the branches whose rounding error has a written bound
+ * (proofs/solid_angle.md, W-8): the closed forms (wedge, small cones) and
+ * Carlson's duplication for everything else (the AGM branch above is faster
+ * in its region but has no such bound). *rel_error bounds
+ * |returned - Omega(A, B)| / Omega(A, B) for the exact Omega of the given
+ * A >= B > 0 (finite B).
+ */
+static const double closed_form_error = 0x1p-50;  /* W-8 (a), (b): 8u and 4u + 2^-58, rounded up */
+
+double ffe_cone_omega_bounded(double A, double B, double *rel_error)
+{
+    if (A > wedge_threshold) {
+        *rel_error = closed_form_error;
+        return clamp_two_pi(4.0 * atan(B));
+    }
+    if (A < small_cone_threshold) {
+        *rel_error = closed_form_error;
+        return FFE_PI * A * B * (1.0 - 0.375 * (A * A + B * B));
+    }
+    int steps = 0;
+    double rj = ffe_carlson_rj0(1.0 + B * B, 1.0 + A * A, 1.0, (A * A) * (B * B), &steps);
+    /* W-8 (c): (40 m + 130) u for m duplication steps, plus the truncation 2^-58 */
+    *rel_error = (40.0 * steps + 130.0) * 0x1p-53 + 0x1p-58;
+    return clamp_two_pi((4.0 / 3.0) * A * B * rj);
 }

@@ -5,6 +5,7 @@
 #include <string.h>
 #include "ffe.h"
 #include "random_frame.h"
+#include "internal.h" /* the certificate's internal entry, for the mutation test */
 
 static int passed, failed;
 
@@ -414,6 +415,79 @@ static void test_batch(void)
           && strstr(ffe_strerror(FFE_CULLED), "not an error") != NULL, "messages of the new statuses");
 }
 
+
+/* ffe_front_facing_bounded (proofs/certify.md): certified on generic input,
+ * never on the kinds left to the exact path, and the certificate rejects
+ * (or bounds honestly) tangents that are wrong by 2^-30. The bounded
+ * solid-angle kernel (Carlson, W-8) and the plain one (AGM where it applies)
+ * are different algorithms: they must agree within the written bound. */
+static unsigned long long certify_state = 99;
+static double certify_uniform(void)
+{
+    certify_state = certify_state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return (double)(certify_state >> 11) * 0x1p-53;
+}
+
+#define FFE_TEST_TOLERANCE 0x1p-40 /* FFE_CERTIFIED_DEFAULT_TOLERANCE (ffe_exact.h) */
+static void test_certify(void)
+{
+    int certified = 0, n = 2000, caught = 0, honest = 1, kernel_ok = 1;
+    for (int i = 0; i < n; ++i) {
+        double vx[3], vy[3], c[3];
+        random_frame(certify_uniform, vx, vy);
+        for (int k = 0; k < 3; ++k)
+            c[k] = 4.0 * certify_uniform() - 2.0;
+        double lx = 0.1 + certify_uniform(), ly = 0.1 + certify_uniform();
+        ffe_cone a, b;
+        ffe_error_bound bound;
+        CHECK(ffe_front_facing_bounded(c, vx, vy, lx, ly, &a, &bound) == FFE_OK, "status");
+        CHECK(ffe_front_facing(c, vx, vy, lx, ly, &b) == FFE_OK, "status");
+        if (!bound.certified)
+            continue;
+        ++certified;
+        /* same result as the plain path; the solid angle by another algorithm */
+        if (!(a.tan_major == b.tan_major && a.tan_minor == b.tan_minor && a.kind == b.kind &&
+              fabs(a.solid_angle - b.solid_angle) <= 2 * bound.solid_angle * b.solid_angle))
+            kernel_ok = 0;
+        /* mutation: a tangent off by 2^-30 must not be certified within less */
+        ffe_local_problem p;
+        ffe_cone scratch;
+        ffe_robust_local(c, vx, vy, lx, ly, FFE_WANT_TANGENTS, &scratch, &p);
+        ffe_error_bound wrong;
+        double t1 = a.tan_major * (1.0 + 0x1p-30), t2 = a.tan_minor;
+        ffe_certify_tangents(&p, t1, t2, 0x1p-50, &wrong);
+        if (!wrong.certified || wrong.tan_major > FFE_TEST_TOLERANCE)
+            ++caught; /* the certified path would fall back */
+        if (wrong.certified && !(wrong.tan_major >= 0x1p-31))
+            honest = 0;
+        ffe_certify_tangents(&p, a.tan_major, a.tan_minor * (1.0 - 0x1p-30), 0x1p-50, &wrong);
+        if (wrong.certified && !(wrong.tan_minor >= 0x1p-31 && wrong.solid_angle >= 0x1p-31))
+            honest = 0;
+    }
+    CHECK(certified >= n * 95 / 100, "certified %d of %d generic inputs", certified, n);
+    CHECK(kernel_ok, "bounded and plain solid-angle kernels disagree beyond the bound");
+    CHECK(honest, "a wrong tangent was certified within less than its error");
+    CHECK(caught == certified, "mutation caught %d of %d", caught, certified);
+    /* the kinds left to the exact path are never certified */
+    const double inplane[3] = {0.5, 0.25, 0.0}, frontal[3] = {0.0, 0.0, 2.0};
+    const double rim[3] = {2.0, 0.0, 0.0}, gen[3] = {0.3, 0.2, 2.0};
+    ffe_cone o;
+    ffe_error_bound bnd;
+    ffe_front_facing_bounded(inplane, EX, EY, 2.0, 1.0, &o, &bnd);
+    CHECK(!bnd.certified && isinf(bnd.tan_major) && o.kind == FFE_KIND_OBSERVER_INSIDE, "inside");
+    ffe_front_facing_bounded(rim, EX, EY, 2.0, 1.0, &o, &bnd);
+    CHECK(!bnd.certified && o.kind == FFE_KIND_OBSERVER_ON_RIM, "rim");
+    ffe_front_facing_bounded(frontal, EX, EY, 1.0, 1.0, &o, &bnd);
+    CHECK(!bnd.certified && o.kind == FFE_KIND_CIRCULAR_CONE, "frontal circle");
+    ffe_front_facing_bounded(gen, EX, EY, 1.0, 0.0, &o, &bnd);
+    CHECK(!bnd.certified && o.kind == FFE_KIND_SEGMENT, "segment");
+    ffe_front_facing_bounded(gen, EX, EY, 1.0, 0.5, &o, &bnd);
+    CHECK(bnd.certified && bnd.tan_major < 0x1p-44 && bnd.solid_angle < 0x1p-42, "generic bound %g %g",
+          bnd.tan_major, bnd.solid_angle);
+    CHECK(ffe_front_facing_bounded(gen, EX, EY, 1.0, 0.5, &o, NULL) == FFE_ERR_NULL_POINTER, "null");
+    CHECK(ffe_front_facing_bounded(gen, EX, EY, -1.0, 0.5, &o, &bnd) == FFE_ERR_NEGATIVE_LENGTH, "neg");
+}
+
 int main(void)
 {
     test_closed_forms();
@@ -424,6 +498,7 @@ int main(void)
     test_want();
     test_bounds();
     test_batch();
+    test_certify();
     printf("%d passed, %d failed\n", passed, failed);
     return failed != 0;
 }

@@ -19,7 +19,9 @@ from ._ffe_cffi import ffi, lib
 
 __all__ = [
     "Cone",
+    "BoundedCone",
     "SeedBreakdown",
+    "front_facing_bounded",
     "front_facing",
     "front_facing_conjugate",
     "solid_angle",
@@ -111,6 +113,29 @@ class Cone:
         return center, a, b
 
 
+@dataclass(frozen=True)
+class BoundedCone(Cone):
+    """Cone with proved relative error bounds (ffe_front_facing_bounded,
+    proofs/certify.md): when certified, kind is the exact kind and
+    |value - exact| <= bound * exact for tan_major, tan_minor and solid_angle
+    (the bounds are inf when not certified). fallback: True when the certified
+    path (method="certified") answered with the exact path. The directions are
+    not covered by the bounds."""
+
+    certified: bool = False
+    tan_major_bound: float = math.inf
+    tan_minor_bound: float = math.inf
+    solid_angle_bound: float = math.inf
+    fallback: bool = False
+
+
+def _bounded_cone(c, b, fallback=False):
+    base = _cone(c)
+    return BoundedCone(**base.__dict__, certified=bool(b.certified),
+                       tan_major_bound=b.tan_major, tan_minor_bound=b.tan_minor,
+                       solid_angle_bound=b.solid_angle, fallback=bool(fallback))
+
+
 _FIELDS_ELLIPSE = ("center", "axis_x", "axis_y", "len_x", "len_y")
 _FIELDS_CONJUGATE = ("center", "a", "b")
 
@@ -169,16 +194,28 @@ def _ellipse_args(center, axis_x, axis_y, len_x, len_y):
     )
 
 
-def front_facing(center, axis_x, axis_y, len_x, len_y, method="robust", want="all") -> Cone:
+def front_facing(center, axis_x, axis_y, len_x, len_y, method="robust", want="all",
+                 tolerance=None) -> Cone:
     """Front-facing ellipse of the ellipse with center `center`, orthonormal
     axis directions axis_x, axis_y and half-lengths len_x, len_y >= 0.
 
-    method="robust" (default): the accurate path. method="seed": the published
-    method, a baseline that is not robust (raises SeedBreakdown where it fails).
+    method="robust" (default): the accurate path. method="certified": a
+    BoundedCone whose kind is the exact kind and whose tangents and solid angle
+    are proved within `tolerance` (relative; default 2^-40) of the exact values:
+    the robust result when its certificate proves it, else the exact path
+    (needs libffe_exact; see ffe.exact). method="seed": the published method, a
+    baseline that is not robust (raises SeedBreakdown where it fails).
     want: "all" (default) or names of WANT ("tangents", "solid_angle", "dir",
     "axes"): only those are computed (robust method only); the others are None.
     Bad input raises ValueError naming the field.
     """
+    if method == "certified":
+        if want != "all":
+            raise ValueError("want: method 'certified' computes everything; use want='all'")
+        from .exact import certified
+        return certified(center, axis_x, axis_y, len_x, len_y, tolerance=tolerance)
+    if tolerance is not None:
+        raise ValueError("tolerance: only for method='certified'")
     args = _ellipse_args(center, axis_x, axis_y, len_x, len_y)
     flags = _want_flags(want)
     out = ffi.new("ffe_cone *")
@@ -189,12 +226,25 @@ def front_facing(center, axis_x, axis_y, len_x, len_y, method="robust", want="al
             raise ValueError("want: method 'seed' computes everything; use want='all'")
         st = lib.ffe_front_facing_seed(*args, out)
     else:
-        raise ValueError("method: must be 'robust' or 'seed', got %r" % (method,))
+        raise ValueError("method: must be 'robust', 'certified' or 'seed', got %r" % (method,))
     if st == lib.FFE_ERR_SEED_BREAKDOWN:
         raise SeedBreakdown(_message(st))
     if st != lib.FFE_OK:
         _raise(st, _FIELDS_ELLIPSE, lib.ffe_check_ellipse, args)
     return _cone(out, flags)
+
+
+def front_facing_bounded(center, axis_x, axis_y, len_x, len_y) -> BoundedCone:
+    """The robust result with its proved a-posteriori error bounds (no exact
+    fallback, libffe only): certified is False where nothing is proved (the
+    kinds other than generic, or an input too ill-conditioned to certify)."""
+    args = _ellipse_args(center, axis_x, axis_y, len_x, len_y)
+    out = ffi.new("ffe_cone *")
+    bound = ffi.new("ffe_error_bound *")
+    st = lib.ffe_front_facing_bounded(*args, out, bound)
+    if st != lib.FFE_OK:
+        _raise(st, _FIELDS_ELLIPSE, lib.ffe_check_ellipse, args)
+    return _bounded_cone(out, bound)
 
 
 def front_facing_conjugate(center, a, b) -> Cone:

@@ -11,8 +11,9 @@ from cffi import FFI
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
-SOURCES = ["src/ffe.c", "src/secular.c", "src/solid_angle.c", "src/seed.c", "src/bounds.c",
-           "src/batch.c"]
+# every C file of src/ is a library source (the Makefile's SRC); the C++ of
+# src/exact/ is the separate libffe_exact
+SOURCES = sorted("src/" + f for f in os.listdir(os.path.join(ROOT, "src")) if f.endswith(".c"))
 
 
 def cdef_from_header(path):

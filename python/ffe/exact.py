@@ -2,6 +2,9 @@
 
 classify(...)      the certified kind, deciding stage by stage (interval
                    arithmetic, then exact rationals), as a dict.
+certified(...)     the certified path: the float result when its a-posteriori
+                   bound proves the tolerance, else the exact path (a
+                   BoundedCone; fallback says which).
 front_facing(...)  correctly rounded tangents and solid angle with their
                    enclosures, as an ExactCone (the fields of Cone; the
                    directions are not computed by the exact path yet: None).
@@ -14,11 +17,14 @@ import math
 from dataclasses import dataclass
 from typing import Optional, Tuple
 
-from . import Cone, _ellipse_args, _FIELDS_ELLIPSE, _message, _raise
+from . import Cone, _bounded_cone, _ellipse_args, _FIELDS_ELLIPSE, _message, _raise, _scalar
 from . import lib as _core
 from ._ffe_exact_cffi import ffi, lib
 
-__all__ = ["classify", "front_facing", "ExactCone", "ExactLimit", "STAGES"]
+__all__ = ["classify", "front_facing", "certified", "ExactCone", "ExactLimit", "STAGES",
+           "DEFAULT_TOLERANCE"]
+
+DEFAULT_TOLERANCE = 2.0 ** -40  # FFE_CERTIFIED_DEFAULT_TOLERANCE
 
 STAGES = {1: "interval", 2: "exact"}
 
@@ -78,3 +84,19 @@ def front_facing(center, axis_x, axis_y, len_x, len_y, max_bits=None) -> ExactCo
         tan_minor_enclosure=(out.tan_minor_lo, out.tan_minor_hi),
         solid_angle_enclosure=(out.solid_angle_lo, out.solid_angle_hi),
         bits=out.bits, stage=STAGES.get(out.stage))
+
+
+def certified(center, axis_x, axis_y, len_x, len_y, tolerance=None):
+    """The certified path (ffe_front_facing_certified): a BoundedCone whose
+    kind is the exact kind and whose tan_major, tan_minor and solid_angle are
+    within `tolerance` (relative, in [2^-52, 2^-10]; default 2^-40) of the
+    exact values, with the bounds achieved and fallback=True when the exact
+    path answered. The directions are the robust path's (not bounded)."""
+    args = _ellipse_args(center, axis_x, axis_y, len_x, len_y)
+    tol = 0.0 if tolerance is None else _scalar("tolerance", tolerance)
+    if tolerance is not None and not (2.0 ** -52 <= tol <= 2.0 ** -10):
+        raise ValueError("tolerance: must be in [2^-52, 2^-10], got %r" % (tolerance,))
+    out = ffi.new("ffe_cone *")
+    info = ffi.new("ffe_certified_info *")
+    _check(lib.ffe_front_facing_certified(*args, tol, out, info), args)
+    return _bounded_cone(out, info.bound, fallback=info.fallback)

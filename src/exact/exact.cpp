@@ -358,6 +358,9 @@ void set_constant(ffe_exact_cone *o, double tmaj, double tmin, double om)
     o->tan_major = o->tan_major_lo = o->tan_major_hi = tmaj;
     o->tan_minor = o->tan_minor_lo = o->tan_minor_hi = tmin;
     o->solid_angle = o->solid_angle_lo = o->solid_angle_hi = om;
+    // pi and 2 pi are not doubles: fl(pi) < pi < next double, likewise 2 pi
+    if (om == 3.141592653589793 || om == 6.283185307179586)
+        o->solid_angle_hi = std::nextafter(om, INFINITY);
 }
 
 std::vector<std::pair<Root, unsigned>> real_roots(const Q &c2, const Q &c1, const Q &c0, int degree)
@@ -538,4 +541,64 @@ extern "C" ffe_status ffe_exact_front_facing(const double center[3], const doubl
     } catch (...) {
         return FFE_ERR_EXACT_LIMIT;
     }
+}
+
+// The certified path: the float result if its certificate proves the
+// tolerance (proofs/certify.md), else the exact path's kind and values.
+extern "C" FFE_API ffe_status ffe_front_facing_certified(const double center[3], const double axis_x[3],
+                                                  const double axis_y[3], double len_x, double len_y,
+                                                  double tolerance, ffe_cone *out,
+                                                  ffe_certified_info *info)
+{
+    ffe_status st = ffe_check_ellipse(center, axis_x, axis_y, len_x, len_y, nullptr);
+    if (st != FFE_OK)
+        return st;
+    if (!out)
+        return FFE_ERR_NULL_POINTER;
+    if (tolerance == 0.0)
+        tolerance = FFE_CERTIFIED_DEFAULT_TOLERANCE;
+    if (!(tolerance >= 0x1p-52 && tolerance <= 0x1p-10))
+        return FFE_ERR_BAD_OPTION;
+    ffe_cone cone;
+    ffe_error_bound b;
+    st = ffe_front_facing_bounded(center, axis_x, axis_y, len_x, len_y, &cone, &b);
+    if (st != FFE_OK)
+        return st;
+    if (b.certified && b.tan_major <= tolerance && b.tan_minor <= tolerance &&
+        b.solid_angle <= tolerance) {
+        *out = cone;
+        if (info) {
+            info->bound = b;
+            info->fallback = 0;
+        }
+        return FFE_OK;
+    }
+    ffe_exact_cone e;
+    st = ffe_exact_front_facing(center, axis_x, axis_y, len_x, len_y, FFE_EXACT_DEFAULT_MAX_BITS, &e);
+    if (st != FFE_OK)
+        return st;
+    cone.kind = e.kind;
+    cone.tan_major = e.tan_major;
+    cone.tan_minor = e.tan_minor;
+    cone.solid_angle = e.solid_angle;
+    if (info) {
+        // correctly rounded: |fl(t) - t| <= 2^-53 |t| (0 for the exact constants 0 and inf);
+        // the solid angle: the rounding of a value in [lo, hi] against any value in it
+        auto rounded = [](double lo, double hi) {
+            return (lo == hi) ? 0.0 : 0x1p-53;
+        };
+        info->bound.certified = 1;
+        info->bound.tan_major = rounded(e.tan_major_lo, e.tan_major_hi);
+        info->bound.tan_minor = rounded(e.tan_minor_lo, e.tan_minor_hi);
+        double w = 0.0;
+        if (e.solid_angle_hi > e.solid_angle_lo) {
+            w = std::fmax(e.solid_angle - e.solid_angle_lo, e.solid_angle_hi - e.solid_angle) /
+                e.solid_angle_lo;
+            w = std::nextafter(w, INFINITY);
+        }
+        info->bound.solid_angle = w;
+        info->fallback = 1;
+    }
+    *out = cone;
+    return FFE_OK;
 }

@@ -31,7 +31,7 @@ def test_cited_proofs_exist():
                 assert os.path.exists(os.path.join(ROOT, path)), (name, path)
                 cited += 1
             # lemma labels: every "X-n" cited next to a proofs/ file exists in one
-            for label in set(re.findall(r"\b((?:S|W|EFT|B|X)-\d+)\b", text)):
+            for label in set(re.findall(r"\b((?:S|W|EFT|B|X|C)-\d+)\b", text)):
                 found = any(label in open(os.path.join(ROOT, "proofs", p)).read()
                             for p in os.listdir(os.path.join(ROOT, "proofs")) if p.endswith(".md"))
                 assert found, (name, label)

@@ -1,0 +1,282 @@
+/*
+ * ffe_front_facing_bounded: the robust result with a rigorous a-posteriori
+ * error bound (proofs/certify.md, C-1..C-6).
+ *
+ * The exact eigenvalues lambda1 > lambda2 > 0 > lambda3 of the dual cone
+ * P = D - c c^T (proofs/secular.md, S-1) are enclosed by counting: for a test
+ * point mu, the sign of the secular function f(mu) = 1 - sum w_i/(d_i - mu),
+ * evaluated in interval arithmetic over enclosures of the exact data, gives the
+ * exact number of eigenvalues below mu (C-1). Test points just below and above
+ * the eigenvalues implied by the computed tangents then enclose each exact
+ * eigenvalue (C-2), the tangents follow from S-3 in interval arithmetic (C-4),
+ * and the solid angle from the tangents' bound and the kernel's written
+ * rounding bound (C-5). Nothing here depends on which branch of the robust
+ * solver produced the result: the certificate checks the answer, not the method.
+ */
+#include <math.h>
+#include "internal.h"
+
+/* Outward rounding without changing the rounding mode (C-3): for x = fl(r),
+ * round to nearest, down(x) <= r <= up(x). */
+static double down(double x) { return x - (fabs(x) * 0x1p-51 + 0x1p-1073); }
+static double up(double x) { return x + (fabs(x) * 0x1p-51 + 0x1p-1073); }
+
+typedef struct interval { double lo, hi; } interval;
+
+/* Enclosure of the exact local coordinates from the computed ones: EFT-5 and
+ * EFT-4 give |computed - exact| <= 1.2 u |computed| barring underflow, and
+ * underflow adds at most 2^-1060 (C-3); 2 u and 2^-1000 are used. */
+static const double coordinate_rel_error = 0x1p-52;
+static const double coordinate_abs_error = 0x1p-1000;
+
+static interval coordinate(double v)
+{
+    double r = up(coordinate_rel_error * fabs(v) + coordinate_abs_error);
+    interval out = {down(v - r), up(v + r)};
+    return out;
+}
+
+/* The scaled half-lengths are exact unless subnormal (error below 2^-1075):
+ * one outward step covers it. */
+static interval length(double l)
+{
+    interval out = {down(l), up(l)};
+    return out;
+}
+
+static interval square(interval v)
+{
+    double a = fabs(v.lo), b = fabs(v.hi);
+    double mx = a > b ? a : b;
+    interval out;
+    out.lo = (v.lo > 0.0 || v.hi < 0.0) ? down((a < b ? a : b) * (a < b ? a : b)) : 0.0;
+    if (out.lo < 0.0)
+        out.lo = 0.0;
+    out.hi = up(mx * mx);
+    return out;
+}
+
+/* Products, quotients and square roots of intervals of positive numbers. */
+static interval mul_pos(interval a, interval b)
+{
+    interval out = {down(a.lo * b.lo), up(a.hi * b.hi)};
+    return out;
+}
+
+static interval div_pos(interval a, interval b)
+{
+    interval out = {down(a.lo / b.hi), up(a.hi / b.lo)};
+    return out;
+}
+
+static interval sqrt_pos(interval a)
+{
+    interval out = {down(sqrt(a.lo)), up(sqrt(a.hi))};
+    return out;
+}
+
+/* The data of the secular function: weights w_i = c_i^2 >= 0 and poles
+ * d_1 = alpha1, d_2 = alpha2, d_3 = 0 (exact), as enclosures. */
+typedef struct secular_data {
+    interval w[3], d[2];
+} secular_data;
+
+/*
+ * Is N(mu), the number of exact eigenvalues of P below mu, <= bound (at_most
+ * = 1) or >= bound (at_most = 0)? Returns 1 if proved, 0 if not (C-1: N(mu) is
+ * n_D(mu) = #{d_i < mu} if f(mu) > 0 and n_D(mu) + 1 if f(mu) < 0). The
+ * secular function is evaluated only when the pole count does not decide.
+ */
+static int count_test(const secular_data *s, double mu, int bound, int at_most)
+{
+    int poles = 0;
+    for (int i = 0; i < 2; ++i) {
+        if (s->d[i].hi < mu)
+            ++poles;
+        else if (!(s->d[i].lo > mu))
+            return 0; /* a pole may coincide with mu */
+    }
+    if (mu > 0.0)
+        ++poles;
+    else if (!(mu < 0.0))
+        return 0;
+    if (at_most) {
+        if (poles + 1 <= bound)
+            return 1;
+        if (poles > bound)
+            return 0;
+    } else {
+        if (poles >= bound)
+            return 1;
+        if (poles + 1 < bound)
+            return 0;
+    }
+    /* sum of w_i / (d_i - mu) over the enclosures, rounded outward */
+    double sum_lo = 0.0, sum_hi = 0.0;
+    for (int i = 0; i < 3; ++i) {
+        interval den;
+        if (i < 2) {
+            den.lo = down(s->d[i].lo - mu);
+            den.hi = up(s->d[i].hi - mu);
+        } else {
+            den.lo = down(-mu);
+            den.hi = up(-mu);
+        }
+        double t_lo, t_hi;
+        if (den.lo > 0.0) {
+            t_lo = down(s->w[i].lo / den.hi);
+            t_hi = up(s->w[i].hi / den.lo);
+        } else if (den.hi < 0.0) {
+            t_lo = down(s->w[i].hi / den.hi);
+            t_hi = up(s->w[i].lo / den.lo);
+        } else {
+            return 0;
+        }
+        sum_lo = down(sum_lo + t_lo);
+        sum_hi = up(sum_hi + t_hi);
+    }
+    double f_lo = down(1.0 - sum_hi), f_hi = up(1.0 - sum_lo);
+    if (!(f_lo == f_lo) || !(f_hi == f_hi))
+        return 0; /* inf - inf from an overflowing term */
+    if (at_most)
+        return f_lo > 0.0 && poles <= bound;
+    return f_hi < 0.0 && poles + 1 >= bound;
+}
+
+/*
+ * Relative half-widths of the test brackets around the eigenvalues implied by
+ * the computed tangents, tried in turn (C-2): the first is about 128 ulp, wide
+ * enough for the interval evaluation's own radius at moderate conditioning;
+ * each next one gives ill-conditioned inputs a coarser but still rigorous bound.
+ */
+static const double bracket_widths[] = {0x1p-46, 0x1p-43, 0x1p-40, 0x1p-34, 0x1p-26};
+
+/* Enclosures of lambda1, lambda2, lambda3 at relative width delta around the
+ * candidates; 1 if all six count tests are proved. */
+static int enclose_eigenvalues(const secular_data *s, const double candidate[3], double delta,
+                               interval lambda[3])
+{
+    double a1 = candidate[0] * (1.0 - delta), b1 = candidate[0] * (1.0 + delta);
+    double a2 = candidate[1] * (1.0 - delta), b2 = candidate[1] * (1.0 + delta);
+    double a3 = candidate[2] * (1.0 + delta), b3 = candidate[2] * (1.0 - delta);
+    /* ascending order lambda3 <= lambda2 <= lambda1: lambda_k in [a, b) iff
+     * N(a) <= k - 1 and N(b) >= k (k = 1 for lambda3) */
+    if (!(count_test(s, a3, 0, 1) && count_test(s, b3, 1, 0) &&
+          count_test(s, a2, 1, 1) && count_test(s, b2, 2, 0) &&
+          count_test(s, a1, 2, 1) && count_test(s, b1, 3, 0)))
+        return 0;
+    lambda[0].lo = a1; lambda[0].hi = b1;
+    lambda[1].lo = a2; lambda[1].hi = b2;
+    lambda[2].lo = a3; lambda[2].hi = b3;
+    return 1;
+}
+
+/* max(|t - lo|, |hi - t|) / lo, rounded up: the relative error of t against
+ * any value in [lo, hi] (lo > 0). */
+static double relative_bound(double t, interval v)
+{
+    double e = fmax(up(t - v.lo), up(v.hi - t));
+    return up(e / v.lo);
+}
+
+static void uncertified(ffe_error_bound *bound)
+{
+    bound->certified = 0;
+    bound->tan_major = INFINITY;
+    bound->tan_minor = INFINITY;
+    bound->solid_angle = INFINITY;
+}
+
+/* The solid angle the robust path reports for a kind without a finite cone. */
+static double kind_solid_angle(ffe_kind kind)
+{
+    switch (kind) {
+    case FFE_KIND_OBSERVER_INSIDE: return FFE_TWO_PI;
+    case FFE_KIND_OBSERVER_ON_RIM: return FFE_PI;
+    default: return 0.0;
+    }
+}
+
+void ffe_certify_tangents(const ffe_local_problem *p, double t1, double t2,
+                          double omega_error, ffe_error_bound *bound)
+{
+    uncertified(bound);
+    if (!(t2 > 0.0) || !(t1 >= t2) || !(t1 < INFINITY))
+        return;
+    interval z = coordinate(p->z);
+    if (!(z.lo > 0.0 || z.hi < 0.0))
+        return; /* the exact height may be zero */
+    interval abs_z = z.lo > 0.0 ? z : (interval){-z.hi, -z.lo};
+    interval l1 = length(p->l1), l2 = length(p->l2);
+    if (!(l2.lo > 0.0))
+        return;
+    secular_data s;
+    s.w[0] = square(coordinate(p->x));
+    s.w[1] = square(coordinate(p->y));
+    s.w[2] = square(z);
+    s.d[0] = square(l1);
+    s.d[1] = square(l2);
+
+    /* C-2: the eigenvalues implied by the computed tangents (S-3):
+     * -lambda3 = m = (l1 l2 |z| / (t1 t2))^(2/3), lambda_i = t_i^2 m. */
+    double q = (p->l1 / t1) * (p->l2 / t2) * fabs(p->z);
+    double cq = cbrt(q), m = cq * cq;
+    double candidate[3] = {t1 * t1 * m, t2 * t2 * m, -m};
+    if (!(m > 0.0) || !(candidate[0] < INFINITY) || !(candidate[1] > 0.0))
+        return;
+    interval lambda[3];
+    int found = 0;
+    for (size_t i = 0; i < sizeof bracket_widths / sizeof bracket_widths[0] && !found; ++i)
+        found = enclose_eigenvalues(&s, candidate, bracket_widths[i], lambda);
+    if (!found || !(lambda[0].lo >= lambda[1].hi))
+        return; /* not enclosed, or lambda1 == lambda2 (a circular cone) not excluded */
+
+    /* C-4: tan_major = lambda1 sqrt(lambda2) / (l1 l2 |z|), tan_minor = lambda2 sqrt(lambda1) / (...) */
+    interval denom = mul_pos(mul_pos(l1, l2), abs_z);
+    interval tan_major = div_pos(mul_pos(lambda[0], sqrt_pos(lambda[1])), denom);
+    interval tan_minor = div_pos(mul_pos(lambda[1], sqrt_pos(lambda[0])), denom);
+    if (!(tan_minor.lo > 0.0) || !(tan_major.hi < INFINITY))
+        return;
+    double e_major = relative_bound(t1, tan_major);
+    double e_minor = relative_bound(t2, tan_minor);
+    double eps = fmax(e_major, e_minor);
+    if (!(eps < 0x1p-10))
+        return;
+    /* C-5: |Omega_computed - Omega| <= (K + 2 eps + eps^2) / (1 - eps)^2 Omega */
+    double one_minus = down(1.0 - eps);
+    double e_omega = up(up(omega_error + up(2.0 * eps + up(eps * eps))) / down(one_minus * one_minus));
+    bound->certified = 1;
+    bound->tan_major = e_major;
+    bound->tan_minor = e_minor;
+    bound->solid_angle = e_omega;
+}
+
+ffe_status ffe_front_facing_bounded(const double center[3], const double axis_x[3],
+                                    const double axis_y[3], double len_x, double len_y,
+                                    ffe_cone *out, ffe_error_bound *bound)
+{
+    ffe_status st = ffe_check_ellipse(center, axis_x, axis_y, len_x, len_y, NULL);
+    if (st != FFE_OK)
+        return st;
+    if (!out || !bound)
+        return FFE_ERR_NULL_POINTER;
+    ffe_local_problem p;
+    ffe_cone cone;
+    int has_local = ffe_robust_local(center, axis_x, axis_y, len_x, len_y,
+                                     FFE_WANT_TANGENTS | FFE_WANT_VECTORS, &cone, &p);
+    uncertified(bound);
+    if (cone.kind != FFE_KIND_GENERIC && cone.kind != FFE_KIND_CIRCULAR_CONE) {
+        cone.solid_angle = kind_solid_angle(cone.kind);
+        *out = cone;
+        return FFE_OK;
+    }
+    double omega_error;
+    cone.solid_angle = ffe_cone_omega_bounded(cone.tan_major, cone.tan_minor, &omega_error);
+    *out = cone;
+    /* C-5: only the generic kind is certified here (an exactly circular cone,
+     * like the flat kinds, is a decision for the exact path); the half-lengths
+     * must be nonzero as given. */
+    if (cone.kind == FFE_KIND_GENERIC && has_local && len_x > 0.0 && len_y > 0.0)
+        ffe_certify_tangents(&p, cone.tan_major, cone.tan_minor, omega_error, bound);
+    return FFE_OK;
+}
