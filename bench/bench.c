@@ -142,6 +142,23 @@ static ffe_status exact_path(const double *c, const double *x, const double *y, 
     return FFE_OK;
 }
 
+/* The certified path at its default tolerance (the exact path where the
+ * certificate does not prove it): its fallbacks are counted in fallback.tsv. */
+static ffe_status certified_path(const double *c, const double *x, const double *y, double a,
+                                 double b, ffe_cone *o)
+{
+    return ffe_front_facing_certified(c, x, y, a, b, 0.0, o, NULL);
+}
+
+static ffe_status bounded_path(const double *c, const double *x, const double *y, double a,
+                               double b, ffe_cone *o)
+{
+    ffe_error_bound bound;
+    ffe_status st = ffe_front_facing_bounded(c, x, y, a, b, o, &bound);
+    o->solid_angle += bound.solid_angle; /* consumed */
+    return st;
+}
+
 static ffe_status bounds_only(const double *c, const double *x, const double *y, double a,
                               double b, ffe_cone *o)
 {
@@ -160,6 +177,8 @@ static const struct {
     {"robust_tangents_solid_angle", robust_tangents_sa, 0},
     {"robust_tangents_solid_angle_dir", robust_tangents_sa_dir, 0},
     {"bounds_only", bounds_only, 0},
+    {"bounded", bounded_path, 0},
+    {"certified", certified_path, 1},
     {"seed_analytic", ffe_front_facing_seed, 1},
     {"seed_jacobi", bench_seed_jacobi, 1},
     {"seed_dsyevr", bench_seed_dsyevr, 1},
@@ -167,9 +186,16 @@ static const struct {
     {"exact", exact_path, 1},
 };
 /* the exact path is timed on the first EXACT_TIMED inputs only (about a
- * millisecond each) */
-enum { EXACT_TIMED = 300 };
+ * millisecond each), the certified path (which falls back to it) on the
+ * first CERTIFIED_TIMED */
+enum { EXACT_TIMED = 300, CERTIFIED_TIMED = 10000 };
 enum { NMETHODS = sizeof methods / sizeof methods[0] };
+
+static size_t timed_count(method_fn fn, size_t n)
+{
+    size_t k = fn == exact_path ? EXACT_TIMED : fn == certified_path ? CERTIFIED_TIMED : n;
+    return k < n ? k : n;
+}
 
 static double fold(const ffe_cone *c)
 {
@@ -280,6 +306,13 @@ int main(int argc, char **argv)
         return 1;
     }
     fprintf(tf, "# method\tscene\tmedian_ns\tmin_ns\tmax_ns\treps\tn\n");
+    snprintf(path, sizeof path, "%s/fallback.tsv", dir);
+    FILE *ff = fopen(path, "w");
+    if (!ff) {
+        perror(path);
+        return 1;
+    }
+    fprintf(ff, "# scene\tn\tfallbacks\tnot_generic\tnot_proved\tabove_tolerance\n");
     double sink = 0.0;
     for (int s = 0; s < NSCENES; ++s) {
         for (size_t i = 0; i < n; ++i)
@@ -292,14 +325,32 @@ int main(int argc, char **argv)
             a.ly[i] = in[i].ly;
         }
         write_sample(dir, s, in, SAMPLE);
+        /* the certified path's exact fallbacks over all n inputs: the kind is
+         * not certifiable, the certificate fails, or its bound misses the tolerance */
+        size_t not_generic = 0, not_proved = 0, above = 0;
+        for (size_t i = 0; i < n; ++i) {
+            ffe_cone c;
+            ffe_error_bound bnd;
+            ffe_front_facing_bounded(in[i].c, in[i].vx, in[i].vy, in[i].lx, in[i].ly, &c, &bnd);
+            if (c.kind != FFE_KIND_GENERIC)
+                ++not_generic;
+            else if (!bnd.certified)
+                ++not_proved;
+            else if (fmax(bnd.tan_major, fmax(bnd.tan_minor, bnd.solid_angle)) >
+                     FFE_CERTIFIED_DEFAULT_TOLERANCE)
+                ++above;
+        }
+        fprintf(ff, "%s\t%zu\t%zu\t%zu\t%zu\t%zu\n", scenes[s], n, not_generic + not_proved + above,
+                not_generic, not_proved, above);
+        fflush(ff);
         double t[NMETHODS + 2][MAX_REPS];
         for (int m = 0; m < NMETHODS; ++m) /* warm-up */
-            (void)time_method(methods[m].fn, in, methods[m].fn == exact_path ? EXACT_TIMED : n, &sink);
+            (void)time_method(methods[m].fn, in, timed_count(methods[m].fn, n), &sink);
         (void)time_batch(&a, n, 1, &sink);
         (void)time_batch(&a, n, 2, &sink);
         for (int r = 0; r < reps; ++r) {
             for (int m = 0; m < NMETHODS; ++m)
-                t[m][r] = time_method(methods[m].fn, in, methods[m].fn == exact_path ? EXACT_TIMED : n, &sink);
+                t[m][r] = time_method(methods[m].fn, in, timed_count(methods[m].fn, n), &sink);
             t[NMETHODS][r] = time_batch(&a, n, 1, &sink);
             t[NMETHODS + 1][r] = time_batch(&a, n, 2, &sink);
         }
@@ -309,12 +360,13 @@ int main(int argc, char **argv)
             const char *name = m < NMETHODS ? methods[m].name
                                             : (m == NMETHODS ? "batch_1_thread" : "batch_2_threads");
             fprintf(tf, "%s\t%s\t%.2f\t%.2f\t%.2f\t%d\t%zu\n", name, scenes[s], st[0], st[1], st[2],
-                    reps, m < NMETHODS && methods[m].fn == exact_path ? (size_t)EXACT_TIMED : n);
+                    reps, m < NMETHODS ? timed_count(methods[m].fn, n) : n);
         }
         fflush(tf);
         fprintf(stderr, "bench: scene %s done\n", scenes[s]);
     }
     fclose(tf);
+    fclose(ff);
     printf("checksum %.17g\n", sink);
     free(in);
     free(a.c); free(a.vx); free(a.vy); free(a.lx); free(a.ly); free(a.out); free(a.st);

@@ -35,7 +35,7 @@ import oracle  # noqa: E402
 
 NO_DIGIT = 2.0 ** 52
 SCENES = ["generic", "far", "near_edge_on", "disks", "near_circles", "thin"]
-SAMPLED = ["robust", "seed_analytic", "seed_jacobi", "seed_dsyevr", "ltc_blinn", "exact"]
+SAMPLED = ["robust", "certified", "seed_analytic", "seed_jacobi", "seed_dsyevr", "ltc_blinn", "exact"]
 LABELS = {
     "robust": "robust (this library)",
     "robust_tangents": "robust, tangents only",
@@ -47,6 +47,8 @@ LABELS = {
     "seed_dsyevr": "published, LAPACK dsyevr",
     "ltc_blinn": "LTC shaders, Blinn cubic",
     "exact": "exact path (libffe_exact, CGAL)",
+    "certified": "certified (bound, else exact)",
+    "bounded": "robust + a-posteriori bound",
     "batch_1_thread": "robust batch, 1 thread",
     "batch_2_threads": "robust batch, 2 threads",
 }
@@ -143,7 +145,7 @@ def plot(results, path):
     import matplotlib.pyplot as plt
 
     markers = {"robust": "o", "seed_analytic": "s", "seed_jacobi": "^", "seed_dsyevr": "D",
-               "ltc_blinn": "v", "exact": "*"}
+               "ltc_blinn": "v", "exact": "*", "certified": "P"}
     colors = dict(zip(SCENES, ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b"]))
     fig, ax = plt.subplots(figsize=(11, 6.2))
     for r in results["errors"]:
@@ -222,9 +224,19 @@ def main():
         base = tindex[("seed_analytic", s)]["median_ns"]
         results["ratios"][s] = {m: tindex[(m, s)]["median_ns"] / base
                                 for m in LABELS if (m, s) in tindex}
+    fallback = {}
+    for line in open(os.path.join(args.outdir, "fallback.tsv")):
+        if line.startswith("#"):
+            continue
+        scene, n, fb, not_generic, not_proved, above = line.split("\t")
+        fallback[scene] = {"n": int(n), "fallbacks": int(fb), "not_generic": int(not_generic),
+                           "not_proved": int(not_proved), "above_tolerance": int(above)}
+    results["fallback"] = fallback
     eindex = {(r["method"], r["scene"]): r for r in results["errors"]}
     results["targets"] = {
         "robust_over_seed_generic": results["ratios"]["generic"]["robust"],
+        "certified_over_robust_generic": tindex[("certified", "generic")]["median_ns"]
+        / tindex[("robust", "generic")]["median_ns"],
         "disks_over_generic": tindex[("robust", "disks")]["median_ns"] / tindex[("robust", "generic")]["median_ns"],
         "accuracy_gain_far": eindex[("seed_analytic", "far")]["max_ulp"] / max(1.0, eindex[("robust", "far")]["max_ulp"]),
         "accuracy_gain_near_edge_on": eindex[("seed_analytic", "near_edge_on")]["max_ulp"]
@@ -253,6 +265,9 @@ def write_markdown(results, tindex, path):
              % (tg["robust_over_seed_generic"], tg["accuracy_gain_far"], tg["accuracy_gain_near_edge_on"],
                 tg["disks_over_generic"]))
     L.append("")
+    L.append("Certified path: certified / robust on generic = **%.2f** (target <= 1.5)."
+             % tg["certified_over_robust_generic"])
+    L.append("")
     L.append("| scene | method | ns (min-max) | / published analytic | median ulp | max ulp | max ulp/kappa | no result or non-finite |")
     L.append("|---|---|---|---|---|---|---|---|")
     for r in results["errors"]:
@@ -264,7 +279,7 @@ def write_markdown(results, tindex, path):
     L.append("Output subsets and batch (robust path; the values are bit-identical to the full "
              "result, so the errors are those of `robust` above):")
     L.append("")
-    extra = ["robust", "robust_tangents", "robust_tangents_solid_angle", "robust_tangents_solid_angle_dir",
+    extra = ["robust", "bounded", "certified", "robust_tangents", "robust_tangents_solid_angle", "robust_tangents_solid_angle_dir",
              "bounds_only", "batch_1_thread", "batch_2_threads"]
     L.append("| method | " + " | ".join(s.replace("_", " ") for s in SCENES) + " |")
     L.append("|---|" + "---|" * len(SCENES))
@@ -277,7 +292,20 @@ def write_markdown(results, tindex, path):
         L.append("| %s | %s |" % (LABELS[m], " | ".join(cells)))
     L.append("")
     L.append("(in parentheses: relative to the full robust result in the same scene; batch rows are "
-             "wall time per ellipse, so 2 threads show the parallel speed-up.)")
+             "wall time per ellipse, so 2 threads show the parallel speed-up; the certified "
+             "row is timed on the first 10000 inputs of each scene.)")
+    L.append("")
+    L.append("Exact fallbacks of the certified path (default tolerance 2^-40), over all inputs "
+             "of each scene: the float kind is not generic (in-plane, circular, segment), the "
+             "certificate cannot be proved, or its bound exceeds the tolerance.")
+    L.append("")
+    L.append("| scene | inputs | fallback rate | not generic | not proved | above tolerance |")
+    L.append("|---|---|---|---|---|---|")
+    for s in SCENES:
+        f = results["fallback"][s]
+        L.append("| %s | %d | %.3f%% | %d | %d | %d |" % (
+            s.replace("_", " "), f["n"], 100.0 * f["fallbacks"] / f["n"], f["not_generic"],
+            f["not_proved"], f["above_tolerance"]))
     open(path, "w").write("\n".join(L) + "\n")
 
 

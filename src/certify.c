@@ -44,18 +44,6 @@ static interval length(double l)
     return out;
 }
 
-static interval square(interval v)
-{
-    double a = fabs(v.lo), b = fabs(v.hi);
-    double mx = a > b ? a : b;
-    interval out;
-    out.lo = (v.lo > 0.0 || v.hi < 0.0) ? down((a < b ? a : b) * (a < b ? a : b)) : 0.0;
-    if (out.lo < 0.0)
-        out.lo = 0.0;
-    out.hi = up(mx * mx);
-    return out;
-}
-
 /* Products, quotients and square roots of intervals of positive numbers. */
 static interval mul_pos(interval a, interval b)
 {
@@ -75,31 +63,40 @@ static interval sqrt_pos(interval a)
     return out;
 }
 
-/* The data of the secular function: weights w_i = c_i^2 >= 0 and poles
- * d_1 = alpha1, d_2 = alpha2, d_3 = 0 (exact), as enclosures. */
+/* The data of the secular function in midpoint-radius form: computed weights
+ * w_i = fl(c_i^2) and poles d_1 = fl(alpha1), d_2 = fl(alpha2) (d_3 = 0 exact)
+ * with absolute radii containing the exact values (C-3). */
 typedef struct secular_data {
-    interval w[3], d[2];
+    double w[3], w_rad[3], d[2], d_rad[2];
 } secular_data;
+
+/* Inflation of a radius for the roundings in its own evaluation (a few
+ * operations, each within u; C-3). */
+static const double radius_inflation = 1.0 + 0x1p-20;
 
 /*
  * Is N(mu), the number of exact eigenvalues of P below mu, <= bound (at_most
  * = 1) or >= bound (at_most = 0)? Returns 1 if proved, 0 if not (C-1: N(mu) is
  * n_D(mu) = #{d_i < mu} if f(mu) > 0 and n_D(mu) + 1 if f(mu) < 0). The
- * secular function is evaluated only when the pole count does not decide.
+ * secular function is evaluated only when the pole count does not decide,
+ * with one division per term and the radius of C-3.
  */
 static int count_test(const secular_data *s, double mu, int bound, int at_most)
 {
+    double den[3], den_rad[3];
     int poles = 0;
     for (int i = 0; i < 2; ++i) {
-        if (s->d[i].hi < mu)
-            ++poles;
-        else if (!(s->d[i].lo > mu))
+        den[i] = s->d[i] - mu;
+        den_rad[i] = (s->d_rad[i] + 0x1p-53 * fabs(den[i])) * radius_inflation;
+        if (!(den_rad[i] < fabs(den[i])))
             return 0; /* a pole may coincide with mu */
+        poles += den[i] < 0.0;
     }
-    if (mu > 0.0)
-        ++poles;
-    else if (!(mu < 0.0))
+    den[2] = -mu;
+    den_rad[2] = 0.0;
+    if (mu == 0.0)
         return 0;
+    poles += mu > 0.0;
     if (at_most) {
         if (poles + 1 <= bound)
             return 1;
@@ -111,36 +108,29 @@ static int count_test(const secular_data *s, double mu, int bound, int at_most)
         if (poles + 1 < bound)
             return 0;
     }
-    /* sum of w_i / (d_i - mu) over the enclosures, rounded outward */
-    double sum_lo = 0.0, sum_hi = 0.0;
+    /* f = 1 - sum t_i, t_i = w_i / den_i, each within rad_i of the exact term */
+    double sum = 0.0, abs_sum = 0.0, rad = 0.0;
     for (int i = 0; i < 3; ++i) {
-        interval den;
-        if (i < 2) {
-            den.lo = down(s->d[i].lo - mu);
-            den.hi = up(s->d[i].hi - mu);
-        } else {
-            den.lo = down(-mu);
-            den.hi = up(-mu);
-        }
-        double t_lo, t_hi;
-        if (den.lo > 0.0) {
-            t_lo = down(s->w[i].lo / den.hi);
-            t_hi = up(s->w[i].hi / den.lo);
-        } else if (den.hi < 0.0) {
-            t_lo = down(s->w[i].hi / den.hi);
-            t_hi = up(s->w[i].lo / den.lo);
-        } else {
+        double inv = 1.0 / den[i];
+        double t = s->w[i] * inv;
+        double ainv = fabs(inv);
+        double rel_den = den_rad[i] * ainv * (1.0 + 0x1p-52);
+        if (!(rel_den < 0.5))
             return 0;
-        }
-        sum_lo = down(sum_lo + t_lo);
-        sum_hi = up(sum_hi + t_hi);
+        /* the exact term minus w/den is at most (w_rad + w rel_den) / (|den| (1 - rel_den)) */
+        rad += (s->w_rad[i] + s->w[i] * rel_den) * ainv * (1.0 + 0x1p-52) / (1.0 - rel_den);
+        sum += t;
+        abs_sum += fabs(t);
     }
-    double f_lo = down(1.0 - sum_hi), f_hi = up(1.0 - sum_lo);
-    if (!(f_lo == f_lo) || !(f_hi == f_hi))
-        return 0; /* inf - inf from an overflowing term */
+    double f = 1.0 - sum;
+    /* the two roundings of t_i (2.01 u |t_i|), the summation and the final
+     * subtraction (3 u (1 + sum |t_i|)) */
+    rad = (rad + 0x1p-53 * (5.02 * abs_sum + 3.01)) * radius_inflation;
+    if (!(rad < INFINITY) || !(f == f))
+        return 0;
     if (at_most)
-        return f_lo > 0.0 && poles <= bound;
-    return f_hi < 0.0 && poles + 1 >= bound;
+        return f > rad && poles <= bound;
+    return f < -rad && poles + 1 >= bound;
 }
 
 /*
@@ -211,11 +201,19 @@ void ffe_certify_tangents(const ffe_local_problem *p, double t1, double t2,
     if (!(l2.lo > 0.0))
         return;
     secular_data s;
-    s.w[0] = square(coordinate(p->x));
-    s.w[1] = square(coordinate(p->y));
-    s.w[2] = square(z);
-    s.d[0] = square(l1);
-    s.d[1] = square(l2);
+    const double coord[3] = {p->x, p->y, p->z};
+    for (int i = 0; i < 3; ++i) {
+        /* |x* - x| <= e (C-3); |x*^2 - fl(x^2)| <= e (2|x| + e) + u x^2 */
+        double ax = fabs(coord[i]);
+        double e = (coordinate_rel_error * ax + coordinate_abs_error) * radius_inflation;
+        s.w[i] = coord[i] * coord[i];
+        s.w_rad[i] = (e * (2.0 * ax + e) + 0x1p-53 * s.w[i] + 0x1p-1074) * radius_inflation;
+    }
+    /* l1, l2 exact unless subnormal (error < 2^-1075): |l*^2 - fl(l^2)| <= u l^2 + 2^-1070 */
+    s.d[0] = p->alpha1;
+    s.d[1] = p->alpha2;
+    for (int i = 0; i < 2; ++i)
+        s.d_rad[i] = (0x1p-53 * s.d[i] + 0x1p-1070) * radius_inflation;
 
     /* C-2: the eigenvalues implied by the computed tangents (S-3):
      * -lambda3 = m = (l1 l2 |z| / (t1 t2))^(2/3), lambda_i = t_i^2 m. */
