@@ -237,14 +237,19 @@ def test_bad_conjugate_and_tangents():
 @given(st.one_of(generic, circles, thin), st.floats(-0.9, 0.9))
 def test_conjugate_diameters_of_a_sheared_disk(case, t):
     """Any pair of conjugate semi-diameters of the same ellipse gives the same
-    cone: a = cos(t) A + sin(t) B, b = -sin(t) A + cos(t) B."""
+    cone: a = cos(t) A + sin(t) B, b = -sin(t) A + cos(t) B. The rounded a, b
+    describe a slightly different ellipse: componentwise errors of u max(lx, ly)
+    move |a x b| = lx ly by u max^2, i.e. the half-lengths by up to
+    u max/min relatively (a thin ellipse at lx/ly = 1e5 moves by 1e-11), so the
+    tolerance carries that factor."""
     c, vx, vy, lx, ly = case
+    rel_tol = 1e-12 * max(1.0, max(lx, ly) / min(lx, ly))
     A = [lx * v for v in vx]
     B = [ly * v for v in vy]
     a = [math.cos(t) * p + math.sin(t) * q for p, q in zip(A, B)]
     b = [-math.sin(t) * p + math.cos(t) * q for p, q in zip(A, B)]
     r = ffe.front_facing(*case)
     s = ffe.front_facing_conjugate(c, a, b)
-    assert math.isclose(s.tan_major, r.tan_major, rel_tol=1e-12)
-    assert math.isclose(s.tan_minor, r.tan_minor, rel_tol=1e-12)
+    assert math.isclose(s.tan_major, r.tan_major, rel_tol=rel_tol)
+    assert math.isclose(s.tan_minor, r.tan_minor, rel_tol=rel_tol)
     assert angle_ulps(r.dir, s.dir) <= 1e4
