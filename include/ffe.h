@@ -160,9 +160,9 @@ typedef struct ffe_error_bound {
  * the kind rigorously (the inputs read as exact rationals, as by the exact
  * path, ffe_exact.h). Only the generic kind can be certified: circular cones,
  * the observer in the plane, segments and points are left to the exact path
- * (certified = 0). Values as ffe_front_facing, except that the solid angle is
- * evaluated by the branches with a written rounding bound (W-8), which may
- * differ from ffe_front_facing's in the last bits. Same inputs and checks. */
+ * (certified = 0). Values identical, bit for bit, to ffe_front_facing's (every
+ * branch of the solid angle has a written rounding bound, W-8). Same inputs and
+ * checks. */
 FFE_API ffe_status ffe_front_facing_bounded(const double center[3], const double axis_x[3],
                                     const double axis_y[3], double len_x, double len_y,
                                     ffe_cone *out, ffe_error_bound *bound);

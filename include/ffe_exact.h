@@ -57,6 +57,14 @@ typedef struct ffe_exact_cone {
     double solid_angle_lo, solid_angle_hi;
     int bits;          /* the working precision at which all roundings were decided */
     int stage;         /* the classification's deciding stage */
+    /* Directions (proofs/exact.md, X-5), each component correctly rounded: the
+     * robust path's construction in exact arithmetic (local eigenvectors mapped
+     * through the axes as given, major orthogonalized against dir, minor =
+     * dir x major, all normalized). directions: 2 for dir, major, minor (the
+     * generic kind), 1 for dir only (a circular cone: major, minor NaN), 0 for
+     * none (the other kinds, or a rounding undecided at max_bits: NaN). */
+    int directions;
+    double dir[3], major[3], minor[3];
 } ffe_exact_cone;
 
 #define FFE_EXACT_DEFAULT_MAX_BITS 4096
@@ -72,8 +80,9 @@ FFE_API ffe_status ffe_exact_front_facing(const double center[3], const double a
  * (correctly rounded tangents; the solid angle within its X-3 enclosure).
  * Either way the kind is the exact kind and the three values are within
  * tolerance of the exact values, relatively; info->bound holds the bounds
- * achieved. The directions are the robust path's in both cases (not covered
- * by the bound). tolerance: 0 for FFE_CERTIFIED_DEFAULT_TOLERANCE, else in
+ * achieved. Directions: the robust path's when certified (not covered by the
+ * bound); on fallback the exact path's correctly rounded ones where it has
+ * them (X-5), else the robust path's. tolerance: 0 for FFE_CERTIFIED_DEFAULT_TOLERANCE, else in
  * [2^-52, 2^-10] (FFE_ERR_BAD_OPTION otherwise; below about 2^-43 every
  * generic input falls back to the exact path). info may be NULL.
  * FFE_ERR_EXACT_LIMIT as ffe_exact_front_facing (fallback only). */

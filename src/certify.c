@@ -2,7 +2,7 @@
  * ffe_front_facing_bounded: the robust result with a rigorous a-posteriori
  * error bound (proofs/certify.md, C-1..C-6).
  *
- * The exact eigenvalues lambda1 > lambda2 > 0 > lambda3 of the dual cone
+ * The exact eigenvalues lambda1 > lambda2 > 0 of the dual cone
  * P = D - c c^T (proofs/secular.md, S-1) are enclosed by counting: for a test
  * point mu, the sign of the secular function f(mu) = 1 - sum w_i/(d_i - mu),
  * evaluated in interval arithmetic over enclosures of the exact data, gives the
@@ -141,23 +141,21 @@ static int count_test(const secular_data *s, double mu, int bound, int at_most)
  */
 static const double bracket_widths[] = {0x1p-46, 0x1p-43, 0x1p-40, 0x1p-34, 0x1p-26};
 
-/* Enclosures of lambda1, lambda2, lambda3 at relative width delta around the
- * candidates; 1 if all six count tests are proved. */
-static int enclose_eigenvalues(const secular_data *s, const double candidate[3], double delta,
-                               interval lambda[3])
+/* Enclosures of lambda1 and lambda2 at relative width delta around the
+ * candidates; 1 if all four count tests are proved. lambda3 is not needed:
+ * S-3 gives the tangents from lambda1, lambda2 and z alone (C-4). */
+static int enclose_eigenvalues(const secular_data *s, const double candidate[2], double delta,
+                               interval lambda[2])
 {
     double a1 = candidate[0] * (1.0 - delta), b1 = candidate[0] * (1.0 + delta);
     double a2 = candidate[1] * (1.0 - delta), b2 = candidate[1] * (1.0 + delta);
-    double a3 = candidate[2] * (1.0 + delta), b3 = candidate[2] * (1.0 - delta);
     /* ascending order lambda3 <= lambda2 <= lambda1: lambda_k in [a, b) iff
-     * N(a) <= k - 1 and N(b) >= k (k = 1 for lambda3) */
-    if (!(count_test(s, a3, 0, 1) && count_test(s, b3, 1, 0) &&
-          count_test(s, a2, 1, 1) && count_test(s, b2, 2, 0) &&
+     * N(a) <= k - 1 and N(b) >= k (k = 2 for lambda2, 3 for lambda1) */
+    if (!(count_test(s, a2, 1, 1) && count_test(s, b2, 2, 0) &&
           count_test(s, a1, 2, 1) && count_test(s, b1, 3, 0)))
         return 0;
     lambda[0].lo = a1; lambda[0].hi = b1;
     lambda[1].lo = a2; lambda[1].hi = b2;
-    lambda[2].lo = a3; lambda[2].hi = b3;
     return 1;
 }
 
@@ -219,10 +217,10 @@ void ffe_certify_tangents(const ffe_local_problem *p, double t1, double t2,
      * -lambda3 = m = (l1 l2 |z| / (t1 t2))^(2/3), lambda_i = t_i^2 m. */
     double q = (p->l1 / t1) * (p->l2 / t2) * fabs(p->z);
     double cq = cbrt(q), m = cq * cq;
-    double candidate[3] = {t1 * t1 * m, t2 * t2 * m, -m};
+    double candidate[2] = {t1 * t1 * m, t2 * t2 * m};
     if (!(m > 0.0) || !(candidate[0] < INFINITY) || !(candidate[1] > 0.0))
         return;
-    interval lambda[3];
+    interval lambda[2];
     int found = 0;
     for (size_t i = 0; i < sizeof bracket_widths / sizeof bracket_widths[0] && !found; ++i)
         found = enclose_eigenvalues(&s, candidate, bracket_widths[i], lambda);

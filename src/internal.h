@@ -59,8 +59,8 @@ FFE_HIDDEN double ffe_cone_omega(double tan_major, double tan_minor);
  * (passed in so callers can form it without cancellation). */
 FFE_HIDDEN double ffe_carlson_rj0(double y, double z, double p, double delta, int *steps);
 
-/* ffe_cone_omega by the branches with a written rounding bound (W-8), for
- * A >= B > 0 finite; *rel_error receives that bound. */
+/* ffe_cone_omega (the same value) with the written rounding bound of its
+ * branch (W-8) in *rel_error, for A >= B >= 0 finite. */
 FFE_HIDDEN double ffe_cone_omega_bounded(double tan_major, double tan_minor, double *rel_error);
 
 /* The robust path after validation (ffe_front_facing_want): solves and writes

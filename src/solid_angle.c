@@ -101,11 +101,14 @@ static const double small_cone_threshold = 0x1p-26;
  */
 static const double agm_region = 9.0;
 
-static double omega_agm(double A, double B)
+/* *steps: the number of AGM steps taken, or -1 if the stopping test was not
+ * met within the loop's bound (not observed in the region; W-8 (d)). */
+static double omega_agm(double A, double B, int *steps)
 {
     double y = 1.0 + B * B, z = 1.0 + A * A;
     double a = 1.0, g = sqrt(y / z), pp = 1.0 / z, p = sqrt(pp);
     double q = 1.0, sum = 1.0;
+    *steps = -1;
     for (int n = 0; n < 12; ++n) {
         double ag = a * g;
         double eps = (pp - ag) / (pp + ag);
@@ -116,8 +119,10 @@ static double omega_agm(double A, double B)
         double an = 0.5 * (a + g);
         g = sqrt(ag);
         a = an;
-        if (fabs(q) <= 0x1p-56 * sum && a - g <= 0x1p-27 * a)
+        if (fabs(q) <= 0x1p-56 * sum && a - g <= 0x1p-27 * a) {
+            *steps = n + 1;
             break;
+        }
     }
     /* after the loop |a - g| <= 2^-27 a, so one more arithmetic mean is M to
      * within (a - g)^2 / (8a) <= 2^-57 a */
@@ -133,51 +138,61 @@ static double clamp_two_pi(double omega)
     return omega > FFE_TWO_PI ? FFE_TWO_PI : omega;
 }
 
-static double cone_omega_unclamped(double A, double B);
+/*
+ * Written rounding bounds of the branches (proofs/solid_angle.md, W-8):
+ * closed forms 2^-50; Carlson's duplication (40 m + 130) u + 2^-58 for m
+ * steps; the AGM (6 n^2 + 50 n + 60) u + 2^-56 for n steps.
+ */
+static const double closed_form_error = 0x1p-50;
+
+static double carlson_error(int steps)
+{
+    return (40.0 * steps + 130.0) * 0x1p-53 + 0x1p-58;
+}
+
+static double agm_error(int steps)
+{
+    return (6.0 * steps * steps + 50.0 * steps + 60.0) * 0x1p-53 + 0x1p-56;
+}
+
+/* rel_error (may be NULL): the branch's bound on |returned - Omega| / Omega */
+static double cone_omega_unclamped(double A, double B, double *rel_error);
 
 double ffe_cone_omega(double A, double B)
 {
-    return clamp_two_pi(cone_omega_unclamped(A, B));
+    return clamp_two_pi(cone_omega_unclamped(A, B, NULL));
 }
 
-static double cone_omega_unclamped(double A, double B)
+double ffe_cone_omega_bounded(double A, double B, double *rel_error)
 {
-    if (B == 0.0)
+    return clamp_two_pi(cone_omega_unclamped(A, B, rel_error));
+}
+
+static double cone_omega_unclamped(double A, double B, double *rel_error)
+{
+    double ignored;
+    if (!rel_error)
+        rel_error = &ignored;
+    *rel_error = closed_form_error;
+    if (B == 0.0) {
+        *rel_error = 0.0;
         return 0.0;
+    }
     if (A > wedge_threshold)
         return isinf(B) ? FFE_TWO_PI : 4.0 * atan(B);
     if (A < small_cone_threshold)
         return FFE_PI * A * B * (1.0 - 0.375 * (A * A + B * B));
-    if ((1.0 + A * A) * (1.0 + B * B) <= agm_region)
-        return omega_agm(A, B);
-    /* delta = (p - y)(p - z) with p = 1: (-B^2)(-A^2), formed without cancellation. */
-    double rj = ffe_carlson_rj0(1.0 + B * B, 1.0 + A * A, 1.0, (A * A) * (B * B), NULL);
-    return (4.0 / 3.0) * A * B * rj;
-}
-
-/*
- * The solid angle by the branches whose rounding error has a written bound
- * (proofs/solid_angle.md, W-8): the closed forms (wedge, small cones) and
- * Carlson's duplication for everything else (the AGM branch above is faster
- * in its region but has no such bound). *rel_error bounds
- * |returned - Omega(A, B)| / Omega(A, B) for the exact Omega of the given
- * A >= B > 0 (finite B).
- */
-static const double closed_form_error = 0x1p-50;  /* W-8 (a), (b): 8u and 4u + 2^-58, rounded up */
-
-double ffe_cone_omega_bounded(double A, double B, double *rel_error)
-{
-    if (A > wedge_threshold) {
-        *rel_error = closed_form_error;
-        return clamp_two_pi(4.0 * atan(B));
-    }
-    if (A < small_cone_threshold) {
-        *rel_error = closed_form_error;
-        return FFE_PI * A * B * (1.0 - 0.375 * (A * A + B * B));
-    }
     int steps = 0;
+    if ((1.0 + A * A) * (1.0 + B * B) <= agm_region) {
+        double omega = omega_agm(A, B, &steps);
+        if (steps > 0) {
+            *rel_error = agm_error(steps);
+            return omega;
+        }
+        /* not converged within the loop's bound: no written bound, use Carlson */
+    }
+    /* delta = (p - y)(p - z) with p = 1: (-B^2)(-A^2), formed without cancellation. */
     double rj = ffe_carlson_rj0(1.0 + B * B, 1.0 + A * A, 1.0, (A * A) * (B * B), &steps);
-    /* W-8 (c): (40 m + 130) u for m duplication steps, plus the truncation 2^-58 */
-    *rel_error = (40.0 * steps + 130.0) * 0x1p-53 + 0x1p-58;
-    return clamp_two_pi((4.0 / 3.0) * A * B * rj);
+    *rel_error = carlson_error(steps);
+    return (4.0 / 3.0) * A * B * rj;
 }

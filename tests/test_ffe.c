@@ -417,10 +417,9 @@ static void test_batch(void)
 
 
 /* ffe_front_facing_bounded (proofs/certify.md): certified on generic input,
- * never on the kinds left to the exact path, and the certificate rejects
- * (or bounds honestly) tangents that are wrong by 2^-30. The bounded
- * solid-angle kernel (Carlson, W-8) and the plain one (AGM where it applies)
- * are different algorithms: they must agree within the written bound. */
+ * never on the kinds left to the exact path, its values are the robust
+ * path's bit for bit, and the certificate rejects (or bounds honestly)
+ * tangents that are wrong by 2^-30. */
 static unsigned long long certify_state = 99;
 static double certify_uniform(void)
 {
@@ -445,9 +444,10 @@ static void test_certify(void)
         if (!bound.certified)
             continue;
         ++certified;
-        /* same result as the plain path; the solid angle by another algorithm */
-        if (!(a.tan_major == b.tan_major && a.tan_minor == b.tan_minor && a.kind == b.kind &&
-              fabs(a.solid_angle - b.solid_angle) <= 2 * bound.solid_angle * b.solid_angle))
+        /* the same result as the plain path, bit for bit */
+        if (a.kind != b.kind || memcmp(a.dir, b.dir, sizeof a.dir) ||
+            memcmp(a.major, b.major, sizeof a.major) || memcmp(a.minor, b.minor, sizeof a.minor) ||
+            memcmp(&a.tan_major, &b.tan_major, 3 * sizeof(double)))
             kernel_ok = 0;
         /* mutation: a tangent off by 2^-30 must not be certified within less */
         ffe_local_problem p;
@@ -465,7 +465,7 @@ static void test_certify(void)
             honest = 0;
     }
     CHECK(certified >= n * 95 / 100, "certified %d of %d generic inputs", certified, n);
-    CHECK(kernel_ok, "bounded and plain solid-angle kernels disagree beyond the bound");
+    CHECK(kernel_ok, "the bounded entry's values differ from ffe_front_facing's");
     CHECK(honest, "a wrong tangent was certified within less than its error");
     CHECK(caught == certified, "mutation caught %d of %d", caught, certified);
     /* the kinds left to the exact path are never certified */

@@ -119,8 +119,9 @@ class BoundedCone(Cone):
     proofs/certify.md): when certified, kind is the exact kind and
     |value - exact| <= bound * exact for tan_major, tan_minor and solid_angle
     (the bounds are inf when not certified). fallback: True when the certified
-    path (method="certified") answered with the exact path. The directions are
-    not covered by the bounds."""
+    path (method="certified") answered with the exact path (then the directions
+    are the exact path's, correctly rounded, where it has them). The bounds do
+    not cover the directions of a certified float result."""
 
     certified: bool = False
     tan_major_bound: float = math.inf

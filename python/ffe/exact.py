@@ -5,9 +5,11 @@ classify(...)      the certified kind, deciding stage by stage (interval
 certified(...)     the certified path: the float result when its a-posteriori
                    bound proves the tolerance, else the exact path (a
                    BoundedCone; fallback says which).
-front_facing(...)  correctly rounded tangents and solid angle with their
-                   enclosures, as an ExactCone (the fields of Cone; the
-                   directions are not computed by the exact path yet: None).
+front_facing(...)  correctly rounded tangents, solid angle (with their
+                   enclosures) and directions, as an ExactCone (the fields of
+                   Cone; dir, major, minor are None where the exact path gives
+                   none: the kinds without a unique cone axis, and major,
+                   minor of a circular cone).
 
 The inputs are read as by ffe.front_facing (the float64 values as exact
 rationals, the axes used as given); bad input raises ValueError naming the
@@ -77,8 +79,11 @@ def front_facing(center, axis_x, axis_y, len_x, len_y, max_bits=None) -> ExactCo
         raise ValueError("max_bits: must be in [120, 2^20], got %r" % (max_bits,))
     out = ffi.new("ffe_exact_cone *")
     _check(lib.ffe_exact_front_facing(*args, bits, out), args)
+    vec = lambda v: tuple(v)  # noqa: E731
     return ExactCone(
-        kind=_kind(out.kind), dir=None, major=None, minor=None,
+        kind=_kind(out.kind), dir=vec(out.dir) if out.directions >= 1 else None,
+        major=vec(out.major) if out.directions >= 2 else None,
+        minor=vec(out.minor) if out.directions >= 2 else None,
         tan_major=out.tan_major, tan_minor=out.tan_minor, solid_angle=out.solid_angle,
         tan_major_enclosure=(out.tan_major_lo, out.tan_major_hi),
         tan_minor_enclosure=(out.tan_minor_lo, out.tan_minor_hi),
@@ -91,7 +96,8 @@ def certified(center, axis_x, axis_y, len_x, len_y, tolerance=None):
     kind is the exact kind and whose tan_major, tan_minor and solid_angle are
     within `tolerance` (relative, in [2^-52, 2^-10]; default 2^-40) of the
     exact values, with the bounds achieved and fallback=True when the exact
-    path answered. The directions are the robust path's (not bounded)."""
+    path answered. Directions: the robust path's when certified (not bounded),
+    the exact path's on fallback where it has them."""
     args = _ellipse_args(center, axis_x, axis_y, len_x, len_y)
     tol = 0.0 if tolerance is None else _scalar("tolerance", tolerance)
     if tolerance is not None and not (2.0 ** -52 <= tol <= 2.0 ** -10):

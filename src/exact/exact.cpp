@@ -9,6 +9,7 @@
 #include <mpfr.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -402,6 +403,186 @@ std::pair<Q, Q> approx(const Root &r, int bits)
     return std::make_pair(Q(iv.first), Q(iv.second));
 }
 
+
+// ------------------------------------------------------------- directions
+
+// Rational intervals [lo, hi] (exact endpoints).
+struct QI {
+    Q lo, hi;
+};
+QI qi(const Q &a) { return QI{a, a}; }
+QI operator+(const QI &a, const QI &b) { return QI{a.lo + b.lo, a.hi + b.hi}; }
+QI operator-(const QI &a, const QI &b) { return QI{a.lo - b.hi, a.hi - b.lo}; }
+QI operator*(const QI &a, const QI &b)
+{
+    Q p[4] = {a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi};
+    QI r{p[0], p[0]};
+    for (const Q &v : p) {
+        if (v < r.lo) r.lo = v;
+        if (r.hi < v) r.hi = v;
+    }
+    return r;
+}
+bool contains_zero(const QI &a) { return !(a.lo > 0 || a.hi < 0); }
+QI inverse(const QI &a) { return QI{Q(1) / a.hi, Q(1) / a.lo}; }  // 0 not in a
+
+typedef std::array<QI, 3> QV;
+QI dot(const QV &a, const QV &b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+QV cross(const QV &a, const QV &b)
+{
+    return QV{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+// Round each component of n / sqrt(s) (n a vector of rational intervals,
+// s > 0 an interval) to nearest; false if a rounding is not decided.
+bool round_unit(const QV &n, const QI &s, int bits, double out[3])
+{
+    if (!(s.lo > 0))
+        return false;
+    Mp rlo(bits), rhi(bits), lo(bits), hi(bits);
+    set_q(rlo.v, s.lo, MPFR_RNDD); mpfr_sqrt(rlo.v, rlo.v, MPFR_RNDD);
+    set_q(rhi.v, s.hi, MPFR_RNDU); mpfr_sqrt(rhi.v, rhi.v, MPFR_RNDU);
+    for (int j = 0; j < 3; ++j) {
+        if (n[j].lo == 0 && n[j].hi == 0) {
+            out[j] = 0.0;
+            continue;
+        }
+        if (contains_zero(n[j]))
+            return false;
+        set_q(lo.v, n[j].lo, MPFR_RNDD);
+        set_q(hi.v, n[j].hi, MPFR_RNDU);
+        // dividing by the larger root moves a positive end down, a negative one up
+        mpfr_div(lo.v, lo.v, n[j].lo > 0 ? rhi.v : rlo.v, MPFR_RNDD);
+        mpfr_div(hi.v, hi.v, n[j].hi > 0 ? rlo.v : rhi.v, MPFR_RNDU);
+        double a = mpfr_get_d(lo.v, MPFR_RNDN), b = mpfr_get_d(hi.v, MPFR_RNDN);
+        if (a != b)
+            return false;
+        out[j] = a;
+    }
+    return true;
+}
+
+// The robust path's frame as exact rationals: E1, E2 the axes in principal
+// order (the longer first) and E3 = E1 x E2, so that the local coordinates
+// are c_i = C . E_i (the Local reading, with z negated for the swapped order).
+struct Frame {
+    QV e[3];
+    Q c[3], d[3];
+};
+
+Frame exact_frame(const double center[3], const double u[3], const double v[3], double lx, double ly)
+{
+    Frame f;
+    const double *a = u, *b = v;
+    double la = lx, lb = ly;
+    if (ly > lx) { a = v; b = u; la = ly; lb = lx; }
+    for (int j = 0; j < 3; ++j) {
+        f.e[0][j] = qi(Q(a[j]));
+        f.e[1][j] = qi(Q(b[j]));
+    }
+    f.e[2] = cross(f.e[0], f.e[1]);
+    QV cc{qi(Q(center[0])), qi(Q(center[1])), qi(Q(center[2]))};
+    for (int i = 0; i < 3; ++i)
+        f.c[i] = dot(cc, f.e[i]).lo;  // point intervals: exact
+    f.d[0] = Q(la) * Q(la);
+    f.d[1] = Q(lb) * Q(lb);
+    f.d[2] = Q(0);
+    return f;
+}
+
+// Local eigenvector of the eigenvalue in [m.lo, m.hi] (S-4: v_i = c_i/(d_i - mu));
+// `deflated` (deflated_index): e_i, or (c_2, -c_1, 0) for the double pole of
+// a circle; false if a denominator is not yet separated from zero.
+bool eigenvector(const Frame &f, const QI &m, int deflated, QV &v)
+{
+    if (deflated == 3) {
+        v = QV{qi(f.c[1]), qi(-f.c[0]), qi(Q(0))};
+        return true;
+    }
+    for (int i = 0; i < 3; ++i) {
+        if (deflated >= 0) {
+            v[i] = qi(Q(i == deflated ? 1 : 0));
+            continue;
+        }
+        if (f.c[i] == 0) {
+            v[i] = qi(Q(0));
+            continue;
+        }
+        QI den = qi(f.d[i]) - m;
+        if (contains_zero(den))
+            return false;
+        v[i] = qi(f.c[i]) * inverse(den);
+    }
+    return true;
+}
+
+QV to_world(const Frame &f, const QV &v)
+{
+    QV w;
+    for (int j = 0; j < 3; ++j)
+        w[j] = v[0] * f.e[0][j] + v[1] * f.e[1][j] + v[2] * f.e[2][j];
+    return w;
+}
+
+// The index i with c_i = 0 and d_i equal to the root r (a deflated
+// eigenvalue with eigenvector e_i); 3 for the double pole d_1 = d_2 of a
+// circle, which by interlacing is always the top eigenvalue, with the
+// in-plane eigenvector orthogonal to (c_1, c_2) (S-7); or -1.
+int deflated_index(const Frame &f, const Root &r)
+{
+    AK ak;
+    if (f.d[0] == f.d[1] && !(f.c[0] == 0 && f.c[1] == 0) &&
+        ak.compare_1_object()(r, ak.construct_algebraic_real_1_object()(Bound(f.d[0]))) == CGAL::EQUAL)
+        return 3;
+    for (int i = 0; i < 3; ++i)
+        if (f.c[i] == 0 && ak.compare_1_object()(r, ak.construct_algebraic_real_1_object()(Bound(f.d[i]))) == CGAL::EQUAL)
+            return i;
+    return -1;
+}
+
+// dir (eigenvector of mu3, toward C), major (of mu1, orthogonalized against
+// dir in world coordinates as the robust path does) and minor = dir x major,
+// each component correctly rounded. major and minor only if mu1 is
+// simple. Returns 0 if undecided at max_bits.
+int exact_directions(const Frame &f, const Root &mu3, const Root &mu1, bool mu1_simple, int bits,
+                     int max_bits, ffe_exact_cone *o)
+{
+    int defl1 = mu1_simple ? deflated_index(f, mu1) : -1;
+    for (; bits <= max_bits; bits *= 2) {
+        std::pair<Q, Q> a3 = approx(mu3, bits), a1 = approx(mu1, bits);
+        QV v3, v1;
+        if (!eigenvector(f, QI{a3.first, a3.second}, -1, v3))
+            continue;
+        QV w = to_world(f, v3);
+        QI ww = dot(w, w);
+        double dir[3], major[3], minor[3];
+        if (!round_unit(w, ww, bits + 16, dir))
+            continue;
+        if (mu1_simple) {
+            if (!eigenvector(f, QI{a1.first, a1.second}, defl1, v1))
+                continue;
+            QV m = to_world(f, v1);
+            if (contains_zero(ww))
+                continue;
+            QI k = dot(m, w) * inverse(ww);
+            QV mp{m[0] - k * w[0], m[1] - k * w[1], m[2] - k * w[2]};
+            QI mm = dot(mp, mp);
+            if (!round_unit(mp, mm, bits + 16, major))
+                continue;
+            if (!round_unit(cross(w, mp), ww * mm, bits + 16, minor))
+                continue;
+        }
+        for (int j = 0; j < 3; ++j) {
+            o->dir[j] = dir[j];
+            o->major[j] = mu1_simple ? major[j] : NAN;
+            o->minor[j] = mu1_simple ? minor[j] : NAN;
+        }
+        o->directions = mu1_simple ? 2 : 1;
+        return 1;
+    }
+    return 0;
+}
+
 }  // namespace
 
 extern "C" ffe_status ffe_exact_classify(const double center[3], const double axis_x[3],
@@ -443,6 +624,9 @@ extern "C" ffe_status ffe_exact_front_facing(const double center[3], const doubl
         o.kind = cl.c.kind;
         o.stage = cl.c.stage;
         o.bits = 0;
+        o.directions = 0;
+        for (int j = 0; j < 3; ++j)
+            o.dir[j] = o.major[j] = o.minor[j] = NAN;
         const double two_pi = 6.283185307179586, pi = 3.141592653589793;
         switch (o.kind) {
         case FFE_KIND_POINT: set_constant(&o, 0, 0, 0); *out = o; return FFE_OK;
@@ -533,6 +717,9 @@ extern "C" ffe_status ffe_exact_front_facing(const double center[3], const doubl
                 o.tan_minor = tmin.nearest; o.tan_minor_lo = tmin.lo; o.tan_minor_hi = tmin.hi;
                 o.solid_angle = om.nearest; o.solid_angle_lo = om.lo; o.solid_angle_hi = om.hi;
                 o.bits = bits;
+                // the directions, best effort (o.directions = 0 if undecided)
+                Frame f = exact_frame(center, axis_x, axis_y, len_x, len_y);
+                exact_directions(f, mu[0], mu[2], o.kind == FFE_KIND_GENERIC, bits, max_bits, &o);
                 *out = o;
                 return FFE_OK;
             }
@@ -578,6 +765,13 @@ extern "C" FFE_API ffe_status ffe_front_facing_certified(const double center[3],
     if (st != FFE_OK)
         return st;
     cone.kind = e.kind;
+    for (int j = 0; j < 3 && e.directions >= 1; ++j) {
+        cone.dir[j] = e.dir[j];
+        if (e.directions >= 2) {
+            cone.major[j] = e.major[j];
+            cone.minor[j] = e.minor[j];
+        }
+    }
     cone.tan_major = e.tan_major;
     cone.tan_minor = e.tan_minor;
     cone.solid_angle = e.solid_angle;

@@ -178,25 +178,22 @@ static void check_variants(unsigned mode, const double *c, const double *u, cons
         if (in_range && !(lo <= om * (1 + tol) + 0x1p-200 && hi >= om * (1 - tol)))
             fail("bounds exclude the solid angle", full);
     }
-    /* the bounded entry: same status, the robust tangents, and a certificate
-     * only for the generic kind with finite positive bounds that are
-     * consistent with the plain solid angle (another algorithm, W-8) */
+    /* the bounded entry: same status, the robust values bit for bit, and a
+     * certificate only for the generic kind with finite positive bounds */
     ffe_cone bc;
     ffe_error_bound bnd;
     if (ffe_front_facing_bounded(c, u, v, lx, ly, &bc, &bnd) != st)
         fail("bounded status differs", NULL);
     if (st == FFE_OK) {
-        if (bc.kind != full->kind || memcmp(&bc.tan_major, &full->tan_major, sizeof(double))
-            || memcmp(&bc.tan_minor, &full->tan_minor, sizeof(double)))
-            fail("bounded: kind or tangents differ from the robust path", &bc);
-        check_cone(&bc);
+        if (bc.kind != full->kind || memcmp(bc.dir, full->dir, sizeof bc.dir)
+            || memcmp(bc.major, full->major, sizeof bc.major) || memcmp(bc.minor, full->minor, sizeof bc.minor)
+            || memcmp(&bc.tan_major, &full->tan_major, 3 * sizeof(double)))
+            fail("bounded: values differ from the robust path", &bc);
         if (bnd.certified) {
             if (bc.kind != FFE_KIND_GENERIC || !(bnd.tan_major > 0 && bnd.tan_major < 0x1p-10)
                 || !(bnd.tan_minor > 0 && bnd.tan_minor < 0x1p-10)
                 || !(bnd.solid_angle > 0 && bnd.solid_angle < 0x1p-8))
                 fail("bounded: certificate out of range", &bc);
-            if (!(fabs(bc.solid_angle - full->solid_angle) <= 2 * bnd.solid_angle * full->solid_angle))
-                fail("bounded: solid angle outside its bound of the plain one", &bc);
         } else if (!isinf(bnd.tan_major) || !isinf(bnd.solid_angle)) {
             fail("bounded: uncertified bounds must be inf", &bc);
         }

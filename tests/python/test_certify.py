@@ -73,6 +73,7 @@ def test_fallback_follows_the_bound_and_the_kind():
     assert tight.fallback and (tight.tan_major, tight.tan_minor, tight.solid_angle) == \
         (x.tan_major, x.tan_minor, x.solid_angle)
     assert tight.tan_major_bound == 2.0 ** -53
+    assert (tight.dir, tight.major, tight.minor) == (x.dir, x.major, x.minor)
     # kinds the float certificate leaves to the exact path
     for case, kind in ((((0.5, 0.25, 0.0), EX, EY, 2.0, 1.0), "observer_inside"),
                        (((2.0, 0.0, 0.0), EX, EY, 2.0, 1.0), "observer_on_rim"),
@@ -109,3 +110,30 @@ def test_errors_name_the_field():
         ffe.front_facing_bounded((0.3, 0.2, 2.0), (2, 0, 0), EY, 1.0, 0.5)
     with pytest.raises(ValueError, match="^want"):
         ffe.front_facing(*gen, method="certified", want="tangents")
+
+
+def test_kernel_errors_below_their_written_bounds():
+    """W-8: each branch of the solid-angle kernel (ffe_cone_solid_angle) stays
+    below the smallest bound its branch can state (closed forms 2^-50, the AGM
+    60u, Carlson 130u: the bounds only grow with the step count), measured
+    against mpmath's R_J on a grid across the branches."""
+    u = 2.0 ** -53
+    worst = {}
+    values = [2.0 ** e for e in (-40, -27, -25, -10, -3, -1)] + \
+        [0.3, 0.7, 1.0, 1.4, 2.0, 2.8, 5.0, 30.0, 1e4, 1e12, 2.0 ** 63, 2.0 ** 65, 1e30]
+    for A in values:
+        for B in values:
+            if B > A:
+                continue
+            got = ffe.cone_solid_angle(A, B)
+            ref = oracle.cone_solid_angle(mp.mpf(A), mp.mpf(B))
+            err = float(abs(mp.mpf(got) - ref) / ref)
+            if A > 2.0 ** 64 or A < 2.0 ** -26:
+                branch, bound = "closed form", 2.0 ** -50
+            elif (1 + A * A) * (1 + B * B) <= 9:
+                branch, bound = "agm", 60 * u
+            else:
+                branch, bound = "carlson", 130 * u
+            assert err <= bound, (A, B, branch, err / u)
+            worst[branch] = max(worst.get(branch, 0.0), err / u)
+    assert set(worst) == {"closed form", "agm", "carlson"}, worst

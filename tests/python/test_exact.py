@@ -37,6 +37,58 @@ def test_correctly_rounded_against_the_oracle(family):
             assert mp.mpf(enc[0]) <= r <= mp.mpf(enc[1]), (case, enc, mp.nstr(r, 20))
 
 
+def _reference_directions(ref, major_hint):
+    """dir, major, minor of the oracle with the library's construction: major
+    orthogonalized against dir in world coordinates, minor = dir x major; the
+    sign of major (defined up to sign) taken from the hint."""
+    d = [mp.mpf(t) for t in ref.dir_world]
+    m = [mp.mpf(t) for t in ref.major_world]
+    k = sum(a * b for a, b in zip(m, d))
+    m = [a - k * b for a, b in zip(m, d)]
+    s = mp.sqrt(sum(a * a for a in m))
+    m = [a / s for a in m]
+    if sum(a * b for a, b in zip(m, major_hint)) < 0:
+        m = [-a for a in m]
+    minor = [d[1] * m[2] - d[2] * m[1], d[2] * m[0] - d[0] * m[2], d[0] * m[1] - d[1] * m[0]]
+    return d, m, minor
+
+
+@pytest.mark.parametrize("family", sorted(GENERATORS))
+def test_directions_correctly_rounded(family):
+    """Every component of dir, major and minor within 0.5 ulp of the oracle
+    (exact zeros exactly), on every family; circles included (the double pole
+    of S-7)."""
+    for case in sample(family, 10, seed=8):
+        e = exact.front_facing(*case)
+        assert e.kind == "generic" and e.dir is not None and e.major is not None, (case, e)
+        ref = oracle.reference(*case)
+        with mp.workdps(60):
+            for got, want in zip((e.dir, e.major, e.minor), _reference_directions(ref, e.major)):
+                for g, w in zip(got, want):
+                    if w == 0:
+                        assert g == 0.0, (case, got, want)
+                    else:
+                        assert ulp_error(g, w) <= 0.5, (case, got, [mp.nstr(t, 20) for t in want])
+
+
+def test_directions_of_the_other_kinds():
+    """No unique axis without a finite cone: None; a circular cone has dir only."""
+    for case in (((0.5, 0.25, 0.0), EX, EY, 2.0, 1.0), ((2.0, 0.0, 0.0), EX, EY, 2.0, 1.0),
+                 ((3.0, 0.0, 0.0), EX, EY, 2.0, 1.0), ((0.3, 0.2, 2.0), EX, EY, 1.0, 0.0)):
+        e = exact.front_facing(*case)
+        assert e.dir is None and e.major is None and e.minor is None, (case, e)
+    e = exact.front_facing((0.0, 0.0, 2.0), EX, EY, 1.0, 1.0)
+    assert e.kind == "circular_cone" and e.dir == (0.0, 0.0, 1.0) and e.major is None
+    case = ((3.75, 0.0, 3.0), EX, EY, 5.0, 4.0)  # an exactly circular cone off the axis
+    e = exact.front_facing(*case)
+    assert e.kind == "circular_cone" and e.major is None
+    ref = oracle.reference(*case)
+    assert e.dir[1] == 0.0
+    for g, w in zip(e.dir, ref.dir_world):
+        if w != 0:
+            assert ulp_error(g, w) <= 0.5, (e.dir, ref.dir_world)
+
+
 def test_exactly_degenerate_inputs_and_one_ulp_moves():
     up = math.nextafter
     kinds = [
