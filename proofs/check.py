@@ -380,13 +380,23 @@ def certify_checks(rule_shift=0, widen=2.0 ** -51, power=2):
           worst <= 0, tool="mpmath")
 
 
-GAPPA_FILES = ("secular.g", "bounds.g")
+GAPPA_FILES = ("secular.g", "bounds.g", "certify.g", "solid_angle.g", "eft.g")
+
+# For the self-test: in each file, a replacement that makes a proved statement false
+# (a bound tightened below the truth, or the outward step of C-3 made too small).
+GAPPA_TIGHTEN = {
+    "secular.g": ("3.3307e-16", "3.30e-16"),
+    "bounds.g": ("3.3307e-16", "3.30e-16"),
+    "certify.g": ("0x1p-51;", "0x1p-60;"),
+    "solid_angle.g": ("3.89e-16", "3.8e-16"),
+    "eft.g": ("in [0, 9.01]", "in [0, 9.0]"),
+}
 
 
 def gappa_checks(tighten=False):
     """The Gappa proofs (proofs/*.g): each must be proved by gappa. With
-    tighten=True every bound 3.3307e-16 (gamma_3) is replaced by 3.30e-16, a
-    false statement that gappa must refuse."""
+    tighten=True each file gets its GAPPA_TIGHTEN replacement, a false
+    statement that gappa must refuse."""
     import os
     import shutil
     import subprocess
@@ -396,7 +406,9 @@ def gappa_checks(tighten=False):
     for name in GAPPA_FILES:
         text = open(os.path.join(here, name)).read()
         if tighten:
-            text = text.replace("3.3307e-16", "3.30e-16")
+            old, new = GAPPA_TIGHTEN[name]
+            assert old in text, (name, old)
+            text = text.replace(old, new)
         if gappa is None:
             check("gappa", "%s: gappa is not installed (make setup installs it)" % name, False, tool="gappa")
             continue

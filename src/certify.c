@@ -16,8 +16,8 @@
 #include <math.h>
 #include "internal.h"
 
-/* Outward rounding without changing the rounding mode (C-3): for x = fl(r),
- * round to nearest, down(x) <= r <= up(x). */
+/* Outward rounding without changing the rounding mode (C-3, Gappa in
+ * proofs/certify.g): for x = fl(r), round to nearest, down(x) <= r <= up(x). */
 static double down(double x) { return x - (fabs(x) * 0x1p-51 + 0x1p-1073); }
 static double up(double x) { return x + (fabs(x) * 0x1p-51 + 0x1p-1073); }
 

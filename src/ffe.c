@@ -25,7 +25,8 @@ static int all_finite(const double *v, int n)
  * below 2^-56 of its magnitude, so that the relative error stays within
  * u (1 + 2^-3); otherwise the exact distillation of EFT-4 runs. The factors
  * 2^-98 (dot: gamma_3^2 <= 9.01 u^2 < 2^-102.8, with margin) and 2^-97 (det:
- * <= 21.1 u^2 < 2^-101.6, with margin) are the bounds of EFT-5.
+ * <= 21.1 u^2 < 2^-101.6, with margin) are the bounds of EFT-5 (their arithmetic
+ * checked by Gappa, proofs/eft.g).
  */
 static const double dot_filter = 0x1p-98;
 static const double det_filter = 0x1p-97;
