@@ -144,16 +144,19 @@ static void secular_start(const pole_table *pt, const double w[3], int lo, int h
 {
     double gap = pt->diff[hi][lo];
     double half = 0.5 * gap;
-    /* Which pole is nearer: the sign of f at the midpoint (f decreases). */
-    double f_mid = 1.0 - w[lo] / (-half) - w[hi] / half
-                   - w[far] / (pt->diff[far][lo] - half);
+    /* Which pole is nearer: the sign of f at the midpoint (f decreases).
+     * Near the midpoint either pole is a good origin (both are gap/2 away),
+     * so the rounding of this sign test does not matter. */
+    double far_term = w[far] / (pt->diff[far][lo] - half);
+    double f_mid = 1.0 + (w[lo] - w[hi]) * (1.0 / half) - far_term;
     int origin = f_mid >= 0.0 ? hi : lo;
     double sgn = origin == lo ? 1.0 : -1.0; /* tau = sgn * s, s in (0, gap) */
     for (int i = 0; i < 3; ++i)
         it->pole[i] = pt->diff[i][origin];
-    /* Start (S-5): the far term frozen at the midpoint, the two bracketing
-     * terms exact. */
-    double c0 = 1.0 - w[far] / (it->pole[far] - sgn * half);
+    /* Start (S-5): the far term frozen at the midpoint (the same term as
+     * above: pole[far] - sgn half = diff[far][lo] - half for either origin),
+     * the two bracketing terms exact. */
+    double c0 = 1.0 - far_term;
     double s = origin == lo ? two_pole_model_root(c0, w[lo], w[hi], gap)
                             : two_pole_model_root(-c0, w[hi], w[lo], gap);
     it->w = w;
@@ -523,7 +526,8 @@ void ffe_solve_local(const ffe_local_problem *p, ffe_local_cone *out)
     /* -mu3 = alpha1 alpha2 z^2 / (mu1 mu2) (S-3), grouped as ratios of
      * comparable quantities so that nothing underflows in range */
     double m3 = (a1 / mu1) * (a2 / mu2) * w[2];
-    set3(out->dir, neg_component(x, a1, m3), neg_component(y, a2, m3), z); /* finish_cone normalizes */
+    double inv_m3 = 1.0 / m3; /* +inf if m3 underflows: the components then tend to 0 */
+    set3(out->dir, x / (1.0 + a1 * inv_m3), y / (1.0 + a2 * inv_m3), z); /* finish_cone normalizes */
     /* major ~ c_i / (d_i - mu1), scaled by the distance to the origin pole */
     double c[3] = {x, y, z};
     double near = -i1.tau; /* d_origin - mu1; the others are pole[i] - tau (S-4) */
