@@ -100,8 +100,10 @@ python/ffe/.built-exact: .venv/.requirements-installed build/libffe_exact.so inc
 build/test_ffe: tests/test_ffe.c tests/random_frame.h build/libffe.a
 	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Isrc -Itests $< build/libffe.a -lm -pthread -o $@
 
-test-c: build/test_ffe
+test-c: build/test_ffe build/stress/stress
 	./build/test_ffe
+	@# a short stress run: consistency, the bounded entry, and the certified path against the exact path
+	./build/stress/stress 200000 3 build/stress/candidates-test.txt
 
 # The C example, built against an installed copy through pkg-config.
 test-example: lib
@@ -243,9 +245,10 @@ report: python
 # thorough profile. Bounded: the driver runs about 1.3 s per million inputs.
 STRESS_N ?= 20000000
 STRESS_SEED ?= 1
-build/stress/stress: tests/stress/stress.c tests/random_frame.h build/libffe.a
+build/stress/stress: tests/stress/stress.c tests/random_frame.h build/libffe.a build/libffe_exact.so
 	@mkdir -p build/stress
-	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Itests $< build/libffe.a -lm -pthread -o $@
+	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Itests $< build/libffe.a -Lbuild -lffe_exact -Wl,-rpath,$(CURDIR)/build \
+	    -lm -pthread -o $@
 
 stress: python build/stress/stress
 	./build/stress/stress $(STRESS_N) $(STRESS_SEED) build/stress/candidates.txt

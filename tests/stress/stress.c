@@ -16,15 +16,24 @@
  * inputs with the largest disagreement, plus every 1/SAMPLE_EVERY-th input,
  * are written (hex floats, one per line, with the family and the score) for
  * tests/stress/select_worst.py, which measures them against the oracle.
+ *
+ * The certificate and the exact path (issue 3): every input also goes
+ * through ffe_front_facing_bounded (its values must be the robust path's bit
+ * for bit, a certificate only for the generic kind), and every
+ * 1/EXACT_EVERY-th input plus the largest disagreements through
+ * ffe_front_facing_certified and the exact path (libffe_exact): the certified
+ * kind must be the exact classification, and each certified value within its
+ * bound of the correctly rounded exact value (plus that value's own half ulp).
  */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include "ffe.h"
+#include "ffe_exact.h"
 #include "random_frame.h"
 
-enum { TOP = 200, SAMPLE_EVERY = 20000 };
+enum { TOP = 200, SAMPLE_EVERY = 20000, EXACT_EVERY = 20000 };
 
 static unsigned long long state;
 static double uniform(void)
@@ -110,6 +119,60 @@ static double rel(double a, double b)
     return fabs(a - b) / fmax(fabs(a), fabs(b));
 }
 
+/* bounded entry: the robust values, a certificate only for the generic kind */
+static long bounded_certified;
+static void check_bounded(const ffe_cone *c, const input *in)
+{
+    ffe_cone b;
+    ffe_error_bound bnd;
+    if (ffe_front_facing_bounded(in->c, in->vx, in->vy, in->lx, in->ly, &b, &bnd) != FFE_OK)
+        fail("bounded status", in);
+    if (b.kind != c->kind || memcmp(&b.tan_major, &c->tan_major, 3 * sizeof(double))
+        || memcmp(b.dir, c->dir, sizeof b.dir) || memcmp(b.major, c->major, sizeof b.major))
+        fail("bounded values differ from the robust path", in);
+    if (bnd.certified) {
+        ++bounded_certified;
+        if (c->kind != FFE_KIND_GENERIC || !(bnd.tan_major < 0x1p-10 && bnd.solid_angle < 0x1p-8))
+            fail("bounded certificate", in);
+    }
+}
+
+/* certified path against the exact path */
+static long exact_checked, exact_fallbacks;
+static double worst_ratio; /* largest |certified - exact| / (bound exact + u exact) */
+static void within(double got, double bound, double exact, const input *in, const char *what)
+{
+    if (got == exact)
+        return;
+    double allowed = (bound + 0x1p-53) * fabs(exact);
+    double ratio = fabs(got - exact) / allowed;
+    if (ratio > worst_ratio)
+        worst_ratio = ratio;
+    if (!(ratio <= 1.0))
+        fail(what, in);
+}
+
+static void check_exact(const input *in)
+{
+    ffe_cone c;
+    ffe_certified_info info;
+    ffe_exact_classification k;
+    ffe_exact_cone e;
+    ffe_status st = ffe_front_facing_certified(in->c, in->vx, in->vy, in->lx, in->ly, 0.0, &c, &info);
+    if (st == FFE_ERR_EXACT_LIMIT)
+        return; /* documented; not reached by these families so far */
+    if (st != FFE_OK || ffe_exact_classify(in->c, in->vx, in->vy, in->lx, in->ly, &k) != FFE_OK
+        || ffe_exact_front_facing(in->c, in->vx, in->vy, in->lx, in->ly, FFE_EXACT_DEFAULT_MAX_BITS, &e) != FFE_OK)
+        fail("certified or exact status", in);
+    ++exact_checked;
+    exact_fallbacks += info.fallback;
+    if (c.kind != k.kind || e.kind != k.kind)
+        fail("certified kind is not the exact kind", in);
+    within(c.tan_major, info.bound.tan_major, e.tan_major, in, "certified tan_major beyond its bound");
+    within(c.tan_minor, info.bound.tan_minor, e.tan_minor, in, "certified tan_minor beyond its bound");
+    within(c.solid_angle, info.bound.solid_angle, e.solid_angle, in, "certified solid angle beyond its bound");
+}
+
 static int by_score(const void *a, const void *b)
 {
     double x = ((const input *)a)->score, y = ((const input *)b)->score;
@@ -143,6 +206,9 @@ int main(int argc, char **argv)
         if (ffe_front_facing(in.c, in.vx, in.vy, in.lx, in.ly, &c) != FFE_OK)
             fail("status", &in);
         check(&c, &in);
+        check_bounded(&c, &in);
+        if (i % EXACT_EVERY == 0)
+            check_exact(&in);
         ++kinds[c.kind];
         if (in.score > 0) {
             double a[3], b[3];
@@ -170,12 +236,16 @@ int main(int argc, char **argv)
             write_input(out, &in, "sample");
     }
     qsort(top, (size_t)ntop, sizeof top[0], by_score);
-    for (int k = 0; k < ntop; ++k)
+    for (int k = 0; k < ntop; ++k) {
         write_input(out, &top[k], "disagreement");
+        check_exact(&top[k]);
+    }
     fclose(out);
     printf("stress: %ld inputs consistent; %ld probed against the conjugate entry; largest "
            "disagreement %.3g (relative); kinds:", n, probed, ntop ? top[0].score : 0.0);
     for (int k = 0; k < 7; ++k) printf(" %s %ld", ffe_kind_name((ffe_kind)k), kinds[k]);
-    printf("\n");
+    printf("\nstress: bounded entry certified %ld of %ld; certified path against the exact path on "
+           "%ld inputs: kinds exact, values within their bounds (largest error / allowed %.3g), "
+           "%ld exact fallbacks\n", bounded_certified, n, exact_checked, worst_ratio, exact_fallbacks);
     return 0;
 }
