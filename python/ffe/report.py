@@ -67,6 +67,13 @@ def analyze(case):
                             "solid_angle": e.solid_angle, "bits": e.bits}
         except exact_path.ExactLimit as exc:
             row["exact"] = {"kind": "limit: %s" % exc}
+        try:
+            cert = exact_path.certified(*case)
+            row["certified"] = dict(_result(cert), fallback=cert.fallback,
+                                    bound=max(cert.tan_major_bound, cert.tan_minor_bound,
+                                              cert.solid_angle_bound))
+        except exact_path.ExactLimit as exc:
+            row["certified"] = {"kind": "limit: %s" % exc}
     else:
         kind = classify(*case)
     row["exact_kind"] = kind
@@ -90,7 +97,7 @@ def analyze(case):
         ref = _limit_values(kind)
         row["kappa"] = None
     row["reference"] = [None if v is None else float(v) for v in ref]
-    for m in ("robust", "seed", "exact"):
+    for m in ("robust", "seed", "exact", "certified"):
         if m not in row:
             continue
         res = row[m]
@@ -113,8 +120,16 @@ def analyze(case):
                 errs.append(ulp_error(got, rv))
         res["errors_ulp"] = errs
         res["max_error_ulp"] = max(errs) if errs else 0.0
-        res["kind_ok"] = res["kind"] == kind or (kind == "circular_cone" and res["kind"] == "generic")
-    row["certified_fallback"] = "n/a (the certified path is issue 3)"
+        res["kind_ok"] = res["kind"] == kind or (kind == "circular_cone" and res["kind"] == "generic"
+                                                 and m != "certified")
+    cert = row.get("certified")
+    if cert is None:
+        row["certified_fallback"] = "n/a (libffe_exact not built)"
+    elif cert["kind"].startswith("limit"):
+        row["certified_fallback"] = cert["kind"]
+    else:
+        row["certified_fallback"] = "%s, bound %.2g" % ("exact" if cert["fallback"] else "float",
+                                                        cert["bound"])
     return row
 
 
@@ -280,7 +295,9 @@ def run_sweeps(outdir):
                 "the case needs); the kinds are checked against the certified classification of the "
                 "exact path (`ffe.exact`, CGAL; cross-checked by the rational classifier `ffe.exact_kind`), "
                 "whose correctly rounded values are in report.json; 'no digit' is 2^52 ulp. The certified "
-                "path and its fallback column belong to issue 3 and are not built yet.")
+                "column says whether the certified path (`method=\"certified\"`, tolerance 2^-40) "
+                "answered with the certified float result or fell back to the exact path, and the "
+                "relative bound it proved.")
     head.append("")
     return head + lines, data
 
@@ -305,10 +322,16 @@ def run_cases(cases_path):
     worst = max((r["robust"]["max_error_ulp"] for r in data if "robust" in r), default=0.0)
     kind_bad = [r["name"] for r in data if "robust" in r and not r["robust"]["kind_ok"]]
     lines += ["# Degenerate-case report (%s)" % cases_path, ""]
+    certs = [r["certified"] for r in data if "certified" in r and "fallback" in r["certified"]]
+    cert_bad = [r["name"] for r in data if "certified" in r and not r["certified"].get("kind_ok", True)]
     lines.append("**Findings.** %d cases, %d invalid (reported with the reason). Robust path: worst error "
-                 "%s ulp; kind different from the exact one on %d case(s)%s." % (
+                 "%s ulp; kind different from the exact one on %d case(s)%s. Certified path: %d of %d "
+                 "answered by the certified float result, %d by the exact path; kind different from "
+                 "the exact one on %d case(s)." % (
                      len(data), n_invalid, _fmt(worst), len(kind_bad),
-                     (": " + ", ".join(kind_bad)) if kind_bad else ""))
+                     (": " + ", ".join(kind_bad)) if kind_bad else "",
+                     sum(1 for c in certs if not c["fallback"]), len(certs),
+                     sum(1 for c in certs if c["fallback"]), len(cert_bad)))
     lines.append("")
     lines.append("| case | exact kind (stage) | robust kind | robust tan_major, tan_minor, solid angle | robust ulp | kappa | seed kind | seed ulp | exact ulp | certified fallback |")
     lines.append("|---|---|---|---|---|---|---|---|---|---|")

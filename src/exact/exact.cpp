@@ -406,25 +406,79 @@ std::pair<Q, Q> approx(const Root &r, int bits)
 
 // ------------------------------------------------------------- directions
 
-// Rational intervals [lo, hi] (exact endpoints).
+// Intervals with MPFR endpoints rounded outward (down for lo, up for hi) at a
+// working precision: the direction formulas in rational arithmetic spend
+// their time in the gcds of the canonical fractions; outward-rounded MPFR
+// endpoints enclose the same values at a fraction of the cost.
 struct QI {
-    Q lo, hi;
-};
-QI qi(const Q &a) { return QI{a, a}; }
-QI operator+(const QI &a, const QI &b) { return QI{a.lo + b.lo, a.hi + b.hi}; }
-QI operator-(const QI &a, const QI &b) { return QI{a.lo - b.hi, a.hi - b.lo}; }
-QI operator*(const QI &a, const QI &b)
-{
-    Q p[4] = {a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi};
-    QI r{p[0], p[0]};
-    for (const Q &v : p) {
-        if (v < r.lo) r.lo = v;
-        if (r.hi < v) r.hi = v;
+    mpfr_t lo, hi;
+    explicit QI(int prec = 128) { mpfr_init2(lo, prec); mpfr_init2(hi, prec); }
+    QI(const QI &o) : QI((int)mpfr_get_prec(o.lo)) { mpfr_set(lo, o.lo, MPFR_RNDD); mpfr_set(hi, o.hi, MPFR_RNDU); }
+    QI &operator=(const QI &o)
+    {
+        mpfr_set_prec(lo, mpfr_get_prec(o.lo));
+        mpfr_set_prec(hi, mpfr_get_prec(o.hi));
+        mpfr_set(lo, o.lo, MPFR_RNDD);
+        mpfr_set(hi, o.hi, MPFR_RNDU);
+        return *this;
     }
+    ~QI() { mpfr_clear(lo); mpfr_clear(hi); }
+    int prec() const { return (int)mpfr_get_prec(lo); }
+};
+QI qi(const Q &a, int prec)
+{
+    QI r(prec);
+    set_q(r.lo, a, MPFR_RNDD);
+    set_q(r.hi, a, MPFR_RNDU);
     return r;
 }
-bool contains_zero(const QI &a) { return !(a.lo > 0 || a.hi < 0); }
-QI inverse(const QI &a) { return QI{Q(1) / a.hi, Q(1) / a.lo}; }  // 0 not in a
+QI qi2(const Q &lo, const Q &hi, int prec)
+{
+    QI r(prec);
+    set_q(r.lo, lo, MPFR_RNDD);
+    set_q(r.hi, hi, MPFR_RNDU);
+    return r;
+}
+QI operator+(const QI &a, const QI &b)
+{
+    QI r(a.prec());
+    mpfr_add(r.lo, a.lo, b.lo, MPFR_RNDD);
+    mpfr_add(r.hi, a.hi, b.hi, MPFR_RNDU);
+    return r;
+}
+QI operator-(const QI &a, const QI &b)
+{
+    QI r(a.prec());
+    mpfr_sub(r.lo, a.lo, b.hi, MPFR_RNDD);
+    mpfr_sub(r.hi, a.hi, b.lo, MPFR_RNDU);
+    return r;
+}
+QI operator*(const QI &a, const QI &b)
+{
+    QI r(a.prec());
+    Mp t(a.prec());
+    const mpfr_ptr x[2] = {const_cast<mpfr_ptr>(a.lo), const_cast<mpfr_ptr>(a.hi)};
+    const mpfr_ptr y[2] = {const_cast<mpfr_ptr>(b.lo), const_cast<mpfr_ptr>(b.hi)};
+    bool first = true;
+    for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j) {
+            mpfr_mul(t.v, x[i], y[j], MPFR_RNDD);
+            if (first || mpfr_less_p(t.v, r.lo)) mpfr_set(r.lo, t.v, MPFR_RNDD);
+            mpfr_mul(t.v, x[i], y[j], MPFR_RNDU);
+            if (first || mpfr_greater_p(t.v, r.hi)) mpfr_set(r.hi, t.v, MPFR_RNDU);
+            first = false;
+        }
+    return r;
+}
+bool contains_zero(const QI &a) { return !(mpfr_sgn(a.lo) > 0 || mpfr_sgn(a.hi) < 0); }
+bool is_zero(const QI &a) { return mpfr_zero_p(a.lo) && mpfr_zero_p(a.hi); }
+QI inverse(const QI &a)  // 0 not in a
+{
+    QI r(a.prec());
+    mpfr_ui_div(r.lo, 1, a.hi, MPFR_RNDD);
+    mpfr_ui_div(r.hi, 1, a.lo, MPFR_RNDU);
+    return r;
+}
 
 typedef std::array<QI, 3> QV;
 QI dot(const QV &a, const QV &b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
@@ -437,23 +491,21 @@ QV cross(const QV &a, const QV &b)
 // s > 0 an interval) to nearest; false if a rounding is not decided.
 bool round_unit(const QV &n, const QI &s, int bits, double out[3])
 {
-    if (!(s.lo > 0))
+    if (!(mpfr_sgn(s.lo) > 0))
         return false;
     Mp rlo(bits), rhi(bits), lo(bits), hi(bits);
-    set_q(rlo.v, s.lo, MPFR_RNDD); mpfr_sqrt(rlo.v, rlo.v, MPFR_RNDD);
-    set_q(rhi.v, s.hi, MPFR_RNDU); mpfr_sqrt(rhi.v, rhi.v, MPFR_RNDU);
+    mpfr_sqrt(rlo.v, s.lo, MPFR_RNDD);
+    mpfr_sqrt(rhi.v, s.hi, MPFR_RNDU);
     for (int j = 0; j < 3; ++j) {
-        if (n[j].lo == 0 && n[j].hi == 0) {
+        if (is_zero(n[j])) {
             out[j] = 0.0;
             continue;
         }
         if (contains_zero(n[j]))
             return false;
-        set_q(lo.v, n[j].lo, MPFR_RNDD);
-        set_q(hi.v, n[j].hi, MPFR_RNDU);
         // dividing by the larger root moves a positive end down, a negative one up
-        mpfr_div(lo.v, lo.v, n[j].lo > 0 ? rhi.v : rlo.v, MPFR_RNDD);
-        mpfr_div(hi.v, hi.v, n[j].hi > 0 ? rlo.v : rhi.v, MPFR_RNDU);
+        mpfr_div(lo.v, n[j].lo, mpfr_sgn(n[j].lo) > 0 ? rhi.v : rlo.v, MPFR_RNDD);
+        mpfr_div(hi.v, n[j].hi, mpfr_sgn(n[j].hi) > 0 ? rlo.v : rhi.v, MPFR_RNDU);
         double a = mpfr_get_d(lo.v, MPFR_RNDN), b = mpfr_get_d(hi.v, MPFR_RNDN);
         if (a != b)
             return false;
@@ -466,7 +518,7 @@ bool round_unit(const QV &n, const QI &s, int bits, double out[3])
 // order (the longer first) and E3 = E1 x E2, so that the local coordinates
 // are c_i = C . E_i (the Local reading, with z negated for the swapped order).
 struct Frame {
-    QV e[3];
+    Q e[3][3];  // e[i][j]: component j of E_i
     Q c[3], d[3];
 };
 
@@ -477,50 +529,54 @@ Frame exact_frame(const double center[3], const double u[3], const double v[3], 
     double la = lx, lb = ly;
     if (ly > lx) { a = v; b = u; la = ly; lb = lx; }
     for (int j = 0; j < 3; ++j) {
-        f.e[0][j] = qi(Q(a[j]));
-        f.e[1][j] = qi(Q(b[j]));
+        f.e[0][j] = Q(a[j]);
+        f.e[1][j] = Q(b[j]);
     }
-    f.e[2] = cross(f.e[0], f.e[1]);
-    QV cc{qi(Q(center[0])), qi(Q(center[1])), qi(Q(center[2]))};
+    for (int j = 0; j < 3; ++j) {
+        int k = (j + 1) % 3, l = (j + 2) % 3;
+        f.e[2][j] = f.e[0][k] * f.e[1][l] - f.e[0][l] * f.e[1][k];
+    }
     for (int i = 0; i < 3; ++i)
-        f.c[i] = dot(cc, f.e[i]).lo;  // point intervals: exact
+        f.c[i] = Q(center[0]) * f.e[i][0] + Q(center[1]) * f.e[i][1] + Q(center[2]) * f.e[i][2];
     f.d[0] = Q(la) * Q(la);
     f.d[1] = Q(lb) * Q(lb);
     f.d[2] = Q(0);
     return f;
 }
 
-// Local eigenvector of the eigenvalue in [m.lo, m.hi] (S-4: v_i = c_i/(d_i - mu));
+// Local eigenvector of the eigenvalue in m (S-4: v_i = c_i/(d_i - mu));
 // `deflated` (deflated_index): e_i, or (c_2, -c_1, 0) for the double pole of
 // a circle; false if a denominator is not yet separated from zero.
 bool eigenvector(const Frame &f, const QI &m, int deflated, QV &v)
 {
+    int prec = m.prec();
     if (deflated == 3) {
-        v = QV{qi(f.c[1]), qi(-f.c[0]), qi(Q(0))};
+        v = QV{qi(f.c[1], prec), qi(-f.c[0], prec), qi(Q(0), prec)};
         return true;
     }
     for (int i = 0; i < 3; ++i) {
         if (deflated >= 0) {
-            v[i] = qi(Q(i == deflated ? 1 : 0));
+            v[i] = qi(Q(i == deflated ? 1 : 0), prec);
             continue;
         }
         if (f.c[i] == 0) {
-            v[i] = qi(Q(0));
+            v[i] = qi(Q(0), prec);
             continue;
         }
-        QI den = qi(f.d[i]) - m;
+        QI den = qi(f.d[i], prec) - m;
         if (contains_zero(den))
             return false;
-        v[i] = qi(f.c[i]) * inverse(den);
+        v[i] = qi(f.c[i], prec) * inverse(den);
     }
     return true;
 }
 
 QV to_world(const Frame &f, const QV &v)
 {
-    QV w;
+    int prec = v[0].prec();
+    QV w{QI(prec), QI(prec), QI(prec)};
     for (int j = 0; j < 3; ++j)
-        w[j] = v[0] * f.e[0][j] + v[1] * f.e[1][j] + v[2] * f.e[2][j];
+        w[j] = v[0] * qi(f.e[0][j], prec) + v[1] * qi(f.e[1][j], prec) + v[2] * qi(f.e[2][j], prec);
     return w;
 }
 
@@ -530,6 +586,8 @@ QV to_world(const Frame &f, const QV &v)
 // in-plane eigenvector orthogonal to (c_1, c_2) (S-7); or -1.
 int deflated_index(const Frame &f, const Root &r)
 {
+    if (f.d[0] != f.d[1] && f.c[0] != 0 && f.c[1] != 0 && f.c[2] != 0)
+        return -1;  // no zero weight and no double pole: nothing to compare
     AK ak;
     if (f.d[0] == f.d[1] && !(f.c[0] == 0 && f.c[1] == 0) &&
         ak.compare_1_object()(r, ak.construct_algebraic_real_1_object()(Bound(f.d[0]))) == CGAL::EQUAL)
@@ -549,9 +607,10 @@ int exact_directions(const Frame &f, const Root &mu3, const Root &mu1, bool mu1_
 {
     int defl1 = mu1_simple ? deflated_index(f, mu1) : -1;
     for (; bits <= max_bits; bits *= 2) {
+        int prec = bits + 64;
         std::pair<Q, Q> a3 = approx(mu3, bits), a1 = approx(mu1, bits);
-        QV v3, v1;
-        if (!eigenvector(f, QI{a3.first, a3.second}, -1, v3))
+        QV v3{QI(prec), QI(prec), QI(prec)}, v1{QI(prec), QI(prec), QI(prec)};
+        if (!eigenvector(f, qi2(a3.first, a3.second, prec), -1, v3))
             continue;
         QV w = to_world(f, v3);
         QI ww = dot(w, w);
@@ -559,13 +618,13 @@ int exact_directions(const Frame &f, const Root &mu3, const Root &mu1, bool mu1_
         if (!round_unit(w, ww, bits + 16, dir))
             continue;
         if (mu1_simple) {
-            if (!eigenvector(f, QI{a1.first, a1.second}, defl1, v1))
+            if (!eigenvector(f, qi2(a1.first, a1.second, prec), defl1, v1))
                 continue;
             QV m = to_world(f, v1);
             if (contains_zero(ww))
                 continue;
             QI k = dot(m, w) * inverse(ww);
-            QV mp{m[0] - k * w[0], m[1] - k * w[1], m[2] - k * w[2]};
+            QV mp{m[0] - k * w[0], m[1] - k * w[1], m[2] - k * w[2]};  // m - (m.w / w.w) w
             QI mm = dot(mp, mp);
             if (!round_unit(mp, mm, bits + 16, major))
                 continue;

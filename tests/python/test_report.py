@@ -62,6 +62,12 @@ def test_report_on_a_cases_file(tmp_path):
     data = json.loads((out / "report.json").read_text())
     assert data[1]["exact_kind"] == "observer_inside" and data[1]["robust"]["kind"] == "observer_inside"
     assert data[0]["robust"]["max_error_ulp"] <= 2
+    # the certified column: the float result for the generic case, the exact path in the plane
+    assert data[0]["certified_fallback"].startswith("float, bound ")
+    assert data[1]["certified_fallback"].startswith("exact, bound ")
+    assert data[1]["certified"]["kind"] == "observer_inside" and data[1]["certified"]["kind_ok"]
+    assert "Certified path: 1 of 2 answered by the certified float result, 1 by the exact path; " \
+           "kind different from the exact one on 0 case(s)." in md
 
 
 def test_report_sweeps(tmp_path):
