@@ -278,6 +278,20 @@ static void write_sample(const char *dir, int scene, const input *in, size_t n)
     fclose(f);
 }
 
+/* DIR/NAME opened for writing with its header line, or NULL (reported). */
+static FILE *open_table(const char *dir, const char *name, const char *header)
+{
+    char path[4096];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    FILE *f = fopen(path, "w");
+    if (!f) {
+        perror(path);
+        return NULL;
+    }
+    fputs(header, f);
+    return f;
+}
+
 int main(int argc, char **argv)
 {
     if (argc < 2) {
@@ -298,21 +312,11 @@ int main(int argc, char **argv)
         fprintf(stderr, "out of memory\n");
         return 1;
     }
-    char path[4096];
-    snprintf(path, sizeof path, "%s/timing.tsv", dir);
-    FILE *tf = fopen(path, "w");
-    if (!tf) {
-        perror(path);
+    FILE *tf = open_table(dir, "timing.tsv", "# method\tscene\tmedian_ns\tmin_ns\tmax_ns\treps\tn\n");
+    FILE *ff = open_table(dir, "fallback.tsv",
+                          "# scene\tn\tfallbacks\tnot_generic\tnot_proved\tabove_tolerance\n");
+    if (!tf || !ff)
         return 1;
-    }
-    fprintf(tf, "# method\tscene\tmedian_ns\tmin_ns\tmax_ns\treps\tn\n");
-    snprintf(path, sizeof path, "%s/fallback.tsv", dir);
-    FILE *ff = fopen(path, "w");
-    if (!ff) {
-        perror(path);
-        return 1;
-    }
-    fprintf(ff, "# scene\tn\tfallbacks\tnot_generic\tnot_proved\tabove_tolerance\n");
     double sink = 0.0;
     for (int s = 0; s < NSCENES; ++s) {
         for (size_t i = 0; i < n; ++i)

@@ -1,6 +1,8 @@
 """Machine checks of the lemmas in proofs/*.md (sympy: exact symbolic
 arithmetic; mpmath: high-precision numerical checks where a lemma is about an
-integral). Run by `make proofs` and `make test`; exits non-zero on failure.
+integral; gappa: floating-point rounding bounds; coq: the error-free
+transformations with Flocq). Run by `make proofs` and `make test`; exits
+non-zero on failure.
 
 Each check names its lemma. `python proofs/check.py --self-test` also shows
 that a deliberately wrong statement fails (the checker can fail).
@@ -421,6 +423,41 @@ def gappa_checks(tighten=False):
               r.returncode == 0, tool="gappa")
 
 
+COQ_FILES = ("eft.v",)
+# For the self-test: a false statement in each Coq file (the TwoSum identity off
+# by the smallest subnormal), which coqc must refuse.
+COQ_TIGHTEN = {"eft.v": ("  s + e = a + b.", "  s + e = a + b + bpow radix2 emin.")}
+
+
+def coq_checks(tighten=False):
+    """The Coq/Flocq proofs (proofs/*.v), compiled by coqc in a scratch
+    directory; with tighten=True each carries its COQ_TIGHTEN false statement."""
+    import os
+    import shutil
+    import subprocess
+    import tempfile
+    here = os.path.dirname(os.path.abspath(__file__))
+    coqc = shutil.which("coqc")
+    for name in COQ_FILES:
+        text = open(os.path.join(here, name)).read()
+        if tighten:
+            old, new = COQ_TIGHTEN[name]
+            assert old in text, (name, old)
+            text = text.replace(old, new)
+        if coqc is None:
+            check("coq", "%s: coqc is not installed (make setup installs coq and libcoq-flocq)" % name,
+                  False, tool="coq")
+            continue
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, name)
+            with open(path, "w") as f:
+                f.write(text)
+            r = subprocess.run([coqc, "-q", name], cwd=d, capture_output=True, text=True, timeout=600)
+        errors = [ln for ln in (r.stdout + r.stderr).splitlines() if ln.startswith("Error")]
+        check("coq", "%s: %s" % (name, "all theorems proved" if r.returncode == 0
+                                  else (errors or ["coqc failed"])[0]), r.returncode == 0, tool="coq")
+
+
 def main():
     if "--self-test" in sys.argv:
         # A wrong statement must fail: a sign flipped in Q's (3,3) entry, a
@@ -434,6 +471,7 @@ def main():
         far_field_checks(det_scale=2)
         certify_checks(rule_shift=1, widen=2.0 ** -60, power=1)
         gappa_checks(tighten=True)
+        coq_checks(tighten=True)
         failed = [r for r in results if not r[2]]
         per_tool = {}
         for r in results:
@@ -452,6 +490,7 @@ def main():
     far_field_checks()
     certify_checks()
     gappa_checks()
+    coq_checks()
     for label, statement, ok, tool in results:
         print("%-5s %-6s %-5s %s" % (label, tool, "ok" if ok else "FAIL", statement))
     nfail = sum(1 for r in results if not r[2])

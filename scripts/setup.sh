@@ -11,6 +11,10 @@ command -v make >/dev/null 2>&1 || need+=(make)
 command -v pkg-config >/dev/null 2>&1 || need+=(pkg-config)
 command -v python3 >/dev/null 2>&1 || need+=(python3 python3-venv python3-dev)
 command -v gappa >/dev/null 2>&1 || need+=(gappa)  # the floating-point proofs (make proofs)
+# Coq with the Flocq library: the proofs of the error-free transformations (proofs/eft.v)
+if ! command -v coqc >/dev/null 2>&1 || [ ! -d "$(coqc -where 2>/dev/null)/user-contrib/Flocq" ]; then
+  need+=(coq libcoq-flocq)
+fi
 if [ ${#need[@]} -gt 0 ]; then
   if [ "$(id -u)" != 0 ]; then
     echo "setup: missing ${need[*]}; run as root or install them" >&2

@@ -1,7 +1,8 @@
 /*
  * Error-free transformations (internal). Round to nearest, binary64, no
  * extended precision (the Makefile passes -ffp-contract=off so that only the
- * explicit fma() calls fuse). Proofs: proofs/eft.md (lemmas EFT-1..EFT-4).
+ * explicit fma() calls fuse). Proofs: proofs/eft.md (lemmas EFT-1..EFT-4);
+ * the exactness of EFT-1 and EFT-2 is machine-checked in Coq/Flocq, proofs/eft.v.
  */
 #ifndef FFE_EFT_H
 #define FFE_EFT_H

@@ -14,8 +14,8 @@ def test_proof_checks_pass_and_can_fail():
     assert r.returncode == 0, r.stdout + r.stderr
     r = subprocess.run([sys.executable, script, "--self-test"], capture_output=True, text=True)
     assert r.returncode == 0 and "checks fail on the wrong statements" in r.stdout, r.stdout
-    # once per tool: each of sympy, mpmath and gappa rejects a wrong statement
-    for tool in ("sympy", "mpmath", "gappa"):
+    # once per tool: each of sympy, mpmath, gappa and coq rejects a wrong statement
+    for tool in ("sympy", "mpmath", "gappa", "coq"):
         m = re.search(r"%s (\d+) of (\d+)" % tool, r.stdout)
         assert m and int(m.group(1)) >= 1, (tool, r.stdout)
 
@@ -27,7 +27,7 @@ def test_cited_proofs_exist():
     for name in sources:
         if True:
             text = open(name).read()
-            for path in re.findall(r"proofs/[\w.]+\.(?:md|py|g)", text):
+            for path in re.findall(r"proofs/[\w.]+\.(?:md|py|g|v)\b", text):
                 assert os.path.exists(os.path.join(ROOT, path)), (name, path)
                 cited += 1
             # lemma labels: every "X-n" cited next to a proofs/ file exists in one
