@@ -295,8 +295,8 @@ def bounds_checks(cap=None):
           and bool(sp.Rational(1, 10 ** 6) * (1 + sp.Rational(1, 10 ** 6)) < sp.Rational(1, 2 ** 19)))
     u = sp.Rational(1, 2 ** 53)
     check("B-4", "(1 + u)^16 - 1 < 2^-48 < 2^-40", bool((1 + u) ** 16 - 1 < sp.Rational(1, 2 ** 48)))
-    check("B-4", "gamma_4 = 4u/(1 - 4u) < 2^-50 (the determinant's error factor)",
-          bool(4 * u / (1 - 4 * u) < sp.Rational(1, 2 ** 50)))
+    check("B-4", "gamma_5 = 5u/(1 - 5u) < 2^-50 (1 - 5u) (the determinant's error factor)",
+          bool(5 * u / (1 - 5 * u) < sp.Rational(1, 2 ** 50) * (1 - 5 * u)))
     # B-1: the area integral equals the cone formula (W-3) on a few ellipses
     worst = mp.mpf(0)
     with mp.workdps(25):

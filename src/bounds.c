@@ -29,8 +29,9 @@ static const double rel_margin = 0x1p-40;
  * products is below 2^-1060 < 2^-1000) (B-4). */
 static const double abs_margin = 0x1p-1000;
 
-/* The a-priori error factor of the plain 3x3 determinant: gamma_4 = 4u/(1 - 4u)
- * < 2^-50.9, rounded up to 2^-50 (B-4). */
+/* The a-priori error factor of the plain 3x3 determinant: gamma_5 = 5u/(1 - 5u)
+ * < 2^-50 (1 - 5u), the computed magnitude being at least (1 - 5u) times the
+ * exact one (B-4). */
 static const double det_error_factor = 0x1p-50;
 
 /* R <= max(lx, ly) sqrt(1 + 2 delta) <= max(lx, ly) (1 + delta) for axes within
@@ -69,7 +70,7 @@ ffe_status ffe_solid_angle_bounds(const double center[3], const double axis_x[3]
     double lx = scale1(len_x, e), ly = scale1(len_y, e);
 
     /* det[c, Vx, Vy] in plain arithmetic with its a-priori error bound (B-4):
-     * |fl(det) - det| <= gamma_4 sum_i |c_i| (|u_j v_k| + |u_k v_j|) <= 2^-50 mag */
+     * |fl(det) - det| <= gamma_5 sum_i |c_i| (|u_j v_k| + |u_k v_j|) <= 2^-50 mag */
     double det = 0.0, mag = 0.0;
     for (int i = 0; i < 3; ++i) {
         int j = (i + 1) % 3, k = (i + 2) % 3;
