@@ -65,6 +65,9 @@ typedef struct ffe_exact_cone {
      * none (the other kinds, or a rounding undecided at max_bits: NaN). */
     int directions;
     double dir[3], major[3], minor[3];
+    double dir_lo[3], dir_hi[3];      /* enclosures of each exact component */
+    double major_lo[3], major_hi[3];
+    double minor_lo[3], minor_hi[3];
 } ffe_exact_cone;
 
 #define FFE_EXACT_DEFAULT_MAX_BITS 4096

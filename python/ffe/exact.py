@@ -39,13 +39,18 @@ class ExactLimit(ArithmeticError):
 class ExactCone(Cone):
     """Cone with the enclosures of the exact values: tan_major in
     [tan_major_lo, tan_major_hi], etc.; the values are those enclosed exact
-    values rounded to nearest. bits: the precision that decided the roundings."""
+    values rounded to nearest. bits: the precision that decided the roundings.
+    dir_enclosure, major_enclosure, minor_enclosure: per component (lo, hi)
+    around the exact directions (X-5), None where the direction is None."""
 
     tan_major_enclosure: Tuple[float, float] = (math.nan, math.nan)
     tan_minor_enclosure: Tuple[float, float] = (math.nan, math.nan)
     solid_angle_enclosure: Tuple[float, float] = (math.nan, math.nan)
     bits: int = 0
     stage: Optional[str] = None
+    dir_enclosure: Optional[Tuple[Tuple[float, float], ...]] = None
+    major_enclosure: Optional[Tuple[Tuple[float, float], ...]] = None
+    minor_enclosure: Optional[Tuple[Tuple[float, float], ...]] = None
 
 
 def _kind(k):
@@ -88,7 +93,14 @@ def front_facing(center, axis_x, axis_y, len_x, len_y, max_bits=None) -> ExactCo
         tan_major_enclosure=(out.tan_major_lo, out.tan_major_hi),
         tan_minor_enclosure=(out.tan_minor_lo, out.tan_minor_hi),
         solid_angle_enclosure=(out.solid_angle_lo, out.solid_angle_hi),
-        bits=out.bits, stage=STAGES.get(out.stage))
+        bits=out.bits, stage=STAGES.get(out.stage),
+        dir_enclosure=_pairs(out.dir_lo, out.dir_hi) if out.directions >= 1 else None,
+        major_enclosure=_pairs(out.major_lo, out.major_hi) if out.directions >= 2 else None,
+        minor_enclosure=_pairs(out.minor_lo, out.minor_hi) if out.directions >= 2 else None)
+
+
+def _pairs(lo, hi):
+    return tuple((lo[j], hi[j]) for j in range(3))
 
 
 def certified(center, axis_x, axis_y, len_x, len_y, tolerance=None):

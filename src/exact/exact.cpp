@@ -489,7 +489,7 @@ QV cross(const QV &a, const QV &b)
 
 // Round each component of n / sqrt(s) (n a vector of rational intervals,
 // s > 0 an interval) to nearest; false if a rounding is not decided.
-bool round_unit(const QV &n, const QI &s, int bits, double out[3])
+bool round_unit(const QV &n, const QI &s, int bits, double out[3], double lo_out[3], double hi_out[3])
 {
     if (!(mpfr_sgn(s.lo) > 0))
         return false;
@@ -498,7 +498,7 @@ bool round_unit(const QV &n, const QI &s, int bits, double out[3])
     mpfr_sqrt(rhi.v, s.hi, MPFR_RNDU);
     for (int j = 0; j < 3; ++j) {
         if (is_zero(n[j])) {
-            out[j] = 0.0;
+            out[j] = lo_out[j] = hi_out[j] = 0.0;
             continue;
         }
         if (contains_zero(n[j]))
@@ -510,6 +510,8 @@ bool round_unit(const QV &n, const QI &s, int bits, double out[3])
         if (a != b)
             return false;
         out[j] = a;
+        lo_out[j] = mpfr_get_d(lo.v, MPFR_RNDD);
+        hi_out[j] = mpfr_get_d(hi.v, MPFR_RNDU);
     }
     return true;
 }
@@ -614,8 +616,8 @@ int exact_directions(const Frame &f, const Root &mu3, const Root &mu1, bool mu1_
             continue;
         QV w = to_world(f, v3);
         QI ww = dot(w, w);
-        double dir[3], major[3], minor[3];
-        if (!round_unit(w, ww, bits + 16, dir))
+        double dir[3], major[3], minor[3], lo[3][3], hi[3][3];
+        if (!round_unit(w, ww, bits + 16, dir, lo[0], hi[0]))
             continue;
         if (mu1_simple) {
             if (!eigenvector(f, qi2(a1.first, a1.second, prec), defl1, v1))
@@ -626,15 +628,21 @@ int exact_directions(const Frame &f, const Root &mu3, const Root &mu1, bool mu1_
             QI k = dot(m, w) * inverse(ww);
             QV mp{m[0] - k * w[0], m[1] - k * w[1], m[2] - k * w[2]};  // m - (m.w / w.w) w
             QI mm = dot(mp, mp);
-            if (!round_unit(mp, mm, bits + 16, major))
+            if (!round_unit(mp, mm, bits + 16, major, lo[1], hi[1]))
                 continue;
-            if (!round_unit(cross(w, mp), ww * mm, bits + 16, minor))
+            if (!round_unit(cross(w, mp), ww * mm, bits + 16, minor, lo[2], hi[2]))
                 continue;
         }
         for (int j = 0; j < 3; ++j) {
             o->dir[j] = dir[j];
+            o->dir_lo[j] = lo[0][j];
+            o->dir_hi[j] = hi[0][j];
             o->major[j] = mu1_simple ? major[j] : NAN;
+            o->major_lo[j] = mu1_simple ? lo[1][j] : NAN;
+            o->major_hi[j] = mu1_simple ? hi[1][j] : NAN;
             o->minor[j] = mu1_simple ? minor[j] : NAN;
+            o->minor_lo[j] = mu1_simple ? lo[2][j] : NAN;
+            o->minor_hi[j] = mu1_simple ? hi[2][j] : NAN;
         }
         o->directions = mu1_simple ? 2 : 1;
         return 1;
@@ -685,7 +693,8 @@ extern "C" ffe_status ffe_exact_front_facing(const double center[3], const doubl
         o.bits = 0;
         o.directions = 0;
         for (int j = 0; j < 3; ++j)
-            o.dir[j] = o.major[j] = o.minor[j] = NAN;
+            o.dir[j] = o.major[j] = o.minor[j] = o.dir_lo[j] = o.dir_hi[j] = o.major_lo[j] =
+                o.major_hi[j] = o.minor_lo[j] = o.minor_hi[j] = NAN;
         const double two_pi = 6.283185307179586, pi = 3.141592653589793;
         switch (o.kind) {
         case FFE_KIND_POINT: set_constant(&o, 0, 0, 0); *out = o; return FFE_OK;

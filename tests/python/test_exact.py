@@ -63,12 +63,15 @@ def test_directions_correctly_rounded(family):
         assert e.kind == "generic" and e.dir is not None and e.major is not None, (case, e)
         ref = oracle.reference(*case)
         with mp.workdps(60):
-            for got, want in zip((e.dir, e.major, e.minor), _reference_directions(ref, e.major)):
-                for g, w in zip(got, want):
+            for got, enc, want in zip((e.dir, e.major, e.minor),
+                                      (e.dir_enclosure, e.major_enclosure, e.minor_enclosure),
+                                      _reference_directions(ref, e.major)):
+                for g, (lo, hi), w in zip(got, enc, want):
                     if w == 0:
                         assert g == 0.0, (case, got, want)
                     else:
                         assert ulp_error(g, w) <= 0.5, (case, got, [mp.nstr(t, 20) for t in want])
+                        assert mp.mpf(lo) <= w <= mp.mpf(hi), (case, enc, mp.nstr(w, 20))
 
 
 def test_directions_of_the_other_kinds():
