@@ -395,32 +395,40 @@ GAPPA_TIGHTEN = {
 }
 
 
-def gappa_checks(tighten=False):
-    """The Gappa proofs (proofs/*.g): each must be proved by gappa. With
-    tighten=True each file gets its GAPPA_TIGHTEN replacement, a false
-    statement that gappa must refuse."""
+def external_checks(tool, program, files, tighten_map, tighten, argv, success, install_hint):
+    """Run an external prover on each of proofs/FILES, copied into a scratch
+    directory (with its tighten_map replacement, a false statement, when
+    tighten is set); argv(name) is the command line, success the message."""
     import os
     import shutil
     import subprocess
     import tempfile
     here = os.path.dirname(os.path.abspath(__file__))
-    gappa = shutil.which("gappa")
-    for name in GAPPA_FILES:
+    exe = shutil.which(program)
+    for name in files:
         text = open(os.path.join(here, name)).read()
         if tighten:
-            old, new = GAPPA_TIGHTEN[name]
+            old, new = tighten_map[name]
             assert old in text, (name, old)
             text = text.replace(old, new)
-        if gappa is None:
-            check("gappa", "%s: gappa is not installed (make setup installs it)" % name, False, tool="gappa")
+        if exe is None:
+            check(tool, "%s: %s is not installed (%s)" % (name, program, install_hint), False, tool=tool)
             continue
-        with tempfile.NamedTemporaryFile("w", suffix=".g", delete=False) as f:
-            f.write(text)
-        r = subprocess.run([gappa, f.name], capture_output=True, text=True, timeout=300)
-        os.unlink(f.name)
-        detail = (r.stderr.strip().splitlines() or ["proved"])[-1]
-        check("gappa", "%s: %s" % (name, "all properties proved" if r.returncode == 0 else detail),
-              r.returncode == 0, tool="gappa")
+        with tempfile.TemporaryDirectory() as d:
+            with open(os.path.join(d, name), "w") as f:
+                f.write(text)
+            r = subprocess.run([exe] + argv(name), cwd=d, capture_output=True, text=True, timeout=600)
+        lines = (r.stdout + r.stderr).strip().splitlines()
+        errors = [ln for ln in lines if ln.startswith("Error") or ln.startswith("  BND")]
+        detail = success if r.returncode == 0 else (errors or lines or ["failed"])[-1]
+        check(tool, "%s: %s" % (name, detail), r.returncode == 0, tool=tool)
+
+
+def gappa_checks(tighten=False):
+    """The Gappa proofs (proofs/*.g): each must be proved by gappa; with
+    tighten=True each carries its GAPPA_TIGHTEN false statement."""
+    external_checks("gappa", "gappa", GAPPA_FILES, GAPPA_TIGHTEN, tighten, lambda n: [n],
+                    "all properties proved", "make setup installs it")
 
 
 COQ_FILES = ("eft.v",)
@@ -430,32 +438,10 @@ COQ_TIGHTEN = {"eft.v": ("  s + e = a + b.", "  s + e = a + b + bpow radix2 emin
 
 
 def coq_checks(tighten=False):
-    """The Coq/Flocq proofs (proofs/*.v), compiled by coqc in a scratch
-    directory; with tighten=True each carries its COQ_TIGHTEN false statement."""
-    import os
-    import shutil
-    import subprocess
-    import tempfile
-    here = os.path.dirname(os.path.abspath(__file__))
-    coqc = shutil.which("coqc")
-    for name in COQ_FILES:
-        text = open(os.path.join(here, name)).read()
-        if tighten:
-            old, new = COQ_TIGHTEN[name]
-            assert old in text, (name, old)
-            text = text.replace(old, new)
-        if coqc is None:
-            check("coq", "%s: coqc is not installed (make setup installs coq and libcoq-flocq)" % name,
-                  False, tool="coq")
-            continue
-        with tempfile.TemporaryDirectory() as d:
-            path = os.path.join(d, name)
-            with open(path, "w") as f:
-                f.write(text)
-            r = subprocess.run([coqc, "-q", name], cwd=d, capture_output=True, text=True, timeout=600)
-        errors = [ln for ln in (r.stdout + r.stderr).splitlines() if ln.startswith("Error")]
-        check("coq", "%s: %s" % (name, "all theorems proved" if r.returncode == 0
-                                  else (errors or ["coqc failed"])[0]), r.returncode == 0, tool="coq")
+    """The Coq/Flocq proofs (proofs/*.v), compiled by coqc; with tighten=True
+    each carries its COQ_TIGHTEN false statement."""
+    external_checks("coq", "coqc", COQ_FILES, COQ_TIGHTEN, tighten, lambda n: ["-q", n],
+                    "all theorems proved", "make setup installs coq and libcoq-flocq")
 
 
 def main():
