@@ -119,6 +119,24 @@ static double rim_measure(double l1, double l2, double x, double y)
     return eft_accurate_sum(t, 18);
 }
 
+/* w = v[0] frame[0] + v[1] frame[1] + v[2] frame[2] (world coordinates). */
+static void map_to_world(const double *const frame[3], const double v[3], double w[3])
+{
+    for (int i = 0; i < 3; ++i)
+        w[i] = frame[0][i] * v[0] + frame[1][i] * v[1] + frame[2][i] * v[2];
+}
+
+/* Any unit vector orthogonal to the nonzero vector u. */
+static void any_orthogonal(const double u[3], double out[3])
+{
+    double t[3] = {0.0, 0.0, 0.0};
+    int k = fabs(u[0]) <= fabs(u[1]) ? (fabs(u[0]) <= fabs(u[2]) ? 0 : 2)
+                                     : (fabs(u[1]) <= fabs(u[2]) ? 1 : 2);
+    t[k] = 1.0;
+    vec3_cross(u, t, out);
+    vec3_normalize(out);
+}
+
 /* Map the local result through the frame (columns e1, e2, e3, world
  * coordinates) and re-orthonormalize: dir, major, minor = dir x major. Only
  * the fields selected by want are written (kind always). */
@@ -149,27 +167,59 @@ static void to_world(const ffe_local_cone *lc, const double e1[3], const double 
     }
     if (!(want & FFE_WANT_VECTORS))
         return;
+    /* dir: the mapped local axis, normalized (its squared norm in the safe range
+     * of vec3_normalize's fast path, or scaled there first) */
+    const double *frame[3] = {e1, e2, e3};
     double d[3], m[3];
-    for (int i = 0; i < 3; ++i)
-        d[i] = e1[i] * lc->dir[0] + e2[i] * lc->dir[1] + e3[i] * lc->dir[2];
-    vec3_normalize(d);
+    map_to_world(frame, lc->dir, d);
+    double sd = vec3_dot(d, d);
+    if (!(sd >= 0x1p-1000 && sd <= 0x1p+1000)) {
+        vec3_normalize(d);
+        sd = vec3_dot(d, d);
+    }
+    double inv_d = 1.0 / sqrt(sd);
     if (want & FFE_WANT_DIR)
         for (int i = 0; i < 3; ++i)
-            out->dir[i] = d[i];
+            out->dir[i] = d[i] * inv_d;
     if (!(want & FFE_WANT_AXES))
         return;
-    for (int i = 0; i < 3; ++i)
-        m[i] = e1[i] * lc->major[0] + e2[i] * lc->major[1] + e3[i] * lc->major[2];
-    double k = vec3_dot(m, d);
-    for (int i = 0; i < 3; ++i)
-        m[i] -= k * d[i];
-    vec3_normalize(m);
+    /* major: the part of the mapped local major orthogonal to d; if nothing of
+     * it is left (|m_perp| < 2^-26 |m|: a circular cone or a degenerate
+     * eigenvector), the canonical major e1, else e2, projected the same way.
+     * minor = d x m_perp / (|d| |m_perp|): d and m_perp are orthogonal, so no
+     * third square root. */
+    double sm = 0.0;
+    for (int attempt = 0; attempt < 3; ++attempt) {
+        if (attempt == 0)
+            map_to_world(frame, lc->major, m);
+        else
+            for (int i = 0; i < 3; ++i)
+                m[i] = frame[attempt - 1][i];
+        double sm0 = vec3_dot(m, m);
+        if (!(sm0 >= 0x1p-1000 && sm0 <= 0x1p+1000)) {
+            if (!vec3_normalize(m))
+                continue;
+            sm0 = vec3_dot(m, m);
+        }
+        double k = vec3_dot(m, d) / sd;
+        for (int i = 0; i < 3; ++i)
+            m[i] -= k * d[i];
+        sm = vec3_dot(m, m);
+        if (sm >= 0x1p-52 * sm0)
+            break;
+        sm = 0.0;
+    }
+    if (!(sm > 0.0)) { /* unreachable: e1 and e2 cannot both be along d */
+        any_orthogonal(d, m);
+        sm = vec3_dot(m, m);
+    }
+    double inv_m = 1.0 / sqrt(sm);
     double n[3];
     vec3_cross(d, m, n);
-    vec3_normalize(n);
+    double inv_n = inv_d * inv_m;
     for (int i = 0; i < 3; ++i) {
-        out->major[i] = m[i];
-        out->minor[i] = n[i];
+        out->major[i] = m[i] * inv_m;
+        out->minor[i] = n[i] * inv_n;
     }
 }
 
@@ -306,17 +356,6 @@ ffe_status ffe_check_conjugate(const double center[3], const double a[3], const 
     if (bad_argument)
         *bad_argument = bad;
     return st;
-}
-
-/* Any unit vector orthogonal to the unit vector u. */
-static void any_orthogonal(const double u[3], double out[3])
-{
-    double t[3] = {0.0, 0.0, 0.0};
-    int k = fabs(u[0]) <= fabs(u[1]) ? (fabs(u[0]) <= fabs(u[2]) ? 0 : 2)
-                                     : (fabs(u[1]) <= fabs(u[2]) ? 1 : 2);
-    t[k] = 1.0;
-    vec3_cross(u, t, out);
-    vec3_normalize(out);
 }
 
 ffe_status ffe_front_facing_conjugate(const double center[3], const double a[3],

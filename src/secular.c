@@ -240,16 +240,20 @@ static void finish_cone(ffe_local_cone *out, const ffe_local_problem *p, double 
     out->kind = tan_major == tan_minor ? FFE_KIND_CIRCULAR_CONE : FFE_KIND_GENERIC;
     if (!(p->want & FFE_WANT_VECTORS))
         return;
-    if (!(isfinite(out->dir[0]) && isfinite(out->dir[1]) && isfinite(out->dir[2]))
-        || !vec3_normalize(out->dir)) {
-        set3(out->dir, p->x, p->y, p->z);
-        vec3_normalize(out->dir);
+    /* dir and major are left unnormalized: to_world (ffe.c) normalizes and
+     * orthogonalizes once, in world coordinates, and falls back to the
+     * canonical major when nothing of major is left. Only a squared norm
+     * outside the safe range, or a non-finite dir, is handled here. */
+    double s = vec3_dot(out->dir, out->dir);
+    if (!(s >= 0x1p-1000 && s <= 0x1p+1000)) {
+        if (!(isfinite(out->dir[0]) && isfinite(out->dir[1]) && isfinite(out->dir[2]))
+            || !vec3_normalize(out->dir)) {
+            set3(out->dir, p->x, p->y, p->z);
+            vec3_normalize(out->dir);
+        }
     }
-    if (tan_major == tan_minor) {
-        canonical_major(out->dir, out->major);
-    } else if (!orthogonal_part(out->major, out->dir)) {
-        canonical_major(out->dir, out->major);
-    }
+    if (tan_major == tan_minor)
+        set3(out->major, 1.0, 0.0, 0.0); /* the canonical major: e1, projected by to_world */
 }
 
 static void solve_in_plane(const ffe_local_problem *p, ffe_local_cone *out)
