@@ -186,7 +186,7 @@ static double kind_solid_angle(ffe_kind kind)
 }
 
 void ffe_certify_tangents(const ffe_local_problem *p, double t1, double t2,
-                          double omega_error, ffe_error_bound *bound)
+                          const double roots[2], double omega_error, ffe_error_bound *bound)
 {
     uncertified(bound);
     if (!(t2 > 0.0) || !(t1 >= t2) || !(t1 < INFINITY))
@@ -213,12 +213,23 @@ void ffe_certify_tangents(const ffe_local_problem *p, double t1, double t2,
     for (int i = 0; i < 2; ++i)
         s.d_rad[i] = (0x1p-53 * s.d[i] + 0x1p-1070) * radius_inflation;
 
-    /* C-2: the eigenvalues implied by the computed tangents (S-3):
+    /* C-2: the test points are centred on the solver's roots when the generic
+     * iteration ran (any double is a valid test point), else on the
+     * eigenvalues implied by the computed tangents (S-3):
      * -lambda3 = m = (l1 l2 |z| / (t1 t2))^(2/3), lambda_i = t_i^2 m. */
-    double q = (p->l1 / t1) * (p->l2 / t2) * fabs(p->z);
-    double cq = cbrt(q), m = cq * cq;
-    double candidate[2] = {t1 * t1 * m, t2 * t2 * m};
-    if (!(m > 0.0) || !(candidate[0] < INFINITY) || !(candidate[1] > 0.0))
+    double candidate[2];
+    if (roots && roots[0] > 0.0 && roots[1] > 0.0) {
+        candidate[0] = roots[0];
+        candidate[1] = roots[1];
+    } else {
+        double q = (p->l1 / t1) * (p->l2 / t2) * fabs(p->z);
+        double cq = cbrt(q), m = cq * cq;
+        candidate[0] = t1 * t1 * m;
+        candidate[1] = t2 * t2 * m;
+        if (!(m > 0.0))
+            return;
+    }
+    if (!(candidate[0] < INFINITY) || !(candidate[1] > 0.0))
         return;
     interval lambda[2];
     int found = 0;
@@ -258,8 +269,9 @@ ffe_status ffe_front_facing_bounded(const double center[3], const double axis_x[
         return FFE_ERR_NULL_POINTER;
     ffe_local_problem p;
     ffe_cone cone;
+    double roots[2] = {0.0, 0.0};
     int has_local = ffe_robust_local(center, axis_x, axis_y, len_x, len_y,
-                                     FFE_WANT_TANGENTS | FFE_WANT_VECTORS, &cone, &p);
+                                     FFE_WANT_TANGENTS | FFE_WANT_VECTORS, &cone, &p, roots);
     uncertified(bound);
     if (cone.kind != FFE_KIND_GENERIC && cone.kind != FFE_KIND_CIRCULAR_CONE) {
         cone.solid_angle = kind_solid_angle(cone.kind);
@@ -273,6 +285,6 @@ ffe_status ffe_front_facing_bounded(const double center[3], const double axis_x[
      * like the flat kinds, is a decision for the exact path); the half-lengths
      * must be nonzero as given. */
     if (cone.kind == FFE_KIND_GENERIC && has_local && len_x > 0.0 && len_y > 0.0)
-        ffe_certify_tangents(&p, cone.tan_major, cone.tan_minor, omega_error, bound);
+        ffe_certify_tangents(&p, cone.tan_major, cone.tan_minor, roots, omega_error, bound);
     return FFE_OK;
 }

@@ -227,7 +227,7 @@ static void to_world(const ffe_local_cone *lc, const double e1[3], const double 
 static void observer_at_point(const double e1[3], const double e3[3], unsigned want,
                               ffe_cone *out)
 {
-    ffe_local_cone lc = {FFE_KIND_POINT, {0.0, 0.0, 1.0}, {1.0, 0.0, 0.0}, 0.0, 0.0};
+    ffe_local_cone lc = {FFE_KIND_POINT, {0.0, 0.0, 1.0}, {1.0, 0.0, 0.0}, 0.0, 0.0, 0.0, 0.0};
     double e2[3];
     vec3_cross(e3, e1, e2);
     to_world(&lc, e1, e2, e3, want, out);
@@ -283,13 +283,13 @@ ffe_status ffe_front_facing_want(const double center[3], const double axis_x[3],
     if (want & ~FFE_WANT_ALL)
         return FFE_ERR_BAD_OPTION;
     ffe_local_problem p;
-    ffe_robust_local(center, axis_x, axis_y, len_x, len_y, want, out, &p);
+    ffe_robust_local(center, axis_x, axis_y, len_x, len_y, want, out, &p, NULL);
     return FFE_OK;
 }
 
 int ffe_robust_local(const double center[3], const double axis_x[3], const double axis_y[3],
                      double len_x, double len_y, unsigned want, ffe_cone *out,
-                     ffe_local_problem *p)
+                     ffe_local_problem *p, double roots[2])
 {
     double normal[3];
     vec3_cross(axis_x, axis_y, normal);
@@ -325,6 +325,10 @@ int ffe_robust_local(const double center[3], const double axis_x[3], const doubl
     ffe_local_cone lc;
     ffe_solve_local(p, &lc);
     to_world(&lc, e1, e2, e3, want, out);
+    if (roots) {
+        roots[0] = lc.mu1;
+        roots[1] = lc.mu2;
+    }
     return 1;
 }
 

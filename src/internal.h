@@ -9,11 +9,13 @@
 #define FFE_HIDDEN
 /* The certificate of ffe_front_facing_bounded (proofs/certify.md): given the
  * scaled local problem and the computed tangents t1 >= t2 of a result of the
- * generic kind, writes the proved relative bounds (certified = 1), or
+ * generic kind (and the solver's roots, or NULL: only test points), writes
+ * the proved relative bounds (certified = 1), or
  * certified = 0 when they cannot be proved; omega_error is the solid-angle
  * kernel's own rounding bound (W-8). */
 FFE_HIDDEN void ffe_certify_tangents(const ffe_local_problem *p, double t1, double t2,
-                                     double omega_error, ffe_error_bound *bound);
+                                     const double roots[2], double omega_error,
+                                     ffe_error_bound *bound);
 
 #endif
 
@@ -45,6 +47,7 @@ typedef struct ffe_local_cone {
     ffe_kind kind;
     double dir[3], major[3];
     double tan_major, tan_minor;
+    double mu1, mu2; /* the secular roots when the generic iteration ran, else 0 */
 } ffe_local_cone;
 
 FFE_HIDDEN void ffe_solve_local(const ffe_local_problem *p, ffe_local_cone *out);
@@ -64,11 +67,13 @@ FFE_HIDDEN double ffe_carlson_rj0(double y, double z, double p, double delta, in
 FFE_HIDDEN double ffe_cone_omega_bounded(double tan_major, double tan_minor, double *rel_error);
 
 /* The robust path after validation (ffe_front_facing_want): solves and writes
- * out; returns 1 with the scaled local problem in *p, or 0 if the observer is
- * at a point-sized ellipse's center (no local problem). */
+ * out; returns 1 with the scaled local problem in *p (and, if roots is not
+ * NULL, the secular roots mu1, mu2 of the generic iteration, or 0, 0), or 0 if
+ * the observer is at a point-sized ellipse's center (no local problem). */
 FFE_HIDDEN int ffe_robust_local(const double center[3], const double axis_x[3],
                                 const double axis_y[3], double len_x, double len_y,
-                                unsigned want, ffe_cone *out, ffe_local_problem *p);
+                                unsigned want, ffe_cone *out, ffe_local_problem *p,
+                                double roots[2]);
 
 /* The published method with a pluggable symmetric 3x3 eigensolver (the
  * benchmark compares the analytic cubic with Jacobi and LAPACK on the same
@@ -81,10 +86,12 @@ FFE_HIDDEN ffe_status ffe_seed_with_eigensolver(const double center[3], const do
 
 /* The certificate of ffe_front_facing_bounded (proofs/certify.md): given the
  * scaled local problem and the computed tangents t1 >= t2 of a result of the
- * generic kind, writes the proved relative bounds (certified = 1), or
+ * generic kind (and the solver's roots, or NULL: only test points), writes
+ * the proved relative bounds (certified = 1), or
  * certified = 0 when they cannot be proved; omega_error is the solid-angle
  * kernel's own rounding bound (W-8). */
 FFE_HIDDEN void ffe_certify_tangents(const ffe_local_problem *p, double t1, double t2,
-                                     double omega_error, ffe_error_bound *bound);
+                                     const double roots[2], double omega_error,
+                                     ffe_error_bound *bound);
 
 #endif

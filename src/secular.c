@@ -418,6 +418,7 @@ void ffe_solve_local(const ffe_local_problem *p, ffe_local_cone *out)
     double a1 = p->alpha1, a2 = p->alpha2, x = p->x, y = p->y, z = p->z;
     double w[3] = {x * x, y * y, z * z};
     double az = fabs(z);
+    out->mu1 = out->mu2 = 0.0;
     /* Coordinates below 2^-300 of the scale are deflated (x, y) or handled by
      * the expansion around the plane (z, S-10): otherwise the roots near a
      * pole would be formed in the subnormal range. Their effect is below
@@ -521,6 +522,8 @@ void ffe_solve_local(const ffe_local_problem *p, ffe_local_cone *out)
     double pole_value[3] = {a1, a2, 0.0};
     double mu1 = pole_value[i1.origin] + i1.tau;
     double mu2 = pole_value[i2.origin] + i2.tau;
+    out->mu1 = mu1;
+    out->mu2 = mu2;
     double tan_major = ((mu1 / p->l1) * (sqrt(mu2) / p->l2)) / az;
     double tan_minor = ((mu2 / p->l2) * (sqrt(mu1) / p->l1)) / az;
     if (!(p->want & FFE_WANT_VECTORS)) {
