@@ -205,6 +205,14 @@ static void to_world(const ffe_local_cone *lc, const double e1[3], const double 
         for (int i = 0; i < 3; ++i)
             m[i] -= k * d[i];
         sm = vec3_dot(m, m);
+        if (sm < 0.25 * sm0) {
+            /* cancellation: the residual along d is up to u |m| / |m_perp|
+             * relatively; a second projection removes it ("twice is enough") */
+            k = vec3_dot(m, d) / sd;
+            for (int i = 0; i < 3; ++i)
+                m[i] -= k * d[i];
+            sm = vec3_dot(m, m);
+        }
         if (sm >= 0x1p-52 * sm0)
             break;
         sm = 0.0;
