@@ -7,16 +7,6 @@
 #define FFE_HIDDEN __attribute__((visibility("hidden")))
 #else
 #define FFE_HIDDEN
-/* The certificate of ffe_front_facing_bounded (proofs/certify.md): given the
- * scaled local problem and the computed tangents t1 >= t2 of a result of the
- * generic kind (and the solver's roots, or NULL: only test points), writes
- * the proved relative bounds (certified = 1), or
- * certified = 0 when they cannot be proved; omega_error is the solid-angle
- * kernel's own rounding bound (W-8). */
-FFE_HIDDEN void ffe_certify_tangents(const ffe_local_problem *p, double t1, double t2,
-                                     const double roots[2], double omega_error,
-                                     ffe_error_bound *bound);
-
 #endif
 
 #define FFE_TWO_PI 0x1.921fb54442d18p+2 /* fl(2 pi) */
