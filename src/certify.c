@@ -175,16 +175,6 @@ static void uncertified(ffe_error_bound *bound)
     bound->solid_angle = INFINITY;
 }
 
-/* The solid angle the robust path reports for a kind without a finite cone. */
-static double kind_solid_angle(ffe_kind kind)
-{
-    switch (kind) {
-    case FFE_KIND_OBSERVER_INSIDE: return FFE_TWO_PI;
-    case FFE_KIND_OBSERVER_ON_RIM: return FFE_PI;
-    default: return 0.0;
-    }
-}
-
 void ffe_certify_tangents(const ffe_local_problem *p, double t1, double t2,
                           const double roots[2], double omega_error, ffe_error_bound *bound)
 {
@@ -273,13 +263,8 @@ ffe_status ffe_front_facing_bounded(const double center[3], const double axis_x[
     int has_local = ffe_robust_local(center, axis_x, axis_y, len_x, len_y,
                                      FFE_WANT_TANGENTS | FFE_WANT_VECTORS, &cone, &p, roots);
     uncertified(bound);
-    if (cone.kind != FFE_KIND_GENERIC && cone.kind != FFE_KIND_CIRCULAR_CONE) {
-        cone.solid_angle = kind_solid_angle(cone.kind);
-        *out = cone;
-        return FFE_OK;
-    }
-    double omega_error;
-    cone.solid_angle = ffe_cone_omega_bounded(cone.tan_major, cone.tan_minor, &omega_error);
+    double omega_error = INFINITY; /* set for the finite cones */
+    cone.solid_angle = ffe_kind_solid_angle(cone.kind, cone.tan_major, cone.tan_minor, &omega_error);
     *out = cone;
     /* C-5: only the generic kind is certified here (an exactly circular cone,
      * like the flat kinds, is a decision for the exact path); the half-lengths

@@ -148,23 +148,8 @@ static void to_world(const ffe_local_cone *lc, const double e1[3], const double 
         out->tan_major = lc->tan_major;
         out->tan_minor = lc->tan_minor;
     }
-    if (want & FFE_WANT_SOLID_ANGLE) {
-        switch (lc->kind) {
-        case FFE_KIND_GENERIC:
-        case FFE_KIND_CIRCULAR_CONE:
-            out->solid_angle = ffe_cone_omega(lc->tan_major, lc->tan_minor);
-            break;
-        case FFE_KIND_OBSERVER_INSIDE:
-            out->solid_angle = FFE_TWO_PI;
-            break;
-        case FFE_KIND_OBSERVER_ON_RIM:
-            out->solid_angle = FFE_PI;
-            break;
-        default:
-            out->solid_angle = 0.0;
-            break;
-        }
-    }
+    if (want & FFE_WANT_SOLID_ANGLE)
+        out->solid_angle = ffe_kind_solid_angle(lc->kind, lc->tan_major, lc->tan_minor, NULL);
     if (!(want & FFE_WANT_VECTORS))
         return;
     /* dir: the mapped local axis, normalized (its squared norm in the safe range

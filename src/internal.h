@@ -56,6 +56,12 @@ FFE_HIDDEN double ffe_carlson_rj0(double y, double z, double p, double delta, in
  * branch (W-8) in *rel_error, for A >= B >= 0 finite. */
 FFE_HIDDEN double ffe_cone_omega_bounded(double tan_major, double tan_minor, double *rel_error);
 
+/* The solid angle the robust path reports for a result of the given kind:
+ * ffe_cone_omega_bounded for the finite cones (rel_error may be NULL; it is
+ * set only for them), 2 pi inside, pi on the rim, 0 for the flat kinds. */
+FFE_HIDDEN double ffe_kind_solid_angle(ffe_kind kind, double tan_major, double tan_minor,
+                                       double *rel_error);
+
 /* The robust path after validation (ffe_front_facing_want): solves and writes
  * out; returns 1 with the scaled local problem in *p (and, if roots is not
  * NULL, the secular roots mu1, mu2 of the generic iteration, or 0, 0), or 0 if

@@ -168,6 +168,21 @@ double ffe_cone_omega_bounded(double A, double B, double *rel_error)
     return clamp_two_pi(cone_omega_unclamped(A, B, rel_error));
 }
 
+double ffe_kind_solid_angle(ffe_kind kind, double tan_major, double tan_minor, double *rel_error)
+{
+    switch (kind) {
+    case FFE_KIND_GENERIC:
+    case FFE_KIND_CIRCULAR_CONE:
+        return ffe_cone_omega_bounded(tan_major, tan_minor, rel_error);
+    case FFE_KIND_OBSERVER_INSIDE:
+        return FFE_TWO_PI;
+    case FFE_KIND_OBSERVER_ON_RIM:
+        return FFE_PI;
+    default:
+        return 0.0;
+    }
+}
+
 static double cone_omega_unclamped(double A, double B, double *rel_error)
 {
     double ignored;
