@@ -152,16 +152,12 @@ static void to_world(const ffe_local_cone *lc, const double e1[3], const double 
         out->solid_angle = ffe_kind_solid_angle(lc->kind, lc->tan_major, lc->tan_minor, NULL);
     if (!(want & FFE_WANT_VECTORS))
         return;
-    /* dir: the mapped local axis, normalized (its squared norm in the safe range
-     * of vec3_normalize's fast path, or scaled there first) */
+    /* dir: the mapped local axis, normalized (scaled into the safe range first
+     * if needed, vec3_norm2_in_range) */
     const double *frame[3] = {e1, e2, e3};
     double d[3], m[3];
     map_to_world(frame, lc->dir, d);
-    double sd = vec3_dot(d, d);
-    if (!(sd >= 0x1p-1000 && sd <= 0x1p+1000)) {
-        vec3_normalize(d);
-        sd = vec3_dot(d, d);
-    }
+    double sd = vec3_norm2_in_range(d);
     double inv_d = 1.0 / sqrt(sd);
     if (want & FFE_WANT_DIR)
         for (int i = 0; i < 3; ++i)
@@ -180,12 +176,9 @@ static void to_world(const ffe_local_cone *lc, const double e1[3], const double 
         else
             for (int i = 0; i < 3; ++i)
                 m[i] = frame[attempt - 1][i];
-        double sm0 = vec3_dot(m, m);
-        if (!(sm0 >= 0x1p-1000 && sm0 <= 0x1p+1000)) {
-            if (!vec3_normalize(m))
-                continue;
-            sm0 = vec3_dot(m, m);
-        }
+        double sm0 = vec3_norm2_in_range(m);
+        if (sm0 == 0.0)
+            continue;
         double k = vec3_dot(m, d) / sd;
         for (int i = 0; i < 3; ++i)
             m[i] -= k * d[i];

@@ -244,13 +244,9 @@ static void finish_cone(ffe_local_cone *out, const ffe_local_problem *p, double 
      * orthogonalizes once, in world coordinates, and falls back to the
      * canonical major when nothing of major is left. Only a squared norm
      * outside the safe range, or a non-finite dir, is handled here. */
-    double s = vec3_dot(out->dir, out->dir);
-    if (!(s >= 0x1p-1000 && s <= 0x1p+1000)) {
-        if (!(isfinite(out->dir[0]) && isfinite(out->dir[1]) && isfinite(out->dir[2]))
-            || !vec3_normalize(out->dir)) {
-            set3(out->dir, p->x, p->y, p->z);
-            vec3_normalize(out->dir);
-        }
+    if (vec3_norm2_in_range(out->dir) == 0.0) { /* zero or not finite: toward the center */
+        set3(out->dir, p->x, p->y, p->z);
+        vec3_normalize(out->dir);
     }
     if (tan_major == tan_minor)
         set3(out->major, 1.0, 0.0, 0.0); /* the canonical major: e1, projected by to_world */
@@ -534,7 +530,7 @@ void ffe_solve_local(const ffe_local_problem *p, ffe_local_cone *out)
      * comparable quantities so that nothing underflows in range */
     double m3 = (a1 / mu1) * (a2 / mu2) * w[2];
     double inv_m3 = 1.0 / m3; /* +inf if m3 underflows: the components then tend to 0 */
-    set3(out->dir, x / (1.0 + a1 * inv_m3), y / (1.0 + a2 * inv_m3), z); /* finish_cone normalizes */
+    set3(out->dir, x / (1.0 + a1 * inv_m3), y / (1.0 + a2 * inv_m3), z); /* to_world normalizes */
     /* major ~ c_i / (d_i - mu1), scaled by the distance to the origin pole */
     double c[3] = {x, y, z};
     double near = -i1.tau; /* d_origin - mu1; the others are pole[i] - tau (S-4) */

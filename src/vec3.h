@@ -39,8 +39,11 @@ static inline int vec3_normalize(double v[3])
         v[2] *= in;
         return 1;
     }
+    /* (vec3_max_abs can drop a NaN, in v[0] or v[1]: test every component) */
+    if (!(isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2])))
+        return 0;
     double m = vec3_max_abs(v);
-    if (!(m > 0.0) || !isfinite(m))
+    if (!(m > 0.0))
         return 0;
     /* 1/m overflows for m below 2^-1024: scale v up by 2^1000 (exactly) first */
     double up = m >= 0x1p-1000 ? 1.0 : 0x1p+1000;
@@ -51,6 +54,19 @@ static inline int vec3_normalize(double v[3])
     v[1] = b * in;
     v[2] = c * in;
     return 1;
+}
+
+/* |v|^2 with |v|^2 in vec3_normalize's fast range [2^-1000, 2^1000]: v is
+ * normalized first if its squared norm is outside it; 0 if v is zero or not
+ * finite. For callers that normalize later by 1/sqrt of the result. */
+static inline double vec3_norm2_in_range(double v[3])
+{
+    double s = vec3_dot(v, v);
+    if (s >= 0x1p-1000 && s <= 0x1p+1000)
+        return s;
+    if (!vec3_normalize(v))
+        return 0.0;
+    return vec3_dot(v, v);
 }
 
 /* The eigenvector (v0, v1), not normalized, of the larger eigenvalue of the

@@ -6,6 +6,7 @@
 #include "ffe.h"
 #include "random_frame.h"
 #include "internal.h" /* the certificate's internal entry, for the mutation test */
+#include "vec3.h"
 
 static int passed, failed;
 
@@ -490,6 +491,23 @@ static void test_certify(void)
     CHECK(ffe_front_facing_bounded(gen, EX, EY, -1.0, 0.5, &o, &bnd) == FFE_ERR_NEGATIVE_LENGTH, "neg");
 }
 
+/* vec3_normalize and vec3_norm2_in_range refuse a non-finite vector whatever
+ * component holds the NaN or inf (vec3_max_abs alone drops a NaN in v[0] or v[1]). */
+static void test_vec3(void)
+{
+    for (int k = 0; k < 3; ++k) {
+        for (int bad = 0; bad < 2; ++bad) {
+            double v[3] = {1.0, 1.0, 1.0}, w[3] = {1.0, 1.0, 1.0};
+            v[k] = w[k] = bad ? INFINITY : NAN;
+            CHECK(vec3_normalize(v) == 0, "vec3_normalize accepted a non-finite component %d", k);
+            CHECK(vec3_norm2_in_range(w) == 0.0, "vec3_norm2_in_range accepted a non-finite component %d", k);
+        }
+    }
+    double tiny[3] = {0x1p-600, 0.0, 0x1p-600}, huge[3] = {0x1p+600, 0x1p+600, 0.0};
+    CHECK(fabs(vec3_norm2_in_range(tiny) - 1.0) < 1e-15 && fabs(vec3_norm2_in_range(huge) - 1.0) < 1e-15,
+          "vec3_norm2_in_range rescales out-of-range vectors");
+}
+
 int main(void)
 {
     test_closed_forms();
@@ -501,6 +519,7 @@ int main(void)
     test_bounds();
     test_batch();
     test_certify();
+    test_vec3();
     printf("%d passed, %d failed\n", passed, failed);
     return failed != 0;
 }
