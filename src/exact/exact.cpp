@@ -805,20 +805,18 @@ extern "C" FFE_API ffe_status ffe_front_facing_certified(const double center[3],
                                                   double tolerance, ffe_cone *out,
                                                   ffe_certified_info *info)
 {
-    ffe_status st = ffe_check_ellipse(center, axis_x, axis_y, len_x, len_y, nullptr);
+    // the bounded entry validates the inputs and out first (the same statuses,
+    // in the same order, as every entry); the tolerance comes after them
+    ffe_cone cone;
+    ffe_error_bound b;
+    ffe_status st = ffe_front_facing_bounded(center, axis_x, axis_y, len_x, len_y,
+                                             out ? &cone : nullptr, &b);
     if (st != FFE_OK)
         return st;
-    if (!out)
-        return FFE_ERR_NULL_POINTER;
     if (tolerance == 0.0)
         tolerance = FFE_CERTIFIED_DEFAULT_TOLERANCE;
     if (!(tolerance >= 0x1p-52 && tolerance <= 0x1p-10))
         return FFE_ERR_BAD_OPTION;
-    ffe_cone cone;
-    ffe_error_bound b;
-    st = ffe_front_facing_bounded(center, axis_x, axis_y, len_x, len_y, &cone, &b);
-    if (st != FFE_OK)
-        return st;
     if (b.certified && b.tan_major <= tolerance && b.tan_minor <= tolerance &&
         b.solid_angle <= tolerance) {
         *out = cone;
