@@ -97,7 +97,7 @@ python/ffe/.built-exact: .venv/.requirements-installed build/libffe_exact.so inc
 	$(PYTHON) python/ffe/_build_exact_cffi.py
 	@touch $@
 
-build/test_ffe: tests/test_ffe.c tests/random_frame.h build/libffe.a
+build/test_ffe: tests/test_ffe.c tests/random_frame.h tests/same_cone.h build/libffe.a
 	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Isrc -Itests $< build/libffe.a -lm -pthread -o $@
 
 test-c: build/test_ffe build/stress/stress
@@ -173,7 +173,7 @@ bench-quick: setup build/bench/bench_ffe
 
 # The C tests against an AddressSanitizer + UndefinedBehaviorSanitizer build
 # of the library sources (part of `make test`).
-build/test_ffe_sanitized: tests/test_ffe.c $(SRC) src/internal.h src/eft.h src/vec3.h include/ffe.h
+build/test_ffe_sanitized: tests/test_ffe.c tests/same_cone.h $(SRC) src/internal.h src/eft.h src/vec3.h include/ffe.h
 	@mkdir -p build
 	$(CC) -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer \
 	    $(FFE_CFLAGS) -Isrc -Itests tests/test_ffe.c $(SRC) -lm -pthread -o $@
@@ -197,7 +197,7 @@ sanitize-python: build/asan-python/ffe/.built
 # libFuzzer harness (clang from Debian) over every public entry; a bounded
 # run, FUZZ_SECONDS (default 60). Findings become regression tests.
 FUZZ_SECONDS ?= 60
-build/fuzz_ffe: tests/fuzz/fuzz_ffe.c $(SRC) src/internal.h src/eft.h src/vec3.h include/ffe.h
+build/fuzz_ffe: tests/fuzz/fuzz_ffe.c tests/same_cone.h $(SRC) src/internal.h src/eft.h src/vec3.h include/ffe.h
 	@mkdir -p build
 	bash scripts/setup-fuzz.sh
 	clang -g -O1 -std=c99 -ffp-contract=off -fsanitize=fuzzer,address,undefined \
@@ -227,7 +227,7 @@ fuzz-exact: build/fuzz_exact
 	  || { tail -n 40 build/fuzz-exact.log; echo "fuzz-exact: FAILED, the input is in build/exact-crash-*"; exit 1; }
 	@grep -E '^(stat::number_of_executed_units|Done)' build/fuzz-exact.log; grep -E ' DONE ' build/fuzz-exact.log | tail -n 1
 
-build/fuzz_replay: tests/fuzz/replay.c tests/fuzz/fuzz_ffe.c $(SRC) src/internal.h src/eft.h src/vec3.h include/ffe.h
+build/fuzz_replay: tests/fuzz/replay.c tests/fuzz/fuzz_ffe.c tests/same_cone.h $(SRC) src/internal.h src/eft.h src/vec3.h include/ffe.h
 	@mkdir -p build
 	$(CC) -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all $(FFE_CFLAGS) -Isrc \
 	    tests/fuzz/replay.c tests/fuzz/fuzz_ffe.c $(SRC) -lm -pthread -o $@
@@ -245,7 +245,7 @@ report: python
 # thorough profile. Bounded: the driver runs about 1.3 s per million inputs.
 STRESS_N ?= 20000000
 STRESS_SEED ?= 1
-build/stress/stress: tests/stress/stress.c tests/random_frame.h build/libffe.a build/libffe_exact.so
+build/stress/stress: tests/stress/stress.c tests/random_frame.h tests/same_cone.h build/libffe.a build/libffe_exact.so
 	@mkdir -p build/stress
 	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Itests $< build/libffe.a -Lbuild -lffe_exact -Wl,-rpath,$(CURDIR)/build \
 	    -lm -pthread -o $@

@@ -5,6 +5,7 @@
 #include <string.h>
 #include "ffe.h"
 #include "random_frame.h"
+#include "same_cone.h"
 #include "internal.h" /* the certificate's internal entry, for the mutation test */
 #include "vec3.h"
 
@@ -237,24 +238,6 @@ static void mixed_input(int i, double c[3], double vx[3], double vy[3], double *
     }
 }
 
-/* The fields selected by want are bit-identical; kind always. */
-static int same_selected(const ffe_cone *a, const ffe_cone *b, unsigned want)
-{
-    if (a->kind != b->kind)
-        return 0;
-    if ((want & FFE_WANT_TANGENTS) && (memcmp(&a->tan_major, &b->tan_major, sizeof(double)) != 0
-                                      || memcmp(&a->tan_minor, &b->tan_minor, sizeof(double)) != 0))
-        return 0;
-    if ((want & FFE_WANT_SOLID_ANGLE) && memcmp(&a->solid_angle, &b->solid_angle, sizeof(double)) != 0)
-        return 0;
-    if ((want & FFE_WANT_DIR) && memcmp(a->dir, b->dir, sizeof a->dir) != 0)
-        return 0;
-    if ((want & FFE_WANT_AXES) && (memcmp(a->major, b->major, sizeof a->major) != 0
-                                  || memcmp(a->minor, b->minor, sizeof a->minor) != 0))
-        return 0;
-    return 1;
-}
-
 /* Every field not selected still holds the sentinel byte pattern. */
 static int untouched(const ffe_cone *c, unsigned want)
 {
@@ -446,9 +429,7 @@ static void test_certify(void)
             continue;
         ++certified;
         /* the same result as the plain path, bit for bit */
-        if (a.kind != b.kind || memcmp(a.dir, b.dir, sizeof a.dir) ||
-            memcmp(a.major, b.major, sizeof a.major) || memcmp(a.minor, b.minor, sizeof a.minor) ||
-            memcmp(&a.tan_major, &b.tan_major, 3 * sizeof(double)))
+        if (!same_selected(&a, &b, FFE_WANT_ALL))
             kernel_ok = 0;
         /* mutation: a tangent off by 2^-30 must not be certified within less */
         ffe_local_problem p;

@@ -20,6 +20,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "ffe.h"
+#include "../same_cone.h"
 #ifdef FFE_FUZZ_EXACT
 #include "ffe_exact.h"
 #endif
@@ -185,9 +186,7 @@ static void check_variants(unsigned mode, const double *c, const double *u, cons
     if (ffe_front_facing_bounded(c, u, v, lx, ly, &bc, &bnd) != st)
         fail("bounded status differs", NULL);
     if (st == FFE_OK) {
-        if (bc.kind != full->kind || memcmp(bc.dir, full->dir, sizeof bc.dir)
-            || memcmp(bc.major, full->major, sizeof bc.major) || memcmp(bc.minor, full->minor, sizeof bc.minor)
-            || memcmp(&bc.tan_major, &full->tan_major, 3 * sizeof(double)))
+        if (!same_selected(&bc, full, FFE_WANT_ALL))
             fail("bounded: values differ from the robust path", &bc);
         if (bnd.certified) {
             if (bc.kind != FFE_KIND_GENERIC || !(bnd.tan_major > 0 && bnd.tan_major < 0x1p-10)

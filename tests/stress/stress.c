@@ -32,6 +32,7 @@
 #include "ffe.h"
 #include "ffe_exact.h"
 #include "random_frame.h"
+#include "same_cone.h"
 
 enum { TOP = 200, SAMPLE_EVERY = 20000, EXACT_EVERY = 20000 };
 
@@ -127,8 +128,7 @@ static void check_bounded(const ffe_cone *c, const input *in)
     ffe_error_bound bnd;
     if (ffe_front_facing_bounded(in->c, in->vx, in->vy, in->lx, in->ly, &b, &bnd) != FFE_OK)
         fail("bounded status", in);
-    if (b.kind != c->kind || memcmp(&b.tan_major, &c->tan_major, 3 * sizeof(double))
-        || memcmp(b.dir, c->dir, sizeof b.dir) || memcmp(b.major, c->major, sizeof b.major))
+    if (!same_selected(&b, c, FFE_WANT_ALL))
         fail("bounded values differ from the robust path", in);
     if (bnd.certified) {
         ++bounded_certified;
