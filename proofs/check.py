@@ -205,30 +205,48 @@ def numeric_checks(formula=None):
             worst = max(worst, abs(series / formula(A, Bv) - 1))
         check("W-6", "small cones: |pi A B (1 - 3(A^2+B^2)/8) / Omega - 1| < 2^-100 for A <= 2^-26: %s"
               % mp.nstr(worst, 3), worst < mp.mpf(2) ** -100, tool="mpmath")
-        # W-7: the AGM form on the region (1+A^2)(1+B^2) <= 9
+        # W-7: the AGM form on the region (1+A^2)(1+B^2) <= 9, with the sequences scaled by
+        # sqrt(1 + A^2) as in the code, and the stopping rule: at the first step n whose
+        # exact values pass the code's three tests, the neglected tail sum_{k > n+1} Q_k is
+        # at most |Q_{n+1} eps_{n+1}| and below 2^-56 of the sum
         worst = mp.mpf(0)
         min_sum = mp.mpf(2)
+        worst_tail = mp.mpf(0)
+        max_steps = 0
         for A in (mp.mpf("0.001"), mp.mpf("0.3"), mp.mpf(1), mp.mpf("1.5"), mp.mpf("2.8")):
             for r in (mp.mpf(1), mp.mpf("0.5"), mp.mpf("0.01"), mp.mpf(0)):
                 Bv = A * r
                 if (1 + A * A) * (1 + Bv * Bv) > 9 or Bv == 0:
                     continue
-                a, g = mp.mpf(1), mp.sqrt((1 + Bv * Bv) / (1 + A * A))
-                pp = 1 / (1 + A * A)
-                p, q, s = mp.sqrt(pp), mp.mpf(1), mp.mpf(1)
-                for _ in range(40):
+                a, g = mp.sqrt(1 + A * A), mp.sqrt(1 + Bv * Bv)
+                pp = p = q = s = mp.mpf(1)
+                terms, stop = [], None
+                for n in range(40):
                     ag = a * g
                     eps = (pp - ag) / (pp + ag)
                     p = (pp + ag) / (2 * p)
                     pp = p * p
                     q *= eps / 2
                     s += q
+                    terms.append(q)
                     a, g = (a + g) / 2, mp.sqrt(ag)
-                agm = mp.pi * A * Bv * s / (a * mp.sqrt(1 + A * A))
+                    next_eps = (pp - a * g) / (pp + a * g)
+                    if stop is None and abs(q) <= mp.mpf(2) ** -20 * s and \
+                            abs(q * next_eps) <= mp.mpf(2) ** -57 * s and a - g <= mp.mpf(2) ** -27 * a:
+                        stop = (n, s, abs(q * next_eps))
+                n, s_stop, tail_bound = stop
+                max_steps = max(max_steps, n + 1)
+                tail = abs(s - s_stop)
+                if tail > tail_bound:
+                    worst_tail = mp.inf
+                worst_tail = max(worst_tail, tail / s)
+                agm = mp.pi * A * Bv * s / a
                 worst = max(worst, abs(agm / formula(A, Bv) - 1))
                 min_sum = min(min_sum, s)
         check("W-7", "AGM form = (4/3) A B R_J on the region (|rel| < 1e-30): %s; sum Q >= 1/2: min %s"
               % (mp.nstr(worst, 3), mp.nstr(min_sum, 4)), worst < mp.mpf(10) ** -30 and min_sum >= 0.5, tool="mpmath")
+        check("W-7", "AGM stopping rule: tail <= |Q_{n+1} eps_{n+1}| and < 2^-56 sum: max %s (%d steps at most)"
+              % (mp.nstr(worst_tail, 3), max_steps), worst_tail < mp.mpf(2) ** -56, tool="mpmath")
         # W-5: R_C series truncation for |t| < 2^-10: remainder |t|^5/11 < 2^-53
         check("W-5", "R_C(1,1+t) series: (2^-10)^5/11 < 2^-53", mp.mpf(2) ** -50 / 11 < mp.mpf(2) ** -53)
 

@@ -91,22 +91,35 @@ static const double small_cone_threshold = 0x1p-26;
 
 /*
  * Moderate cones, (1 + A^2)(1 + B^2) <= 9: the complete integral by the
- * arithmetic-geometric mean (W-7, after DLMF 19.8.6-8): with a0 = 1,
- * g0 = k' = sqrt((1+B^2)/(1+A^2)), p0^2 = 1/(1+A^2), Q0 = 1,
+ * arithmetic-geometric mean (W-7, after DLMF 19.8.6-8), with the sequences
+ * scaled by sqrt(1 + A^2) (eps_n is invariant, M scales with them): a0 =
+ * sqrt(1 + A^2), g0 = sqrt(1 + B^2), p0 = 1, Q0 = 1,
  *   eps_n = (p_n^2 - a_n g_n)/(p_n^2 + a_n g_n), p_{n+1} = (p_n^2 + a_n g_n)/(2 p_n),
- *   Q_{n+1} = Q_n eps_n / 2, and Omega = pi A B sum_n Q_n / (M sqrt(1 + A^2)),
- * M = lim a_n = lim g_n. Under the condition eps_0 >= -1/2, so the sum is at
- * least 1/2 (at most one bit of cancellation), and everything converges
- * quadratically: at most 6 steps for k' >= 1/3.
+ *   Q_{n+1} = Q_n eps_n / 2, and Omega = pi A B sum_n Q_n / M, M = lim a_n = lim g_n.
+ * Under the condition eps_0 >= -1/2, so the sum is at least 1/2 (at most one
+ * bit of cancellation), and everything converges quadratically.
  */
 static const double agm_region = 9.0;
 
+/*
+ * The stopping rule (W-7): after step n, |Q_{n+1}| <= 2^-20 sum, and the tail
+ * sum_{k > n+1} Q_k, which is at most |Q_{n+1} eps_{n+1}| because every
+ * |eps_k| < 1, is below 2^-57 sum as estimated from eps_{n+1} = (p^2 - a g) /
+ * (p^2 + a g) of the values just formed; and a - g <= 2^-27 a, after which
+ * one more arithmetic mean is M to within (a - g)^2 / (8a) <= 2^-57 a. The
+ * three tests are combined without short-circuit branches (measured faster:
+ * the loop exit is the only branch).
+ */
+static const double agm_term_bound = 0x1p-20;
+static const double agm_tail_bound = 0x1p-57;
+static const double agm_gap_bound = 0x1p-27;
+
 /* *steps: the number of AGM steps taken, or -1 if the stopping test was not
- * met within the loop's bound (not observed in the region; W-8 (d)). */
+ * met within the loop's bound (not observed: at most 4 steps on the grid of the W-7 check in proofs/check.py;
+ * W-8 (d)). */
 static double omega_agm(double A, double B, int *steps)
 {
-    double y = 1.0 + B * B, z = 1.0 + A * A;
-    double a = 1.0, g = sqrt(y / z), pp = 1.0 / z, p = sqrt(pp);
+    double a = sqrt(1.0 + A * A), g = sqrt(1.0 + B * B), pp = 1.0, p = 1.0;
     double q = 1.0, sum = 1.0;
     *steps = -1;
     for (int n = 0; n < 12; ++n) {
@@ -119,15 +132,17 @@ static double omega_agm(double A, double B, int *steps)
         double an = 0.5 * (a + g);
         g = sqrt(ag);
         a = an;
-        if (fabs(q) <= 0x1p-56 * sum && a - g <= 0x1p-27 * a) {
+        double next_ag = a * g;
+        int term_small = fabs(q) <= agm_term_bound * sum;
+        int tail_small = fabs(q) * fabs(pp - next_ag) <= agm_tail_bound * sum * (pp + next_ag);
+        int gap_small = a - g <= agm_gap_bound * a;
+        if (term_small & tail_small & gap_small) {
             *steps = n + 1;
             break;
         }
     }
-    /* after the loop |a - g| <= 2^-27 a, so one more arithmetic mean is M to
-     * within (a - g)^2 / (8a) <= 2^-57 a */
     double m = 0.5 * (a + g);
-    return FFE_PI * A * B * sum / (m * sqrt(z));
+    return FFE_PI * A * B * sum / m;
 }
 
 /* The rounded evaluations above can exceed fl(2 pi) by an ulp when Omega is
