@@ -153,22 +153,25 @@ static void to_world(const ffe_local_cone *lc, const double e1[3], const double 
     if (!(want & FFE_WANT_VECTORS))
         return;
     /* dir: the mapped local axis, normalized (scaled into the safe range first
-     * if needed, vec3_norm2_in_range) */
+     * if needed, vec3_norm2_in_range); d holds the unit vector from here on,
+     * so projecting onto it needs no division */
     const double *frame[3] = {e1, e2, e3};
     double d[3], m[3];
     map_to_world(frame, lc->dir, d);
     double sd = vec3_norm2_in_range(d);
     double inv_d = 1.0 / sqrt(sd);
+    for (int i = 0; i < 3; ++i)
+        d[i] *= inv_d;
     if (want & FFE_WANT_DIR)
         for (int i = 0; i < 3; ++i)
-            out->dir[i] = d[i] * inv_d;
+            out->dir[i] = d[i];
     if (!(want & FFE_WANT_AXES))
         return;
     /* major: the part of the mapped local major orthogonal to d; if nothing of
      * it is left (|m_perp| < 2^-26 |m|: a circular cone or a degenerate
      * eigenvector), the canonical major e1, else e2, projected the same way.
-     * minor = d x m_perp / (|d| |m_perp|): d and m_perp are orthogonal, so no
-     * third square root. */
+     * minor = d x m_perp / |m_perp|: d is a unit vector orthogonal to m_perp,
+     * so no third square root. */
     double sm = 0.0;
     for (int attempt = 0; attempt < 3; ++attempt) {
         if (attempt == 0)
@@ -179,14 +182,14 @@ static void to_world(const ffe_local_cone *lc, const double e1[3], const double 
         double sm0 = vec3_norm2_in_range(m);
         if (sm0 == 0.0)
             continue;
-        double k = vec3_dot(m, d) / sd;
+        double k = vec3_dot(m, d);
         for (int i = 0; i < 3; ++i)
             m[i] -= k * d[i];
         sm = vec3_dot(m, m);
         if (sm < 0.25 * sm0) {
             /* cancellation: the residual along d is up to u |m| / |m_perp|
              * relatively; a second projection removes it ("twice is enough") */
-            k = vec3_dot(m, d) / sd;
+            k = vec3_dot(m, d);
             for (int i = 0; i < 3; ++i)
                 m[i] -= k * d[i];
             sm = vec3_dot(m, m);
@@ -202,10 +205,9 @@ static void to_world(const ffe_local_cone *lc, const double e1[3], const double 
     double inv_m = 1.0 / sqrt(sm);
     double n[3];
     vec3_cross(d, m, n);
-    double inv_n = inv_d * inv_m;
     for (int i = 0; i < 3; ++i) {
         out->major[i] = m[i] * inv_m;
-        out->minor[i] = n[i] * inv_n;
+        out->minor[i] = n[i] * inv_m;
     }
 }
 

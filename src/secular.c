@@ -461,8 +461,10 @@ void ffe_solve_local(const ffe_local_problem *p, ffe_local_cone *out)
         }
         double mu_pos, mu_neg;
         two_pole_roots(a1, wxy, w[2], &mu_pos, &mu_neg);
+        /* dir ~ (x / (1 + alpha/m), y / (1 + alpha/m), z) with m = -mu_neg (S-4);
+         * scaled by 1 + alpha/m (to_world normalizes): one division, not three */
         double m = -mu_neg;
-        set3(out->dir, neg_component(x, a1, m), neg_component(y, a1, m), z);
+        set3(out->dir, x, y, z * (1.0 + a1 / m));
         set3(out->major, -y, x, 0.0);
         finish_cone(out, p, sqrt(mu_pos) / az, (mu_pos / p->l1) / az);
         return;
