@@ -336,6 +336,69 @@ def bounds_checks(cap=None):
           % mp.nstr(worst, 3), worst < mp.mpf(10) ** -20, tool="mpmath")
 
 
+def rounding_count_checks(claimed=5):
+    """B-4: the rounding count behind det_error_factor in src/bounds.c. The
+    code's evaluation of det[c, Vx, Vy] and of its magnitude is modelled with
+    one factor (1 + delta_k) per rounding (the standard model, Higham 2.2; the
+    sums start from an exact 0 + t_0). Expanded, every monomial c_i u_j v_k of
+    the determinant, and every |c_i u_j v_k| of the magnitude, must carry a
+    product of at most `claimed` distinct factors (1 + delta): then
+    |fl(det) - det| <= gamma_claimed * mag and fl(mag) >= (1 - u)^claimed mag
+    (Higham, Lemma 3.1). claimed = 4 (the lemma's earlier miscount) must fail."""
+    cs = sp.symbols("c0:3", real=True)
+    us = sp.symbols("u0:3", real=True)
+    vs = sp.symbols("v0:3", real=True)
+    deltas = []
+
+    def rnd(e):
+        d = sp.Symbol("delta%d" % len(deltas))
+        deltas.append(d)
+        return e * (1 + d)
+
+    det = 0
+    mag = 0
+    absolute = {}
+    for i in range(3):
+        j, k = (i + 1) % 3, (i + 2) % 3
+        dp, dq = len(deltas), len(deltas) + 1
+        p_ = rnd(us[j] * vs[k])
+        q_ = rnd(us[k] * vs[j])
+        term = rnd(cs[i] * rnd(p_ - q_))
+        det = term if i == 0 else rnd(det + term)
+        # the magnitude uses the same rounded products: |p| = |u_j v_k| (1 + delta_p)
+        P_, Q_, C_ = (sp.Symbol("m%d%s" % (i, t), positive=True) for t in "pqc")
+        absolute[P_], absolute[Q_] = (dp, us[j] * vs[k]), (dq, us[k] * vs[j])
+        mterm = rnd(C_ * rnd(P_ * (1 + deltas[dp]) + Q_ * (1 + deltas[dq])))
+        mag = mterm if i == 0 else rnd(mag + mterm)
+
+    def factor_counts(expr, variables):
+        """For each monomial in `variables`, the number of (1 + delta) factors of
+        its coefficient, or None if the coefficient is not such a product."""
+        poly = sp.Poly(sp.expand(expr), *variables)
+        counts = []
+        for _, coeff in poly.terms():
+            present = sorted(coeff.free_symbols, key=str)
+            sign = coeff.subs({d: 0 for d in present})
+            ok = sp.expand(coeff - sign * sp.Mul(*[(1 + d) for d in present])) == 0 and abs(sign) == 1
+            counts.append(len(present) if ok else None)
+        return counts
+
+    det_counts = factor_counts(det, cs + us + vs)
+    mag_counts = factor_counts(mag, sorted(absolute, key=str) + [s_ for s_ in mag.free_symbols
+                                                               if str(s_).endswith("c")])
+    ok = len(det_counts) == 6 and None not in det_counts and max(det_counts) <= claimed
+    check("B-4", "det[c, Vx, Vy] as bounds.c evaluates it: each of its 6 monomials carries at most %d "
+          "rounding factors (found %s), so |fl(det) - det| <= gamma_%d mag"
+          % (claimed, max(c_ for c_ in det_counts if c_ is not None), claimed), ok)
+    ok = None not in mag_counts and max(mag_counts) <= claimed
+    check("B-4", "its computed magnitude: each term carries at most %d rounding factors (found %s), so "
+          "fl(mag) >= (1 - u)^%d mag" % (claimed, max(c_ for c_ in mag_counts if c_ is not None), claimed), ok)
+    u = sp.Rational(1, 2 ** 53)
+    check("B-4", "gamma_%d = %du/(1 - %du) <= 2^-50 (1 - u)^%d (det_error_factor = 2^-50 times the computed "
+          "magnitude bounds the error)" % (claimed, claimed, claimed, claimed),
+          bool(claimed * u / (1 - claimed * u) <= sp.Rational(1, 2 ** 50) * (1 - u) ** claimed))
+
+
 def certify_checks(rule_shift=0, widen=2.0 ** -51, power=2):
     """C-1, C-3, C-5 (proofs/certify.md). rule_shift, widen and power make the
     statements wrong for the self-test: the counting rule shifted by one, the
@@ -474,6 +537,7 @@ def main():
         bounds_checks(cap=lambda s_: 2 * sp.pi * s_ ** 2 / (2 + sp.sqrt(1 - s_ ** 2)))
         far_field_checks(det_scale=2)
         certify_checks(rule_shift=1, widen=2.0 ** -60, power=1)
+        rounding_count_checks(claimed=4)
         gappa_checks(tighten=True)
         coq_checks(tighten=True)
         failed = [r for r in results if not r[2]]
@@ -493,6 +557,7 @@ def main():
     bounds_checks()
     far_field_checks()
     certify_checks()
+    rounding_count_checks()
     gappa_checks()
     coq_checks()
     for label, statement, ok, tool in results:

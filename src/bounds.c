@@ -30,8 +30,9 @@ static const double rel_margin = 0x1p-40;
 static const double abs_margin = 0x1p-1000;
 
 /* The a-priori error factor of the plain 3x3 determinant: gamma_5 = 5u/(1 - 5u)
- * < 2^-50 (1 - 5u), the computed magnitude being at least (1 - 5u) times the
- * exact one (B-4). */
+ * < 2^-50 (1 - u)^5, the computed magnitude being at least (1 - u)^5 times the
+ * exact one (B-4; the count of five roundings per term is machine-checked in
+ * proofs/check.py, rounding_count_checks). */
 static const double det_error_factor = 0x1p-50;
 
 /* R <= max(lx, ly) sqrt(1 + 2 delta) <= max(lx, ly) (1 + delta) for axes within
