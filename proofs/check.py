@@ -463,7 +463,7 @@ def certify_checks(rule_shift=0, widen=2.0 ** -51, power=2):
           worst <= 0, tool="mpmath")
 
 
-GAPPA_FILES = ("secular.g", "bounds.g", "certify.g", "solid_angle.g", "eft.g")
+GAPPA_FILES = ("secular.g", "bounds.g", "certify.g", "solid_angle.g", "eft.g", "ffe.g")
 
 # For the self-test: in each file, a replacement that makes a proved statement false
 # (a bound tightened below the truth, or the outward step of C-3 made too small).
@@ -473,6 +473,7 @@ GAPPA_TIGHTEN = {
     "certify.g": ("0x1p-51;", "0x1p-60;"),
     "solid_angle.g": ("3.89e-16", "3.8e-16"),
     "eft.g": ("in [0, 9.01]", "in [0, 9.0]"),
+    "ffe.g": ("in [-1b-103, 1b-103]", "in [-1b-104, 1b-104]"),
 }
 
 

@@ -26,7 +26,8 @@ static int all_finite(const double *v, int n)
  * u (1 + 2^-3); otherwise the exact distillation of EFT-4 runs. The factors
  * 2^-98 (dot: gamma_3^2 <= 9.01 u^2 < 2^-102.8, with margin) and 2^-97 (det:
  * <= 21.1 u^2 < 2^-101.6, with margin) are the bounds of EFT-5 (their arithmetic
- * checked by Gappa, proofs/eft.g).
+ * checked by Gappa, proofs/eft.g; the dot product's bound itself, 16 u^2 A, is
+ * proved by Gappa in proofs/ffe.g).
  */
 static const double dot_filter = 0x1p-98;
 static const double det_filter = 0x1p-97;
