@@ -52,13 +52,10 @@ FFE_HIDDEN double ffe_cone_omega(double tan_major, double tan_minor);
  * (passed in so callers can form it without cancellation). */
 FFE_HIDDEN double ffe_carlson_rj0(double y, double z, double p, double delta, int *steps);
 
-/* ffe_cone_omega (the same value) with the written rounding bound of its
- * branch (W-8) in *rel_error, for A >= B >= 0 finite. */
-FFE_HIDDEN double ffe_cone_omega_bounded(double tan_major, double tan_minor, double *rel_error);
-
 /* The solid angle the robust path reports for a result of the given kind:
- * ffe_cone_omega_bounded for the finite cones (rel_error may be NULL; it is
- * set only for them), 2 pi inside, pi on the rim, 0 for the flat kinds. */
+ * ffe_cone_omega's value for the finite cones, with the written rounding
+ * bound of its branch (W-8) in *rel_error (rel_error may be NULL; it is set
+ * only for them), 2 pi inside, pi on the rim, 0 for the flat kinds. */
 FFE_HIDDEN double ffe_kind_solid_angle(ffe_kind kind, double tan_major, double tan_minor,
                                        double *rel_error);
 

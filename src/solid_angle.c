@@ -115,8 +115,8 @@ static const double agm_tail_bound = 0x1p-57;
 static const double agm_gap_bound = 0x1p-27;
 
 /* *steps: the number of AGM steps taken, or -1 if the stopping test was not
- * met within the loop's bound (not observed: at most 4 steps on the grid of the W-7 check in proofs/check.py;
- * W-8 (d)). */
+ * met within the loop's bound (not observed: at most 4 steps on the grid of
+ * the W-7 check in proofs/check.py; W-8 (d)). */
 static double omega_agm(double A, double B, int *steps)
 {
     double a = sqrt(1.0 + A * A), g = sqrt(1.0 + B * B), pp = 1.0, p = 1.0;
@@ -155,8 +155,9 @@ static double clamp_two_pi(double omega)
 
 /*
  * Written rounding bounds of the branches (proofs/solid_angle.md, W-8):
- * closed forms 2^-50 (the small-cone chain by Gappa, proofs/solid_angle.g); Carlson's duplication (40 m + 130) u + 2^-58 for m
- * steps; the AGM (6 n^2 + 50 n + 60) u + 2^-56 for n steps.
+ * closed forms 2^-50 (the small-cone chain by Gappa, proofs/solid_angle.g);
+ * Carlson's duplication (40 m + 130) u + 2^-58 for m steps; the AGM
+ * (6 n^2 + 50 n + 60) u + 2^-56 for n steps.
  */
 static const double closed_form_error = 0x1p-50;
 
@@ -178,17 +179,12 @@ double ffe_cone_omega(double A, double B)
     return clamp_two_pi(cone_omega_unclamped(A, B, NULL));
 }
 
-double ffe_cone_omega_bounded(double A, double B, double *rel_error)
-{
-    return clamp_two_pi(cone_omega_unclamped(A, B, rel_error));
-}
-
 double ffe_kind_solid_angle(ffe_kind kind, double tan_major, double tan_minor, double *rel_error)
 {
     switch (kind) {
     case FFE_KIND_GENERIC:
     case FFE_KIND_CIRCULAR_CONE:
-        return ffe_cone_omega_bounded(tan_major, tan_minor, rel_error);
+        return clamp_two_pi(cone_omega_unclamped(tan_major, tan_minor, rel_error));
     case FFE_KIND_OBSERVER_INSIDE:
         return FFE_TWO_PI;
     case FFE_KIND_OBSERVER_ON_RIM:
