@@ -610,7 +610,7 @@ int exact_directions(const Frame &f, const Root &mu3, const Root &mu1, bool mu1_
     int defl1 = mu1_simple ? deflated_index(f, mu1) : -1;
     for (; bits <= max_bits; bits *= 2) {
         int prec = bits + 64;
-        std::pair<Q, Q> a3 = approx(mu3, bits), a1 = approx(mu1, bits);
+        std::pair<Q, Q> a3 = approx(mu3, bits);
         QV v3{QI(prec), QI(prec), QI(prec)}, v1{QI(prec), QI(prec), QI(prec)};
         if (!eigenvector(f, qi2(a3.first, a3.second, prec), -1, v3))
             continue;
@@ -620,11 +620,11 @@ int exact_directions(const Frame &f, const Root &mu3, const Root &mu1, bool mu1_
         if (!round_unit(w, ww, bits + 16, dir, lo[0], hi[0]))
             continue;
         if (mu1_simple) {
+            // (round_unit succeeded, so ww > 0 and its inverse is defined)
+            std::pair<Q, Q> a1 = approx(mu1, bits);
             if (!eigenvector(f, qi2(a1.first, a1.second, prec), defl1, v1))
                 continue;
             QV m = to_world(f, v1);
-            if (contains_zero(ww))
-                continue;
             QI k = dot(m, w) * inverse(ww);
             QV mp{m[0] - k * w[0], m[1] - k * w[1], m[2] - k * w[2]};  // m - (m.w / w.w) w
             QI mm = dot(mp, mp);
