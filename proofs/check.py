@@ -513,10 +513,12 @@ def gappa_checks(tighten=False):
                     "all properties proved", "make setup installs it")
 
 
-COQ_FILES = ("eft.v",)
+COQ_FILES = ("eft.v", "secular.v")
 # For the self-test: a false statement in each Coq file (the TwoSum identity off
 # by the smallest subnormal), which coqc must refuse.
-COQ_TIGHTEN = {"eft.v": ("  s + e = a + b.", "  s + e = a + b + bpow radix2 emin.")}
+COQ_TIGHTEN = {"eft.v": ("  s + e = a + b.", "  s + e = a + b + bpow radix2 emin."),
+               # the negative root claimed positive
+               "secular.v": ("exists r1 r2 r3, r3 < 0 /\\ 0 < r2", "exists r1 r2 r3, 0 < r3 /\\ 0 < r2")}
 
 
 def coq_checks(tighten=False):

@@ -3,7 +3,8 @@
  *
  * The dual cone P = diag(alpha1, alpha2, 0) - c c^T (c = (x, y, z)) has the
  * eigenvalues mu1 in (alpha2, alpha1), mu2 in (0, alpha2), mu3 < 0 when x, y, z
- * are nonzero and alpha1 > alpha2 > 0 (proofs/secular.md, S-2: interlacing).
+ * are nonzero and alpha1 > alpha2 > 0 (proofs/secular.md, S-2: interlacing;
+ * machine-checked in Coq, proofs/secular.v).
  * They are the roots of the secular equation
  *     f(mu) = 1 - x^2/(alpha1 - mu) - y^2/(alpha2 - mu) + z^2/mu.
  * mu1 and mu2 are computed in shifted variables mu = pole + tau with the origin
