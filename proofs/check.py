@@ -336,6 +336,92 @@ def bounds_checks(cap=None):
           % mp.nstr(worst, 3), worst < mp.mpf(10) ** -20, tool="mpmath")
 
 
+def rounding_model():
+    """The standard model of floating-point arithmetic (Higham 2.2): each
+    rounding multiplies its exact result by a fresh factor (1 + delta), |delta|
+    <= u (barring underflow). Returns rnd and the list of its deltas."""
+    deltas = []
+
+    def rnd(e):
+        d = sp.Symbol("delta%d" % len(deltas))
+        deltas.append(d)
+        return sp.expand(e * (1 + d))
+    return rnd, deltas
+
+
+def second_order_bound(err, variables, deltas):
+    """err is the model's computed-minus-exact value, a sum of monomials of
+    `variables` with polynomial coefficients in the deltas. Returns (lowest
+    delta degree, K) with |err| <= K sum |monomial| for all |delta| <= u:
+    K is the largest sum over a coefficient's terms of |c| u^degree (exact)."""
+    u = sp.Rational(1, 2 ** 53)
+    lowest, worst = None, sp.Integer(0)
+    for _, coeff in sp.Poly(err, *variables).terms():
+        k = sp.Integer(0)
+        for powers, c in sp.Poly(coeff, *deltas).terms():
+            degree = sum(powers)
+            lowest = degree if lowest is None else min(lowest, degree)
+            k += abs(c) * u ** degree
+        worst = max(worst, k)
+    return lowest, worst
+
+
+def eft5_model_checks(dot_claim=sp.Rational(701, 100), det_claim=sp.Rational(2201, 100)):
+    """EFT-5: the compensated stages of accurate_dot3 and accurate_det3
+    (src/ffe.c) in the rounding model, with the error-free transformations
+    exact (EFT-1, EFT-2; proofs/eft.v): ph = fl(P), pl = P - ph, and so on.
+    The computed sum before its final rounding minus the exact value has no
+    first-order term, and its second-order bound K (|err| <= K A, A the sum of
+    the exact |products|) is below the claim; with the final rounding,
+    |r - exact| <= u |r| / (1 - u) + K A. The code's magnitude is at least
+    (1 - u)^3 (dot: each |p_i| one rounding, two sums) or (1 - u)^5 (det: the
+    same five roundings as B-4's magnitude) of A, so the filters 2^-98 and
+    2^-97 cover K. The self-test claims 6.9 and the earlier hand count 21.1."""
+    u = sp.Rational(1, 2 ** 53)
+    # Dot2 for three products P_i = a_i b_i
+    rnd, deltas = rounding_model()
+    P = sp.symbols("P0:3", real=True)
+    p_ = [rnd(P[i]) for i in range(3)]
+    e_ = [P[i] - p_[i] for i in range(3)]
+    s1 = rnd(p_[0] + p_[1])
+    q1 = p_[0] + p_[1] - s1
+    s2 = rnd(s1 + p_[2])
+    q2 = s1 + p_[2] - s2
+    small = rnd(rnd(rnd(e_[0] + e_[1]) + e_[2]) + rnd(q1 + q2))
+    lowest, K = second_order_bound(sp.expand(s2 + small - sum(P)), P, deltas)
+    check("EFT-5", "accurate_dot3 stage 1 in the rounding model: lowest order %d, |r - a.b| <= u |r|/(1 - u) + %.4g u^2 A "
+          "<= %s u^2 A <= 2^-98 (1 - u)^3 A" % (lowest, float(K / u ** 2), float(dot_claim)),
+          lowest == 2 and bool(K <= dot_claim * u ** 2)
+          and bool(dot_claim * u ** 2 <= sp.Rational(1, 2 ** 98) * (1 - u) ** 3))
+    # the det stage: per term i, P = u_j v_k and Q = u_k v_j as double-doubles, c_i times
+    rnd, deltas = rounding_model()
+    c_ = sp.symbols("c0:3", real=True)
+    P = sp.symbols("PH0:3", real=True)
+    Q_ = sp.symbols("QH0:3", real=True)
+    res_hi = res_err = small = 0
+    for i in range(3):
+        ph = rnd(P[i])
+        qh = rnd(Q_[i])
+        nh = rnd(ph - qh)
+        nl = rnd(rnd((P[i] - ph) - (Q_[i] - qh)) + ((ph - qh) - nh))
+        h = rnd(c_[i] * nh)
+        e = c_[i] * nh - h
+        if i == 0:  # 0 + h, 0 + (e + 0) and 0 + x are exact
+            res_hi, res_err, small = h, e, rnd(c_[i] * nl)
+        else:
+            new = rnd(res_hi + h)
+            q = res_hi + h - new
+            res_hi = new
+            res_err = rnd(res_err + rnd(e + q))
+            small = rnd(small + rnd(c_[i] * nl))
+    z = sum(c_[i] * (P[i] - Q_[i]) for i in range(3))
+    lowest, K = second_order_bound(sp.expand(res_hi + rnd(res_err + small) - z), c_ + P + Q_, deltas)
+    check("EFT-5", "accurate_det3 stage 1 in the rounding model: lowest order %d, |r - z| <= u |r|/(1 - u) + %.4g u^2 A "
+          "<= %s u^2 A <= 2^-97 (1 - u)^5 A" % (lowest, float(K / u ** 2), float(det_claim)),
+          lowest == 2 and bool(K <= det_claim * u ** 2)
+          and bool(det_claim * u ** 2 <= sp.Rational(1, 2 ** 97) * (1 - u) ** 5))
+
+
 def rounding_count_checks(claimed=5):
     """B-4: the rounding count behind det_error_factor in src/bounds.c. The
     code's evaluation of det[c, Vx, Vy] and of its magnitude is modelled with
@@ -348,12 +434,7 @@ def rounding_count_checks(claimed=5):
     cs = sp.symbols("c0:3", real=True)
     us = sp.symbols("u0:3", real=True)
     vs = sp.symbols("v0:3", real=True)
-    deltas = []
-
-    def rnd(e):
-        d = sp.Symbol("delta%d" % len(deltas))
-        deltas.append(d)
-        return e * (1 + d)
+    rnd, deltas = rounding_model()
 
     det = 0
     mag = 0
@@ -541,6 +622,7 @@ def main():
         far_field_checks(det_scale=2)
         certify_checks(rule_shift=1, widen=2.0 ** -60, power=1)
         rounding_count_checks(claimed=4)
+        eft5_model_checks(dot_claim=sp.Rational(69, 10), det_claim=sp.Rational(211, 10))
         gappa_checks(tighten=True)
         coq_checks(tighten=True)
         failed = [r for r in results if not r[2]]
@@ -561,6 +643,7 @@ def main():
     far_field_checks()
     certify_checks()
     rounding_count_checks()
+    eft5_model_checks()
     gappa_checks()
     coq_checks()
     for label, statement, ok, tool in results:

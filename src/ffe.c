@@ -24,10 +24,10 @@ static int all_finite(const double *v, int n)
  * bound, err_factor * A (A = sum of the absolute values of the products), is
  * below 2^-56 of its magnitude, so that the relative error stays within
  * u (1 + 2^-3); otherwise the exact distillation of EFT-4 runs. The factors
- * 2^-98 (dot: gamma_3^2 <= 9.01 u^2 < 2^-102.8, with margin) and 2^-97 (det:
- * <= 21.1 u^2 < 2^-101.6, with margin) are the bounds of EFT-5 (their arithmetic
- * checked by Gappa, proofs/eft.g; the dot product's bound itself, 16 u^2 A, is
- * proved by Gappa in proofs/ffe.g).
+ * 2^-98 (dot: 7.01 u^2 < 2^-103.1, with margin) and 2^-97 (det: 22.01 u^2
+ * < 2^-101.5, with margin) are the bounds of EFT-5, derived in the rounding
+ * model and machine-checked by sympy (proofs/check.py); the dot product's
+ * bound is also proved by Gappa, 16 u^2 A (proofs/ffe.g).
  */
 static const double dot_filter = 0x1p-98;
 static const double det_filter = 0x1p-97;
