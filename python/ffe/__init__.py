@@ -169,6 +169,17 @@ def _raise(status, fields, checker, args):
     raise ValueError("%s: %s" % (field, _message(status)))
 
 
+def _call_ellipse(entry, args, *out_types):
+    """Call the C entry on the ellipse arguments with fresh outputs of the
+    given cffi types and return them; a bad status raises ValueError naming
+    the offending field."""
+    outs = [ffi.new(t) for t in out_types]
+    st = entry(*args, *outs)
+    if st != lib.FFE_OK:
+        _raise(st, _FIELDS_ELLIPSE, lib.ffe_check_ellipse, args)
+    return outs
+
+
 def _cone(c, flags=None):
     if flags is None:
         flags = lib.FFE_WANT_ALL
@@ -240,11 +251,7 @@ def front_facing_bounded(center, axis_x, axis_y, len_x, len_y) -> BoundedCone:
     fallback, libffe only): certified is False where nothing is proved (the
     kinds other than generic, or an input too ill-conditioned to certify)."""
     args = _ellipse_args(center, axis_x, axis_y, len_x, len_y)
-    out = ffi.new("ffe_cone *")
-    bound = ffi.new("ffe_error_bound *")
-    st = lib.ffe_front_facing_bounded(*args, out, bound)
-    if st != lib.FFE_OK:
-        _raise(st, _FIELDS_ELLIPSE, lib.ffe_check_ellipse, args)
+    out, bound = _call_ellipse(lib.ffe_front_facing_bounded, args, "ffe_cone *", "ffe_error_bound *")
     return _bounded_cone(out, bound)
 
 
@@ -262,10 +269,7 @@ def front_facing_conjugate(center, a, b) -> Cone:
 def solid_angle(center, axis_x, axis_y, len_x, len_y) -> float:
     """Solid angle (steradians) of the ellipse seen from the origin."""
     args = _ellipse_args(center, axis_x, axis_y, len_x, len_y)
-    out = ffi.new("double *")
-    st = lib.ffe_solid_angle(*args, out)
-    if st != lib.FFE_OK:
-        _raise(st, _FIELDS_ELLIPSE, lib.ffe_check_ellipse, args)
+    (out,) = _call_ellipse(lib.ffe_solid_angle, args, "double *")
     return out[0]
 
 
@@ -286,11 +290,7 @@ def solid_angle_bounds(center, axis_x, axis_y, len_x, len_y):
     """(lower, upper): conservative bounds on the solid angle, cheap (no
     solve), for culling; they hold for the exact solid angle."""
     args = _ellipse_args(center, axis_x, axis_y, len_x, len_y)
-    lo = ffi.new("double *")
-    hi = ffi.new("double *")
-    st = lib.ffe_solid_angle_bounds(*args, lo, hi)
-    if st != lib.FFE_OK:
-        _raise(st, _FIELDS_ELLIPSE, lib.ffe_check_ellipse, args)
+    lo, hi = _call_ellipse(lib.ffe_solid_angle_bounds, args, "double *", "double *")
     return lo[0], hi[0]
 
 
