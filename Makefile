@@ -188,11 +188,13 @@ build/asan-python/ffe/.built: .venv/.requirements-installed python/ffe/.built-ex
 	$(PYTHON) python/ffe/_build_cffi.py --sanitize --outdir build/asan-python
 	@touch $@
 
+# (the proof checks call no library code and already run in `make proofs` and
+# test-python: not again under the sanitizers)
 sanitize-python: build/asan-python/ffe/.built
 	FFE_SANITIZED=1 FFE_PYTHONPATH=$(CURDIR)/build/asan-python \
 	LD_PRELOAD="$$($(CC) -print-file-name=libasan.so) $$($(CC) -print-file-name=libubsan.so)" \
 	ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-	  $(PYTHON) -m pytest -q -p no:cacheprovider tests/python
+	  $(PYTHON) -m pytest -q -p no:cacheprovider --ignore=tests/python/test_proofs.py tests/python
 
 # libFuzzer harness (clang from Debian) over every public entry; a bounded
 # run, FUZZ_SECONDS (default 60). Findings become regression tests.
