@@ -114,6 +114,30 @@ static void check(const ffe_cone *c, const input *in)
         fail("infinite tangent", in);
 }
 
+/* FNV-1a digest of every output field of the robust and conjugate entries:
+ * printed at the end, so that a change claimed bit-identical can be checked
+ * by running the same N and SEED before and after it. */
+static unsigned long long digest = 1469598103934665603ULL;
+static void digest_bytes(const void *p, size_t n)
+{
+    const unsigned char *b = p;
+    for (size_t i = 0; i < n; ++i) {
+        digest ^= b[i];
+        digest *= 1099511628211ULL;
+    }
+}
+static void digest_cone(const ffe_cone *c)
+{
+    int kind = (int)c->kind;
+    digest_bytes(&kind, sizeof kind);
+    digest_bytes(c->dir, sizeof c->dir);
+    digest_bytes(c->major, sizeof c->major);
+    digest_bytes(c->minor, sizeof c->minor);
+    digest_bytes(&c->tan_major, sizeof c->tan_major);
+    digest_bytes(&c->tan_minor, sizeof c->tan_minor);
+    digest_bytes(&c->solid_angle, sizeof c->solid_angle);
+}
+
 static double rel(double a, double b)
 {
     if (a == b) return 0.0;
@@ -206,6 +230,7 @@ int main(int argc, char **argv)
         if (ffe_front_facing(in.c, in.vx, in.vy, in.lx, in.ly, &c) != FFE_OK)
             fail("status", &in);
         check(&c, &in);
+        digest_cone(&c);
         check_bounded(&c, &in);
         if (i % EXACT_EVERY == 0)
             check_exact(&in);
@@ -216,6 +241,7 @@ int main(int argc, char **argv)
             if (ffe_front_facing_conjugate(in.c, a, b, &d) != FFE_OK)
                 fail("conjugate status", &in);
             check(&d, &in);
+            digest_cone(&d);
             ++probed;
             /* generic against circular_cone is a rounding-level decision (README,
              * Kinds); any other kind disagreement scores 1 */
@@ -247,5 +273,6 @@ int main(int argc, char **argv)
     printf("\nstress: bounded entry certified %ld of %ld; certified path against the exact path on "
            "%ld inputs: kinds exact, values within their bounds (largest error / allowed %.3g), "
            "%ld exact fallbacks\n", bounded_certified, n, exact_checked, worst_ratio, exact_fallbacks);
+    printf("stress: digest of every robust and conjugate output %016llx\n", digest);
     return 0;
 }
