@@ -48,9 +48,12 @@ static inline double eft_accurate_sum(double *t, int n)
 {
     for (int pass = 0; pass < 40; ++pass) {
         double rest = 0.0;
+        int changed = 0;
         for (int i = 1; i < n; ++i) {
-            double e;
-            t[i] = eft_two_sum(t[i - 1], t[i], &e);
+            double e, a = t[i - 1], b = t[i];
+            double s = eft_two_sum(a, b, &e);
+            changed |= (s != b) | (e != a);
+            t[i] = s;
             t[i - 1] = e;
         }
         for (int i = 0; i < n - 1; ++i)
@@ -59,7 +62,12 @@ static inline double eft_accurate_sum(double *t, int n)
          * the exact remainder. Stop when rest < 2^-54 |t[n-1]| / 2 (EFT-4). */
         if (rest <= 0x1p-55 * fabs(t[n - 1]))
             break;
-        if (rest == 0.0)
+        /* A pass that changed no value (up to the sign of a zero, which no
+         * later pass or the final sum can turn into a nonzero difference)
+         * is a fixed point: every further pass would repeat it, so the cap
+         * would return the same sum (EFT-4a). Typical once the tail is an
+         * ulp-sized term that the stop test above can never pass. */
+        if (!changed)
             break;
     }
     double s = 0.0;
