@@ -100,8 +100,13 @@ python/ffe/.built-exact: .venv/.requirements-installed build/libffe_exact.so inc
 build/test_ffe: tests/test_ffe.c tests/random_frame.h tests/same_cone.h build/libffe.a
 	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Isrc -Itests $< build/libffe.a -lm -pthread -o $@
 
-test-c: build/test_ffe build/stress/stress
+# Outputs placed over the inputs (include/ffe.h: out may overlap any input).
+build/test_aliasing: tests/test_aliasing.c tests/same_cone.h build/libffe.a
+	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Itests $< build/libffe.a -lm -pthread -o $@
+
+test-c: build/test_ffe build/test_aliasing build/stress/stress
 	./build/test_ffe
+	./build/test_aliasing
 	@# a short stress run: consistency, the bounded entry, and the certified path against the exact path
 	./build/stress/stress 200000 3 build/stress/candidates-test.txt
 

@@ -94,7 +94,9 @@ typedef struct ffe_cone {
 /* The robust path. center, axis_x, axis_y: 3-vectors; axis_x, axis_y orthonormal
  * within FFE_AXIS_TOLERANCE (they are used as given: a deviation delta enters the
  * result as a perturbation of order delta; use ffe_front_facing_conjugate for
- * axes that are not orthonormal). len_x, len_y >= 0. Inputs may alias. */
+ * axes that are not orthonormal). len_x, len_y >= 0. Inputs may alias each
+ * other, and out may overlap any input: every entry reads all of its inputs
+ * before it writes an output (the batch entry is the exception: see there). */
 FFE_API ffe_status ffe_front_facing(const double center[3], const double axis_x[3],
                             const double axis_y[3], double len_x, double len_y,
                             ffe_cone *out);

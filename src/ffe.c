@@ -295,10 +295,15 @@ ffe_status ffe_front_facing_want(const double center[3], const double axis_x[3],
     return FFE_OK;
 }
 
-int ffe_robust_local(const double center[3], const double axis_x[3], const double axis_y[3],
+int ffe_robust_local(const double center[3], const double axis_x_in[3], const double axis_y_in[3],
                      double len_x, double len_y, unsigned want, ffe_cone *out,
                      ffe_local_problem *p, double roots[2])
 {
+    /* The axes are the frame that to_world maps through after it has begun
+     * writing *out: copied first, so that out may overlap any input (the
+     * center and the lengths are read before anything is written). */
+    const double axis_x[3] = {axis_x_in[0], axis_x_in[1], axis_x_in[2]};
+    const double axis_y[3] = {axis_y_in[0], axis_y_in[1], axis_y_in[2]};
     double normal[3];
     vec3_cross(axis_x, axis_y, normal);
     double m = vec3_max2(vec3_max_abs(center), vec3_max2(len_x, len_y));
