@@ -155,6 +155,30 @@ def circle_checks(minor_claim=None):
           sp.simplify((1 + alpha / mv) - (1 + M / az ** 2)) == 0)
 
 
+def deflation_scale_checks(degree_claim=2):
+    """S-7b: the exact deflation solved on its own scale. Scaling (l, coord,
+    z) by s scales the two-pole quadratic's roots by s^2 and leaves the
+    deflation's tangent formulas unchanged, so choosing s as a power of two
+    changes no bit where nothing underflows. The self-test claims the roots
+    scale by s (degree 1)."""
+    l, a, az, s = sp.symbols("l a z_abs s", positive=True)
+
+    def roots(l_, a_, z_):
+        alpha, w_a, w_0 = l_ ** 2, a_ ** 2, z_ ** 2
+        beta = alpha - w_a - w_0
+        sq = sp.sqrt(beta ** 2 + 4 * alpha * w_0)
+        return (beta + sq) / 2, (beta - sq) / 2
+
+    (p0, n0), (p1, n1) = roots(l, a, az), roots(s * l, s * a, s * az)
+    check("S-7b", "the two-pole roots are homogeneous of degree %d in (l, coord, z)" % degree_claim,
+          sp.simplify(p1 - s ** degree_claim * p0) == 0 and sp.simplify(n1 - s ** degree_claim * n0) == 0)
+    l1 = sp.Symbol("l1", positive=True)
+    tangents = lambda lv, zv, mp_: (mp_ / (lv * zv), sp.sqrt(mp_) / zv)
+    t0, t1 = tangents(l, az, p0), tangents(s * l, s * az, p1)
+    check("S-7b", "the deflation's tangents mu_pos/(l |z|) and (l1/l) sqrt(mu_pos)/|z| are invariant",
+          sp.simplify(t1[0] - t0[0]) == 0 and sp.simplify(l1 / l * (t1[1] - t0[1])) == 0)
+
+
 def same_cone_checks():
     """S-1/S-4: the front-facing ellipse (axis, principal directions, tangents
     from the eigen-decomposition of P) spans the same cone as the ellipse: its
@@ -868,6 +892,7 @@ def main():
         bounds_checks(cap=lambda s_: 2 * sp.pi * s_ ** 2 / (2 + sp.sqrt(1 - s_ ** 2)))
         far_field_checks(det_scale=2)
         circle_checks(minor_claim=lambda l, az, M, mv: l * az / M)
+        deflation_scale_checks(degree_claim=1)
         certify_checks(rule_shift=1, widen=2.0 ** -60, power=1)
         agm_rounding_checks(claim=lambda n: (n * n + 5 * n + 10) * U + Fraction(1, 2 ** 56))
         carlson_rounding_checks(claim=lambda m: (10 * m + 20) * U + Fraction(1, 2 ** 58))
@@ -888,6 +913,7 @@ def main():
     symbolic_checks()
     derivation_checks()
     circle_checks()
+    deflation_scale_checks()
     same_cone_checks()
     numeric_checks()
     bounds_checks()

@@ -68,36 +68,70 @@ static void canonical_major(const double dir[3], double major[3])
     (void)orthogonal_part(major, dir);
 }
 
+/* Below this largest datum the two-pole problem is rescaled (proofs/secular.md,
+ * S-7b; the homogeneity is checked by sympy in proofs/check.py): beta^2
+ * and 4 alpha w_0 are formed from data at most 2^-450 (relative to the
+ * scene's scale), whose products could underflow below 2^-900 (subnormal
+ * below 2^-1022). Any value under 2^-511 / 2 would do; 2^-450 leaves margin. */
+static const double two_pole_rescale_below = 0x1p-450;
+
 /*
  * Roots of the two-pole problem 1 - w_a/(alpha - mu) + w_0/mu = 0, i.e. of
  * mu^2 - (alpha - w_a - w_0) mu - alpha w_0 = 0 (proofs/secular.md, S-7), for
  * alpha > 0, w_a >= 0, w_0 > 0: mu_pos in (0, alpha], mu_neg < 0. The root
- * formed without cancellation beyond the one in beta = alpha - w_a - w_0:
- * returns 1 with *root = mu_pos if beta >= 0, else 0 with *root = -mu_neg.
+ * formed without cancellation beyond the one in beta = alpha - w_a - w_0 is
+ * *root: mu_pos if beta >= 0 (returns 1), else -mu_neg (returns 0); *other
+ * (if not NULL) is the other one's magnitude, alpha w_0 / *root.
  */
-static int two_pole_stable_root(double alpha, double w_a, double w_0, double *root)
+static int two_pole_scaled_roots(double alpha, double w_a, double w_0, double *root,
+                                 double *other, double *back)
 {
+    /* The roots are homogeneous of degree 1 in (alpha, w_a, w_0) (S-7): a
+     * problem whose largest datum is below two_pole_rescale_below (a
+     * deflated thin ellipse, whose pole and weights live at the scale of
+     * l2^2) is solved scaled by a power of two, exactly, so that beta^2 and
+     * alpha w_0 do not underflow; *back is the factor that undoes it (1 in
+     * the common case, where the arithmetic is unchanged). */
+    double big = vec3_max2(alpha, vec3_max2(w_a, w_0));
+    *back = 1.0;
+    if (big < two_pole_rescale_below) {
+        int e = scale_exponent(big);
+        alpha = scale1(alpha, e);
+        w_a = scale1(w_a, e);
+        w_0 = scale1(w_0, e);
+        *back = scale1(1.0, -e);
+    }
     double beta = (alpha - w_a) - w_0;
     double sq = sqrt(beta * beta + 4.0 * alpha * w_0);
-    if (beta >= 0.0) {
-        *root = 0.5 * (beta + sq);
-        return 1;
-    }
-    *root = 0.5 * (sq - beta);
-    return 0;
+    int positive = beta >= 0.0;
+    *root = positive ? 0.5 * (beta + sq) : 0.5 * (sq - beta);
+    /* the other root from the product mu_pos mu_neg = -alpha w_0 */
+    if (other)
+        *other = (alpha * w_0) / *root;
+    return positive;
+}
+
+/* The root formed without cancellation beyond the one in beta = alpha - w_a
+ * - w_0: returns 1 with *root = mu_pos if beta >= 0, else 0 with *root = -mu_neg. */
+static int two_pole_stable_root(double alpha, double w_a, double w_0, double *root)
+{
+    double back;
+    int positive = two_pole_scaled_roots(alpha, w_a, w_0, root, NULL, &back);
+    *root *= back;
+    return positive;
 }
 
 /* Both roots: the stable one, and the other from the product mu_pos mu_neg =
  * -alpha w_0. */
 static void two_pole_roots(double alpha, double w_a, double w_0, double *mu_pos, double *mu_neg)
 {
-    double root;
-    if (two_pole_stable_root(alpha, w_a, w_0, &root)) {
-        *mu_pos = root;
-        *mu_neg = -(alpha * w_0) / root;
+    double root, other, back;
+    if (two_pole_scaled_roots(alpha, w_a, w_0, &root, &other, &back)) {
+        *mu_pos = back * root;
+        *mu_neg = -(back * other);
     } else {
-        *mu_neg = -root;
-        *mu_pos = (alpha * w_0) / root;
+        *mu_neg = -(back * root);
+        *mu_pos = back * other;
     }
     if (*mu_pos > alpha)
         *mu_pos = alpha;
@@ -112,6 +146,16 @@ static void two_pole_roots(double alpha, double w_a, double w_0, double *mu_pos,
  */
 static double two_pole_model_root(double c, double w_near, double w_other, double gap)
 {
+    /* s is homogeneous of degree 1 in (w_near, w_other, gap) for fixed c
+     * (S-7b): data that small (the root mu2 of a thin ellipse, in a bracket
+     * of width alpha2 < 2^-450) are scaled up by a power of two, exactly, so
+     * that b^2 and c w_near gap cannot underflow; the root is scaled back. */
+    double big = vec3_max2(gap, vec3_max2(w_near, w_other));
+    if (big < two_pole_rescale_below) {
+        int e = scale_exponent(big);
+        return scale1(two_pole_model_root(c, scale1(w_near, e), scale1(w_other, e),
+                                          scale1(gap, e)), -e);
+    }
     double b = c * gap - w_near - w_other;
     double disc = b * b + 4.0 * c * w_near * gap;
     double sq = disc > 0.0 ? sqrt(disc) : 0.0;
@@ -423,6 +467,66 @@ static void solve_segment(const ffe_local_problem *p, ffe_local_cone *out)
     }
 }
 
+/*
+ * Exact deflation (x = 0 or y = 0 exactly, z != 0, alpha1 > alpha2 > 0) on
+ * the deflated problem's own scale (proofs/secular.md, S-7b): the two-pole
+ * problem of the other coordinate and the height involves only (l, coord,
+ * z), so it is scaled by the power of two that brings max(l, |coord|, |z|)
+ * into [1/2, 1) before anything is squared. Every quantity of the deflation
+ * formulas is then homogeneous (the roots of degree 2, the tangents of
+ * degree 0, the axis direction of degree 1 before normalization), so where
+ * the scene's scale already did not underflow the result is bit-identical
+ * to solving at the scene's scale; where it did (a thin ellipse seen from
+ * its principal plane, a height far below the scene's scale: issue 16),
+ * nothing underflows any more. Returns 0, doing nothing, if on the own
+ * scale the product alpha z^2 of the two-pole problem (the product of its
+ * roots) is below deflation_product_floor, where a root could be formed in
+ * the subnormal range (left to the near-plane expansion, S-10).
+ */
+/* proofs/secular.md, S-7b: alpha z^2 >= 2^-1000 keeps both roots and their
+ * product normal numbers */
+static const double deflation_product_floor = 0x1p-1000;
+static int solve_exact_deflation(const ffe_local_problem *p, ffe_local_cone *out)
+{
+    double x = p->x, y = p->y, z = p->z;
+    if (x == 0.0) {
+        /* deflation x = 0 (S-7): mu1 = alpha1 with eigenvector e1 */
+        int e = scale_exponent(vec3_max2(p->l2, vec3_max2(fabs(y), fabs(z))));
+        double l2 = scale1(p->l2, e), ys = scale1(y, e), zs = scale1(z, e), az = fabs(zs);
+        double a2 = l2 * l2;
+        if (!(a2 * (zs * zs) >= deflation_product_floor))
+            return 0;
+        double mu_pos, mu_neg;
+        two_pole_roots(a2, ys * ys, zs * zs, &mu_pos, &mu_neg);
+        double m = -mu_neg;
+        set3(out->dir, 0.0, neg_component(ys, a2, m), zs);
+        set3(out->major, 1.0, 0.0, 0.0);
+        finish_cone(out, p, (p->l1 / p->l2) * (sqrt(mu_pos) / az), (mu_pos / l2) / az);
+        return 1;
+    }
+    /* deflation y = 0 (S-7): alpha2 is an eigenvalue with eigenvector e2 */
+    int e = scale_exponent(vec3_max2(p->l1, vec3_max2(fabs(x), fabs(z))));
+    double l1 = scale1(p->l1, e), xs = scale1(x, e), zs = scale1(z, e), az = fabs(zs);
+    double a1 = l1 * l1, l2 = scale1(p->l2, e), a2 = l2 * l2;
+    if (!(a1 * (zs * zs) >= deflation_product_floor))
+        return 0;
+    double mu_pos, mu_neg;
+    two_pole_roots(a1, xs * xs, zs * zs, &mu_pos, &mu_neg);
+    double m = -mu_neg;
+    set3(out->dir, neg_component(xs, a1, m), 0.0, zs);
+    vec3_normalize(out->dir);
+    double big = (p->l2 / p->l1) * (sqrt(mu_pos) / az); /* tangent of alpha2 */
+    double own = (mu_pos / l1) / az;                    /* tangent of mu_pos */
+    if (mu_pos > a2) {
+        set3(out->major, out->dir[2], 0.0, -out->dir[0]);
+        finish_cone(out, p, own, big);
+    } else {
+        set3(out->major, 0.0, 1.0, 0.0);
+        finish_cone(out, p, big, own);
+    }
+    return 1;
+}
+
 void ffe_solve_local(const ffe_local_problem *p, ffe_local_cone *out)
 {
     double a1 = p->alpha1, a2 = p->alpha2, x = p->x, y = p->y, z = p->z;
@@ -453,6 +557,9 @@ void ffe_solve_local(const ffe_local_problem *p, ffe_local_cone *out)
         solve_far_field(p, out);
         return;
     }
+    if (z != 0.0 && (x == 0.0 || y == 0.0) && !(x == 0.0 && y == 0.0) && p->l2 > 0.0
+        && p->gap != 0.0 && solve_exact_deflation(p, out))
+        return;
     if (a2 == 0.0) {
         /* a segment, or (outside the far field) ly/lx below ~2^-500, whose
          * square underflows: the segment's cone with tan_minor to first

@@ -1,0 +1,44 @@
+"""Wrong answers at the edges of binary64 that consistency fuzzing cannot see
+(issue 16): each case is compared with the exact path (ffe.exact: the inputs
+read as exact rationals, kinds certified, values correctly rounded), which
+is independent of the robust path's numerics. Every case here failed before
+the fix named in its comment."""
+import math
+
+import pytest
+
+import ffe
+import ffe.exact as exact
+from measure import ulp_error
+
+EX, EY = (1.0, 0.0, 0.0), (0.0, 1.0, 0.0)
+H = float.fromhex
+
+# (center, len_x, len_y, what it was before); axes (1,0,0), (0,1,0)
+FIXED = [
+    # a thin ellipse seen from its principal plane x = 0: the deflated two-pole
+    # problem lived at the scale 2^-562 and its products underflowed (S-7b);
+    # before: circular_cone, both tangents 0
+    ((0.0, 1.5, 0.25), H("0x1p+280"), 1.0, "zero cone"),
+    # the same at ly/lx = 2^-512 with a height 2^-51 of y: the squares of y
+    # and z were zeroed as negligible at the scene's scale; before: generic
+    # with equal tangents 2^511 and solid angle 2 pi
+    ((0.0, 2.0, H("0x1p-51")), H("0x1p+512"), 1.0, "equal tangents"),
+    # 2^-310 above the end of the long axis (y = 0 exactly): before,
+    # observer_on_rim with solid angle pi instead of 5.1e-50
+    ((1.0, 0.0, H("0x1p-310")), 1.0, H("0x1p-320"), "near-plane expansion at the rim"),
+]
+
+
+@pytest.mark.parametrize("center, lx, ly, before", FIXED, ids=[c[3] for c in FIXED])
+def test_against_the_exact_path(center, lx, ly, before):
+    """Kind exact, tangents and solid angle within 2 ulp of the correctly
+    rounded values (these cases are well-conditioned: kappa < 2)."""
+    got = ffe.front_facing(center, EX, EY, lx, ly)
+    want = exact.front_facing(center, EX, EY, lx, ly)
+    assert got.kind == want.kind, (before, got, want)
+    for name in ("tan_major", "tan_minor", "solid_angle"):
+        g, w = getattr(got, name), getattr(want, name)
+        assert ulp_error(g, w) <= 2, (before, name, g.hex(), w.hex())
+    dot = sum(a * b for a, b in zip(got.dir, want.dir))
+    assert dot > 1 - 2.0 ** -50, (before, got.dir, want.dir)
