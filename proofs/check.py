@@ -179,6 +179,38 @@ def deflation_scale_checks(degree_claim=2):
           sp.simplify(t1[0] - t0[0]) == 0 and sp.simplify(l1 / l * (t1[1] - t0[1])) == 0)
 
 
+def thin_checks(bound_factor=1):
+    """S-12a: for r = alpha2 (1 + x^2/gap) / (y^2 + z^2) < 1 the root mu2 of
+    the secular equation in (0, alpha2) is within r / (1 - r) of
+    alpha2 z^2 / (y^2 + z^2) relatively (mpmath at 80 digits, random data with
+    r from 2^-2 down to 2^-110; the root by bisection at 150 digits). The self-test claims r^2 / (1 - r)."""
+    import random
+    rng = random.Random(12)
+    worst = 0.0
+    ok = True
+    with mp.workdps(150):
+        for _ in range(200):
+            a1 = mp.mpf(rng.uniform(0.3, 1.0))
+            x, y, z = (mp.mpf(rng.uniform(-1, 1)) * mp.mpf(2) ** -rng.randint(0, 20) for _ in range(3))
+            rho2 = y * y + z * z
+            gap_guess = a1
+            target = mp.mpf(2) ** -rng.randint(2, 110)
+            a2 = target * rho2 / (1 + x * x / gap_guess)
+            gap = a1 - a2
+            r = a2 * (1 + x * x / gap) / rho2
+            f = lambda mu: 1 - x * x / (a1 - mu) - y * y / (a2 - mu) + z * z / mu
+            lo, hi = mp.mpf(0), mp.mpf(1)  # bisection in t = mu / alpha2 (f decreases)
+            for _ in range(420):
+                mid = (lo + hi) / 2
+                lo, hi = (mid, hi) if f(a2 * mid) > 0 else (lo, mid)
+            mu2 = a2 * (lo + hi) / 2
+            err = abs(a2 * z * z / rho2 - mu2) / mu2
+            bound = r / (1 - r) if bound_factor == 1 else r * r / (1 - r)
+            ok = ok and err <= bound
+            worst = max(worst, float(err / bound))
+    check("S-12a", "thin: |alpha2 z^2/rho^2 - mu2| <= r/(1-r) mu2 (200 cases, worst %.2f of the bound)" % worst, ok, "mpmath")
+
+
 def same_cone_checks():
     """S-1/S-4: the front-facing ellipse (axis, principal directions, tangents
     from the eigen-decomposition of P) spans the same cone as the ellipse: its
@@ -893,6 +925,7 @@ def main():
         far_field_checks(det_scale=2)
         circle_checks(minor_claim=lambda l, az, M, mv: l * az / M)
         deflation_scale_checks(degree_claim=1)
+        thin_checks(bound_factor=2)
         certify_checks(rule_shift=1, widen=2.0 ** -60, power=1)
         agm_rounding_checks(claim=lambda n: (n * n + 5 * n + 10) * U + Fraction(1, 2 ** 56))
         carlson_rounding_checks(claim=lambda m: (10 * m + 20) * U + Fraction(1, 2 ** 58))
@@ -914,6 +947,7 @@ def main():
     derivation_checks()
     circle_checks()
     deflation_scale_checks()
+    thin_checks()
     same_cone_checks()
     numeric_checks()
     bounds_checks()

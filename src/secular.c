@@ -388,6 +388,11 @@ static void solve_in_plane(const ffe_local_problem *p, ffe_local_cone *out)
     }
 }
 
+/* proofs/secular.md, S-12a: below this ratio r = alpha2 (1 + x^2/gap) /
+ * (y^2 + z^2) the thin-ellipse form of mu2 is within r / (1 - r) < 2^-109.9
+ * relative of the root. */
+static const double thin_ratio_bound = 0x1p-110;
+
 /*
  * Below this half-length (after scaling, so the distance is at least 1/2) the
  * ellipse is solved in closed form as the projection onto the plane orthogonal
@@ -640,8 +645,18 @@ void ffe_solve_local(const ffe_local_problem *p, ffe_local_cone *out)
     pole_table pt;
     pole_table_init(p, &pt);
     secular_iteration i1, i2;
+    /* A thin ellipse (S-12a): when alpha2 (alpha1 - alpha2 + x^2) <=
+     * thin_ratio_bound (alpha1 - alpha2) (y^2 + z^2), mu2 = alpha2 z^2 /
+     * (y^2 + z^2) to within a relative 2^-109.9, and the iteration for mu2
+     * (whose bracket of width alpha2 can be far below the underflow of its
+     * products) is not run. Tested without a division. */
+    double rho2 = w[1] + w[2];
+    int thin = a2 * (p->gap + w[0]) <= thin_ratio_bound * (p->gap * rho2);
     secular_start(&pt, w, 1, 0, 2, &i1); /* mu1 in (alpha2, alpha1) */
-    secular_start(&pt, w, 2, 1, 0, &i2); /* mu2 in (0, alpha2) */
+    if (thin)
+        i2.done = 1;
+    else
+        secular_start(&pt, w, 2, 1, 0, &i2); /* mu2 in (0, alpha2) */
     while (!i1.done || !i2.done) {
         if (!i1.done)
             secular_step(&i1);
@@ -650,18 +665,27 @@ void ffe_solve_local(const ffe_local_problem *p, ffe_local_cone *out)
     }
     double pole_value[3] = {a1, a2, 0.0};
     double mu1 = pole_value[i1.origin] + i1.tau;
-    double mu2 = pole_value[i2.origin] + i2.tau;
+    double mu2 = thin ? a2 * (w[2] / rho2) : pole_value[i2.origin] + i2.tau;
     out->mu1 = mu1;
     out->mu2 = mu2;
-    double tan_major = ((mu1 / p->l1) * (sqrt(mu2) / p->l2)) / az;
-    double tan_minor = ((mu2 / p->l2) * (sqrt(mu1) / p->l1)) / az;
+    double tan_major, tan_minor;
+    if (thin) {
+        /* S-12a: -mu3 = alpha1 rho^2 / mu1, so tan_major = mu1 / (l1 rho) and
+         * tan_minor = (l2 / l1) (|z| / rho^2) sqrt(mu1), without forming alpha2 z^2 */
+        tan_major = mu1 / (p->l1 * sqrt(rho2));
+        tan_minor = (p->l2 / p->l1) * (az / rho2) * sqrt(mu1);
+    } else {
+        tan_major = ((mu1 / p->l1) * (sqrt(mu2) / p->l2)) / az;
+        tan_minor = ((mu2 / p->l2) * (sqrt(mu1) / p->l1)) / az;
+    }
     if (!(p->want & FFE_WANT_VECTORS)) {
         finish_cone(out, p, tan_major, tan_minor);
         return;
     }
     /* -mu3 = alpha1 alpha2 z^2 / (mu1 mu2) (S-3), grouped as ratios of
-     * comparable quantities so that nothing underflows in range */
-    double m3 = (a1 / mu1) * (a2 / mu2) * w[2];
+     * comparable quantities so that nothing underflows in range; for a thin
+     * ellipse alpha1 rho^2 / mu1 (S-12a) */
+    double m3 = thin ? (a1 / mu1) * rho2 : (a1 / mu1) * (a2 / mu2) * w[2];
     double inv_m3 = 1.0 / m3; /* +inf if m3 underflows: the components then tend to 0 */
     set3(out->dir, x / (1.0 + a1 * inv_m3), y / (1.0 + a2 * inv_m3), z); /* to_world normalizes */
     /* major ~ c_i / (d_i - mu1), scaled by the distance to the origin pole */

@@ -42,3 +42,33 @@ def test_against_the_exact_path(center, lx, ly, before):
         assert ulp_error(g, w) <= 2, (before, name, g.hex(), w.hex())
     dot = sum(a * b for a, b in zip(got.dir, want.dir))
     assert dot > 1 - 2.0 ** -50, (before, got.dir, want.dir)
+
+
+@pytest.mark.parametrize("center", [(0.7, 1.5, 0.25), (0.3, -0.2, 0.05), (1.3, 0.001, -0.4)])
+def test_thin_ellipses_down_to_the_subnormal_ratio(center):
+    """ly/lx = 2^-200 ... 2^-1074 seen from generic positions (kappa < 3):
+    kind exact and every value within 4 ulp of the exact path. Before S-12a
+    the iteration for mu2, in a bracket of width alpha2, formed products that
+    underflowed: 13 of these 375 cases were wrong by up to 5.6e10 ulp (and
+    before S-7b's rescaled two-pole problems, far more: a zero cone)."""
+    for k in range(200, 1075, 7):
+        ly = math.ldexp(1.0, -k)
+        got = ffe.front_facing(center, EX, EY, 1.0, ly)
+        want = exact.front_facing(center, EX, EY, 1.0, ly)
+        assert got.kind == want.kind, (k, got, want)
+        for name in ("tan_major", "tan_minor", "solid_angle"):
+            g, w = getattr(got, name), getattr(want, name)
+            assert ulp_error(g, w) <= 4, (k, name, g.hex(), w.hex())
+
+
+def test_thin_generic_far_below_the_scene():
+    """A case of the whole-range sweep (exponents drawn independently): lx
+    2^99, ly 2^-205 seen from (2^-117, 2^-87, -2^-171) scale: the robust
+    path returned circular_cone with both tangents 0."""
+    c = (H("0x1.52fea5ad8a7acp-117"), H("0x1.a267893b32c7ap-87"), H("-0x1.b522fb4b01c37p-171"))
+    lx, ly = H("0x1.8de2efa6c9f02p+99"), H("0x1.48293de72957ep-205")
+    got = ffe.front_facing(c, EX, EY, lx, ly)
+    want = exact.front_facing(c, EX, EY, lx, ly)
+    assert got.kind == want.kind == "generic"
+    for name in ("tan_major", "tan_minor", "solid_angle"):
+        assert ulp_error(getattr(got, name), getattr(want, name)) <= 4, name
