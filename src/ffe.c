@@ -106,8 +106,13 @@ static void square_terms(double h, double l, double *t)
 }
 
 /* (l1 l2)^2 - (x l2)^2 - (y l1)^2, to within 1 ulp, so its sign is exact
- * (barring underflow): the in-plane classification (proofs/secular.md, S-8). */
-static double rim_measure(double l1, double l2, double x, double y)
+ * (barring underflow): the in-plane classification (proofs/secular.md, S-8).
+ * *root = sqrt(|rim|). A sum that comes out 0 while the observer lies on the
+ * extension of an axis end beyond a coordinate whose square term underflowed
+ * (l2 == |y| and x != 0, or l1 == |x| and y != 0: then the exact value is
+ * -(x l2)^2 or -(y l1)^2, S-8a) is returned as -2^-1074, its sign, with
+ * *root = |x| l2 or |y| l1 formed without squaring. */
+double ffe_rim_measure(double l1, double l2, double x, double y, double *root)
 {
     double t[18], h, l;
     h = eft_two_prod(l1, l2, &l);
@@ -118,7 +123,19 @@ static double rim_measure(double l1, double l2, double x, double y)
     square_terms(h, l, t + 12);
     for (int i = 6; i < 18; ++i)
         t[i] = -t[i];
-    return eft_accurate_sum(t, 18);
+    double rim = eft_accurate_sum(t, 18);
+    *root = sqrt(fabs(rim));
+    if (rim == 0.0 && l2 > 0.0) {
+        if (x != 0.0 && l2 == fabs(y)) {
+            *root = fabs(x) * l2;
+            return -0x1p-1074;
+        }
+        if (y != 0.0 && l1 == fabs(x)) {
+            *root = fabs(y) * l1;
+            return -0x1p-1074;
+        }
+    }
+    return rim;
 }
 
 /* w = v[0] frame[0] + v[1] frame[1] + v[2] frame[2] (world coordinates). */
@@ -326,13 +343,19 @@ int ffe_robust_local(const double center[3], const double axis_x_in[3], const do
         e1 = axis_y; e2 = axis_x;
         e3[0] = -e3[0]; e3[1] = -e3[1]; e3[2] = -e3[2];
         p->l1 = ly; p->l2 = lx; p->x = y; p->y = x; p->z = -z;
+        p->normal_side = -1.0;
     } else {
         p->l1 = lx; p->l2 = ly; p->x = x; p->y = y; p->z = z;
+        p->normal_side = 1.0;
     }
     p->alpha1 = p->l1 * p->l1;
     p->alpha2 = p->l2 * p->l2;
     p->gap = (p->l1 - p->l2) * (p->l1 + p->l2);
-    p->rim = (p->z * p->z < FFE_NEGLIGIBLE_SQUARE) ? rim_measure(p->l1, p->l2, p->x, p->y) : 0.0;
+    p->rim = p->rim_root = 0.0;
+    if (p->z * p->z < FFE_NEGLIGIBLE_SQUARE)
+        p->rim = ffe_rim_measure(p->l1, p->l2, p->x, p->y, &p->rim_root);
+    p->minor_positive = (len_x < len_y ? len_x : len_y) > 0.0;
+    p->major_positive = vec3_max2(len_x, len_y) > 0.0;
     p->want = want;
 
     ffe_local_cone lc;
@@ -435,7 +458,10 @@ ffe_status ffe_front_facing_conjugate(const double center[3], const double a[3],
         p.x = accurate_dot3(c, e1);
         p.y = accurate_dot3(c, e2);
         p.z = accurate_dot3(c, e3);
-        p.alpha1 = len * len; p.alpha2 = 0.0; p.gap = p.alpha1; p.rim = 0.0;
+        p.alpha1 = len * len; p.alpha2 = 0.0; p.gap = p.alpha1; p.rim = p.rim_root = 0.0;
+        p.minor_positive = 0; /* one diameter zero as given, or a x b below the underflow */
+        p.normal_side = 1.0;
+        p.major_positive = !(na == 0.0 && nb == 0.0);
     } else {
         double t[12];
         for (int i = 0; i < 3; ++i) {
@@ -471,7 +497,11 @@ ffe_status ffe_front_facing_conjugate(const double center[3], const double a[3],
         p.x = accurate_dot3(c, e1);
         p.y = accurate_dot3(c, e2);
         p.z = ffe_accurate_det3(c, au, bu) / ncr; /* the height: homogeneous of degree 0 in (a, b) */
-        p.rim = (p.z * p.z < FFE_NEGLIGIBLE_SQUARE) ? rim_measure(p.l1, p.l2, p.x, p.y) : 0.0;
+        p.rim = p.rim_root = 0.0;
+        if (p.z * p.z < FFE_NEGLIGIBLE_SQUARE)
+            p.rim = ffe_rim_measure(p.l1, p.l2, p.x, p.y, &p.rim_root);
+        p.minor_positive = p.major_positive = 1; /* a x b != 0 exactly (ffe_check_conjugate) */
+        p.normal_side = 1.0; /* e3 = a x b / |a x b| */
     }
     p.want = FFE_WANT_ALL;
     ffe_local_cone lc;

@@ -22,10 +22,17 @@
  * few ulp, l1l2 = l1 * l2, and (x, y, z) the center in that frame. Inputs are
  * scaled so that max(|x|, |y|, |z|, l1) is in [1/2, 1]. For z^2 < FFE_NEGLIGIBLE_SQUARE, rim is the
  * accurately computed sign-exact value of (l1 l2)^2 - (x l2)^2 - (y l1)^2
- * (positive: observer inside); it is ignored otherwise.
+ * (positive: observer inside; -2^-1074 when it is negative but below the
+ * underflow threshold, S-8a) and rim_root = sqrt(|rim|); both are ignored
+ * otherwise.
  */
 typedef struct ffe_local_problem {
     double alpha1, alpha2, gap, l1, l2, x, y, z, rim;
+    double rim_root;    /* sqrt(|rim|), also where rim's square terms underflowed (S-8a) */
+    int minor_positive; /* the smaller half-length is > 0 as given (l2 may still have
+                           underflowed in the scaling): never a segment (S-12b) */
+    int major_positive; /* the larger one is > 0 as given: never a point (S-12b) */
+    double normal_side; /* +1, or -1 if e3 is minus the given normal (the axes were swapped) */
     unsigned want; /* FFE_WANT_*: dir and major are computed only for DIR or AXES */
 } ffe_local_problem;
 
@@ -41,6 +48,10 @@ typedef struct ffe_local_cone {
 } ffe_local_cone;
 
 FFE_HIDDEN void ffe_solve_local(const ffe_local_problem *p, ffe_local_cone *out);
+
+/* (src/ffe.c) The rim measure (l1 l2)^2 - (x l2)^2 - (y l1)^2, sign-exact
+ * (S-8, S-8a), with *root = sqrt(|rim|). */
+FFE_HIDDEN double ffe_rim_measure(double l1, double l2, double x, double y, double *root);
 
 /* det[c, u, v] to within 1 ulp barring underflow (proofs/eft.md, EFT-5). */
 FFE_HIDDEN double ffe_accurate_det3(const double c[3], const double u[3], const double v[3]);

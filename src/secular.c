@@ -295,7 +295,10 @@ static void finish_cone(ffe_local_cone *out, const ffe_local_problem *p, double 
         tan_minor = tan_major;
     out->tan_major = tan_major;
     out->tan_minor = tan_minor;
-    out->kind = tan_major == tan_minor ? FFE_KIND_CIRCULAR_CONE : FFE_KIND_GENERIC;
+    /* equal computed tangents make a circular cone, unless both rounded to 0
+     * (a cone below the underflow threshold: generic, S-12b) */
+    out->kind = tan_major == tan_minor && tan_major > 0.0 ? FFE_KIND_CIRCULAR_CONE
+                                                          : FFE_KIND_GENERIC;
     if (!(p->want & FFE_WANT_VECTORS))
         return;
     /* dir and major are left unnormalized: to_world (ffe.c) normalizes and
@@ -308,6 +311,17 @@ static void finish_cone(ffe_local_cone *out, const ffe_local_problem *p, double 
     }
     if (tan_major == tan_minor)
         set3(out->major, 1.0, 0.0, 0.0); /* the canonical major: e1, projected by to_world */
+}
+
+/* The side of the plane the in-plane limits are taken from, in the local
+ * frame: the documented limit z -> 0+ of the world normal axis_x x axis_y
+ * (README, Kinds), which is -e3 in a frame whose principal order swapped the
+ * axes (ffe.c); the observer's own side for a nonzero height. */
+static double in_plane_side(const ffe_local_problem *p)
+{
+    if (p->z != 0.0)
+        return p->z < 0.0 ? -1.0 : 1.0;
+    return p->normal_side;
 }
 
 static void solve_in_plane(const ffe_local_problem *p, ffe_local_cone *out)
@@ -335,7 +349,7 @@ static void solve_in_plane(const ffe_local_problem *p, ffe_local_cone *out)
         }
         set3(out->major, -out->dir[1], out->dir[0], 0.0);
         out->kind = FFE_KIND_EDGE_ON;
-        out->tan_major = mu_pos / sqrt(-g);
+        out->tan_major = mu_pos / p->rim_root; /* sqrt(-rim), S-8a */
         out->tan_minor = 0.0;
         if (p->z != 0.0) {
             /* a height below the underflow threshold of z^2 (S-10): the edge-on
@@ -343,7 +357,8 @@ static void solve_in_plane(const ffe_local_problem *p, ffe_local_cone *out)
              * |z| l1 l2 sqrt(mu_pos) / (-rim) */
             double t2 = (fabs(p->z) * p->l1) * (p->l2 * (sqrt(mu_pos) / -g));
             if (t2 > 0.0) {
-                out->kind = FFE_KIND_GENERIC;
+                /* equal after the clamp: circular, never generic (the kind table) */
+                out->kind = t2 < out->tan_major ? FFE_KIND_GENERIC : FFE_KIND_CIRCULAR_CONE;
                 out->tan_minor = t2 < out->tan_major ? t2 : out->tan_major;
             }
         }
@@ -354,7 +369,7 @@ static void solve_in_plane(const ffe_local_problem *p, ffe_local_cone *out)
         double h = 0.5 * (b11 - b22), hyp = hypot(h, b12);
         double v0, v1;
         sym2_top_eigenvector(h, b12, hyp, &v0, &v1);
-        set3(out->dir, 0.0, 0.0, p->z < 0.0 ? -1.0 : 1.0);
+        set3(out->dir, 0.0, 0.0, in_plane_side(p));
         set3(out->major, v0, v1, 0.0);
         vec3_normalize(out->major);
         out->kind = FFE_KIND_OBSERVER_INSIDE;
@@ -365,7 +380,7 @@ static void solve_in_plane(const ffe_local_problem *p, ffe_local_cone *out)
              * O(z^2), tan_i = sqrt(mu_i^B rim) / (l1 l2 |z|) with mu_1^B >= mu_2^B
              * the eigenvalues of B (mu_1^B mu_2^B = rim) */
             double mu1b = 0.5 * (b11 + b22) + hyp, mu2b = p->rim / mu1b;
-            double s = sqrt(p->rim) / ((p->l1 * p->l2) * fabs(p->z));
+            double s = p->rim_root / ((p->l1 * p->l2) * fabs(p->z));
             double t1 = sqrt(mu1b) * s, t2 = sqrt(mu2b) * s;
             if (isfinite(t1) && t2 > 0.0) {
                 out->kind = t1 == t2 ? FFE_KIND_CIRCULAR_CONE : FFE_KIND_GENERIC;
@@ -379,7 +394,7 @@ static void solve_in_plane(const ffe_local_problem *p, ffe_local_cone *out)
         double n[3] = {-x * a2, -y * a1, 0.0};
         if (!vec3_normalize(n))
             set3(n, 1.0, 0.0, 0.0);
-        set3(out->dir, n[0], n[1], 1.0);
+        set3(out->dir, n[0], n[1], in_plane_side(p));
         vec3_normalize(out->dir);
         set3(out->major, -n[1], n[0], 0.0);
         out->kind = FFE_KIND_OBSERVER_ON_RIM;
@@ -429,7 +444,7 @@ static void solve_far_field(const ffe_local_problem *p, ffe_local_cone *out)
     finish_cone(out, p, tan_major, tan_minor);
 }
 
-static void solve_segment(const ffe_local_problem *p, ffe_local_cone *out)
+static void solve_segment_values(const ffe_local_problem *p, ffe_local_cone *out)
 {
     double a1 = p->alpha1, x = p->x, y = p->y, z = p->z;
     double rho2 = y * y + z * z;
@@ -466,10 +481,57 @@ static void solve_segment(const ffe_local_problem *p, ffe_local_cone *out)
          * tan_minor = (l2 / l1) (|z| / (y^2 + z^2)) sqrt(mu_pos) */
         double t2 = (p->l2 / p->l1) * (fabs(z) / rho2) * sqrt(mu_pos);
         if (t2 > 0.0) {
-            out->kind = FFE_KIND_GENERIC;
+            /* equal after the clamp: circular, never generic (the kind table) */
+            out->kind = t2 < out->tan_major ? FFE_KIND_GENERIC : FFE_KIND_CIRCULAR_CONE;
             out->tan_minor = t2 < out->tan_major ? t2 : out->tan_major;
         }
     }
+}
+
+/*
+ * A segment, or an ellipse whose alpha2 = l2^2 (or l2 itself) underflowed in
+ * the scaling (S-12, S-12b). The values are the segment's (with S-12's
+ * first-order tan_minor); the kind follows the input as given: a positive
+ * half-length is never a segment. Off the plane it is generic (tan_minor
+ * may round to 0); in the plane the side of the rim is decided exactly on
+ * the scale of (l2, y), the pair that underflowed: (l1 l2')^2 - (x l2')^2 -
+ * (y' l1)^2 with (l2', y') = 2^k (l2, y) has the sign of the rim measure
+ * (homogeneous of degree 2 in (l2, y)); y = 0 gives the sign of l1 - |x|, and
+ * l2 = 0 with y != 0 is outside (|y| > l2 sqrt(1 - x^2/l1^2)).
+ */
+static void solve_segment(const ffe_local_problem *p, ffe_local_cone *out)
+{
+    solve_segment_values(p, out);
+    if (!p->minor_positive)
+        return;
+    if (p->z != 0.0) {
+        out->kind = FFE_KIND_GENERIC;
+        return;
+    }
+    double x = p->x, y = p->y, l1 = p->l1;
+    int side; /* 1 inside, 0 on the rim, -1 outside */
+    if (y == 0.0) {
+        side = fabs(x) < l1 ? 1 : (fabs(x) == l1 ? 0 : -1);
+    } else if (p->l2 == 0.0) {
+        side = -1;
+    } else {
+        int e = scale_exponent(vec3_max2(p->l2, fabs(y)));
+        double root, r = ffe_rim_measure(l1, scale1(p->l2, e), x, scale1(y, e), &root);
+        side = r > 0.0 ? 1 : (r == 0.0 ? 0 : -1);
+    }
+    if (side < 0) {
+        out->kind = FFE_KIND_EDGE_ON;
+        return;
+    }
+    ffe_local_problem q = *p;
+    q.rim = side > 0 ? 1.0 : 0.0; /* only its sign is read in the plane (S-8) */
+    q.rim_root = q.rim;
+    if (side == 0 && y == 0.0) {
+        /* the end of the long axis: the inward normal is -sign(x) e1 */
+        q.x = x;
+        q.alpha2 = 1.0;
+    }
+    solve_in_plane(&q, out);
 }
 
 /*
@@ -555,6 +617,8 @@ void ffe_solve_local(const ffe_local_problem *p, ffe_local_cone *out)
         canonical_major(out->dir, out->major);
         out->kind = FFE_KIND_POINT;
         out->tan_major = out->tan_minor = 0.0;
+        if (p->major_positive) /* an ellipse below the underflow of the scene's scale (S-12b) */
+            out->kind = z != 0.0 ? FFE_KIND_GENERIC : FFE_KIND_EDGE_ON;
         return;
     }
     if (p->l2 > 0.0 && w[2] != 0.0 && p->l1 <= far_field_threshold) {
@@ -583,6 +647,7 @@ void ffe_solve_local(const ffe_local_problem *p, ffe_local_cone *out)
             set3(out->dir, 0.0, 0.0, z > 0.0 ? 1.0 : -1.0);
             set3(out->major, 1.0, 0.0, 0.0);
             finish_cone(out, p, p->l1 / az, p->l1 / az);
+            out->kind = FFE_KIND_CIRCULAR_CONE; /* exactly, even if the tangent rounds to 0 */
             return;
         }
         /* The tangents from the stable root alone (proofs/secular.md, S-7a):

@@ -69,6 +69,9 @@ static void check_cone(const ffe_cone *c)
             fail("infinite tangent for a finite kind", c);
         if (c->kind == FFE_KIND_CIRCULAR_CONE && c->tan_major != c->tan_minor)
             fail("circular cone with unequal tangents", c);
+        /* generic: distinct tangents, or both rounded to 0 below the underflow */
+        if (c->kind == FFE_KIND_GENERIC && !(c->tan_major > c->tan_minor || c->tan_major == 0))
+            fail("generic cone with equal tangents", c);
         break;
     case FFE_KIND_EDGE_ON:
     case FFE_KIND_SEGMENT:

@@ -72,3 +72,48 @@ def test_thin_generic_far_below_the_scene():
     assert got.kind == want.kind == "generic"
     for name in ("tan_major", "tan_minor", "solid_angle"):
         assert ulp_error(getattr(got, name), getattr(want, name)) <= 4, name
+
+
+IN_PLANE_KINDS = [
+    # x = 1e-320 beyond the end of the minor axis (y = ly): the square term
+    # (x ly)^2 underflowed and the sum came out 0 (S-8a); before: observer_on_rim
+    ((1e-320, 1.0, 0.0), 2.0, 1.0, "edge_on"),
+    # the minor half-length 5e-324 underflows in the scaling: on the long
+    # axis inside (before: segment), and off it (before: segment)
+    ((0.5, 0.0, 0.0), 1.0, 5e-324, "observer_inside"),
+    ((0.5, 1e-300, 0.0), 1.0, 5e-324, "edge_on"),
+    # off the plane: generic (before: segment)
+    ((0.5, 0.25, 1e-3), 1.0, 5e-324, "generic"),
+]
+
+
+@pytest.mark.parametrize("center, lx, ly, kind", IN_PLANE_KINDS, ids=[c[3] for c in IN_PLANE_KINDS])
+def test_kinds_follow_the_input_as_given(center, lx, ly, kind):
+    """A positive half-length is never a segment, and the side of the rim is
+    decided exactly although a square term underflows (S-8a, S-12b): the
+    kind is the exact path's."""
+    got = ffe.front_facing(center, EX, EY, lx, ly)
+    assert exact.classify(center, EX, EY, lx, ly)["kind"] == kind
+    assert got.kind == kind, got
+
+
+def test_cones_below_the_underflow_are_generic():
+    """An ellipse whose size underflows in the scaling (5e-324 seen from a
+    distance 4) is not a point: the exact kind is generic off the plane and
+    edge_on in it, with tangents that round to 0 (S-12b); before: point."""
+    for center, lx, ly, kind in (((4.0, 1.0, 1.0), 5e-324, 5e-324, "generic"),
+                                 ((4.0, 1.0, 0.0), 5e-324, 5e-324, "edge_on")):
+        got = ffe.front_facing(center, EX, EY, lx, ly)
+        assert exact.classify(center, EX, EY, lx, ly)["kind"] == kind
+        assert got.kind == kind, got
+        assert got.tan_major == got.tan_minor == got.solid_angle == 0.0
+
+
+def test_observer_inside_looks_along_the_given_normal():
+    """README: observer_inside has dir = +normal (axis_x x axis_y), also when
+    ly > lx puts the principal frame in the order (Vy, Vx, -Vz); before, dir
+    was -normal then."""
+    for lx, ly in ((1.0, 2.0), (2.0, 1.0)):
+        got = ffe.front_facing((0.1, 0.0, 0.0), EX, EY, lx, ly)
+        assert got.kind == "observer_inside"
+        assert got.dir == (0.0, 0.0, 1.0), (lx, ly, got.dir)
