@@ -356,7 +356,7 @@ static void solve_in_plane(const ffe_local_problem *p, ffe_local_cone *out)
              * cone to relative O(z^2), with tan_minor to first order,
              * |z| l1 l2 sqrt(mu_pos) / (-rim) */
             double t2 = (fabs(p->z) * p->l1) * (p->l2 * (sqrt(mu_pos) / -g));
-            if (t2 > 0.0) {
+            if (t2 > 0.0 && isfinite(out->tan_major)) { /* (an infinite wedge stays edge_on) */
                 /* equal after the clamp: circular, never generic (the kind table) */
                 out->kind = t2 < out->tan_major ? FFE_KIND_GENERIC : FFE_KIND_CIRCULAR_CONE;
                 out->tan_minor = t2 < out->tan_major ? t2 : out->tan_major;
@@ -383,7 +383,7 @@ static void solve_in_plane(const ffe_local_problem *p, ffe_local_cone *out)
             double s = p->rim_root / ((p->l1 * p->l2) * fabs(p->z));
             double t1 = sqrt(mu1b) * s, t2 = sqrt(mu2b) * s;
             if (isfinite(t1) && t2 > 0.0) {
-                out->kind = t1 == t2 ? FFE_KIND_CIRCULAR_CONE : FFE_KIND_GENERIC;
+                out->kind = t2 < t1 ? FFE_KIND_GENERIC : FFE_KIND_CIRCULAR_CONE; /* t2 >= t1: clamped */
                 out->tan_major = t1;
                 out->tan_minor = t2 < t1 ? t2 : t1;
             }
@@ -504,10 +504,13 @@ static void solve_segment(const ffe_local_problem *p, ffe_local_cone *out)
     solve_segment_values(p, out);
     if (!p->minor_positive)
         return;
-    if (p->z != 0.0) {
+    if (p->z != 0.0 && isfinite(out->tan_major)) {
         out->kind = FFE_KIND_GENERIC;
         return;
     }
+    /* in the plane, or a height whose square underflows next to y = 0 on the
+     * long axis (an infinite wedge): the in-plane limit kind, as for any
+     * height whose exact tangents round to +inf (README, Kinds) */
     double x = p->x, y = p->y, l1 = p->l1;
     int side; /* 1 inside, 0 on the rim, -1 outside */
     if (y == 0.0) {
@@ -566,9 +569,12 @@ static int solve_exact_deflation(const ffe_local_problem *p, ffe_local_cone *out
         double mu_pos, mu_neg;
         two_pole_roots(a2, ys * ys, zs * zs, &mu_pos, &mu_neg);
         double m = -mu_neg;
+        double tan_major = (p->l1 / p->l2) * (sqrt(mu_pos) / az);
+        if (!isfinite(tan_major))
+            return 0; /* rounds to +inf: the in-plane limit kind (README, Kinds) */
         set3(out->dir, 0.0, neg_component(ys, a2, m), zs);
         set3(out->major, 1.0, 0.0, 0.0);
-        finish_cone(out, p, (p->l1 / p->l2) * (sqrt(mu_pos) / az), (mu_pos / l2) / az);
+        finish_cone(out, p, tan_major, (mu_pos / l2) / az);
         return 1;
     }
     /* deflation y = 0 (S-7): alpha2 is an eigenvalue with eigenvector e2 */
@@ -584,6 +590,8 @@ static int solve_exact_deflation(const ffe_local_problem *p, ffe_local_cone *out
     vec3_normalize(out->dir);
     double big = (p->l2 / p->l1) * (sqrt(mu_pos) / az); /* tangent of alpha2 */
     double own = (mu_pos / l1) / az;                    /* tangent of mu_pos */
+    if (!isfinite(big) || !isfinite(own))
+        return 0; /* rounds to +inf: the in-plane limit kind (README, Kinds) */
     if (mu_pos > a2) {
         set3(out->major, out->dir[2], 0.0, -out->dir[0]);
         finish_cone(out, p, own, big);
@@ -624,6 +632,19 @@ void ffe_solve_local(const ffe_local_problem *p, ffe_local_cone *out)
     if (p->l2 > 0.0 && w[2] != 0.0 && p->l1 <= far_field_threshold) {
         /* before the tests on alpha1, alpha2: their squares may underflow here */
         solve_far_field(p, out);
+        return;
+    }
+    if (p->l2 == 0.0 && w[1] + w[2] != 0.0 && p->l1 <= far_field_threshold) {
+        /* a far segment (S-11 with rho = 0: N = diag(0, y^2 + z^2), so
+         * tan_major = l1 sqrt(y^2 + z^2) / d^2, tan_minor = 0), whose alpha1
+         * can underflow where the two-pole problem of solve_segment would be
+         * formed; a thin ellipse whose l2 underflowed is generic off the
+         * plane and, this far (d >= 1/2 > 2^30 l1), outside it in the plane */
+        solve_far_field(p, out);
+        out->tan_minor = 0.0;
+        out->kind = !p->minor_positive ? FFE_KIND_SEGMENT
+                    : z != 0.0         ? FFE_KIND_GENERIC
+                                       : FFE_KIND_EDGE_ON;
         return;
     }
     if (z != 0.0 && (x == 0.0 || y == 0.0) && !(x == 0.0 && y == 0.0) && p->l2 > 0.0
