@@ -48,7 +48,10 @@ FFE_API ffe_status ffe_exact_classify(const double center[3], const double axis_
  * For the kinds without a finite cone the documented values are returned
  * (tangents +inf or 0, solid angle 2 pi, pi or 0) with point enclosures.
  * FFE_ERR_EXACT_LIMIT if the roundings are not decided at max_bits (ties of
- * hostile inputs) or the numbers exceed the size limits (proofs/exact.md). */
+ * hostile inputs) or the numbers exceed the size limits (proofs/exact.md).
+ * max_bits must lie in [120, 2^20] (the first refinement is at 120 bits, and
+ * each doubles the precision): FFE_ERR_BAD_OPTION otherwise, nothing written.
+ * The same input checks and statuses as ffe_front_facing otherwise. */
 typedef struct ffe_exact_cone {
     ffe_kind kind;
     double tan_major, tan_minor, solid_angle;

@@ -37,6 +37,7 @@ class Reference:
     major_world: tuple
     kappa_major: float
     kappa_minor: float
+    kappa_dir: float  # angle of dir (radians) per unit relative perturbation of (x, y, z, alpha1, alpha2)
     grad_major: tuple  # d log tan_major / d log theta, theta = (x, y, z, alpha1, alpha2)
     grad_minor: tuple
 
@@ -121,8 +122,23 @@ def reference(center, axis_x, axis_y, len_x, len_y):
         g_minor = tuple((p - q) / 2 for p, q in zip(dlogmu(1), g3))
         k_major = float(sum(abs(g) for g in g_major))
         k_minor = float(sum(abs(g) for g in g_minor))
+        # dir: first-order eigenvector perturbation, dv3 = sum_{j != 3}
+        # v_j (v_j^T dP v3) / (mu3 - mu_j), for dP = theta_k dP/dtheta_k, each
+        # parameter's rotation added in absolute value (componentwise)
+        v3 = vec[2]
+
+        def quad(u, k, v):
+            # u^T (theta_k dP/dtheta_k) v, P = diag(a1, a2, 0) - c c^T
+            if k < 3:
+                return -c[k] * (u[k] * sum(ci * vi for ci, vi in zip(c, v))
+                                + v[k] * sum(ci * ui for ci, ui in zip(c, u)))
+            return d[k - 3] * u[k - 3] * v[k - 3]
+
+        k_dir = mp.mpf(0)
+        for k in range(5):
+            k_dir += mp.sqrt(sum((quad(vec[j], k, v3) / (mu[2] - mu[j])) ** 2 for j in (0, 1)))
         return Reference(x, y, z, a1, a2, mu, vec, tmaj, tmin, tuple(dirw), tuple(majw),
-                         k_major, k_minor, g_major, g_minor)
+                         k_major, k_minor, float(k_dir), g_major, g_minor)
 
 
 def cone_solid_angle(A, B):

@@ -51,6 +51,7 @@ def measure(case, method="robust"):
         "kappa_minor": ref.kappa_minor,
         "kappa_solid_angle": k_om,
         "dir": angle_ulps(ref.dir_world, cone.dir),
+        "kappa_dir": ref.kappa_dir,
         "finite": all(math.isfinite(v) for v in
                       (cone.tan_major, cone.tan_minor, cone.solid_angle) + cone.dir),
     }
