@@ -10,12 +10,17 @@ kinds of degenerate input and the error table.
 ('generic', 0.5, 0.25)
 """
 import math
+import numbers
+import reprlib
+from collections.abc import Mapping, Sequence, Set
 from dataclasses import dataclass
 from typing import Optional, Tuple
 
 import numpy as np
 
 from ._ffe_cffi import ffi, lib
+
+__version__ = "0.1.0"  # the Makefile's VERSION
 
 __all__ = [
     "Cone",
@@ -58,16 +63,21 @@ def _want_flags(want):
         if want == "all":
             return lib.FFE_WANT_ALL
         want = (want,)
-    try:
-        names = list(want)
-    except TypeError:
-        raise ValueError("want: must be 'all', a name or a list of names of %s, got %r"
-                         % (sorted(WANT), want)) from None
+    if isinstance(want, (bytes, bytearray, Mapping)):
+        names = None
+    else:
+        try:
+            names = list(want)
+        except TypeError:
+            names = None
+    if names is None:
+        raise ValueError("want: must be 'all', a name or a list of names of %s, got %s"
+                         % (sorted(WANT), _brief(want)))
     flags = 0
     for name in names:
-        if name not in WANT:
-            raise ValueError("want: unknown output %r (expected 'all' or names of %s)"
-                             % (name, sorted(WANT)))
+        if not isinstance(name, str) or name not in WANT:
+            raise ValueError("want: unknown output %s (expected 'all' or names of %s)"
+                             % (_brief(name), sorted(WANT)))
         flags |= WANT[name]
     return flags
 
@@ -100,8 +110,8 @@ class Cone:
         """The front-facing ellipse at `distance` along dir: (center,
         semi_major, semi_minor) as 3-tuples (semi-axis vectors)."""
         d = _scalar("distance", distance)
-        if not d > 0.0:
-            raise ValueError("distance: must be > 0, got %r" % (distance,))
+        if not 0.0 < d < math.inf:
+            raise ValueError("distance: must be finite and > 0, got %r" % (d,))
         if self.tan_major is None or self.dir is None or self.major is None:
             raise ValueError("ellipse() needs tangents, dir and axes (computed with want='all')")
         if math.isinf(self.tan_major):
@@ -141,21 +151,61 @@ _FIELDS_ELLIPSE = ("center", "axis_x", "axis_y", "len_x", "len_y")
 _FIELDS_CONJUGATE = ("center", "a", "b")
 
 
-def _vec3(name, v):
+_REPR = reprlib.Repr()
+_REPR.maxstring = _REPR.maxother = 60
+_REPR.maxlevel = 3
+
+
+def _brief(v):
+    """A short repr for error messages (bounded length and depth, never raises)."""
     try:
-        seq = [float(t) for t in v]
-    except (TypeError, ValueError):
-        raise ValueError("%s: must be a sequence of 3 numbers, got %r" % (name, v)) from None
-    if len(seq) != 3:
-        raise ValueError("%s: must have 3 components, got %d" % (name, len(seq)))
-    return seq
+        return _REPR.repr(v)
+    except Exception:  # a hostile __repr__
+        return "<%s>" % type(v).__name__
+
+
+def _what(v):
+    if isinstance(v, np.ndarray):
+        return "an array of shape %s and dtype %s" % (v.shape, v.dtype)
+    return "%s (%s)" % (_brief(v), type(v).__name__)
 
 
 def _scalar(name, v):
+    """A real number as a float: int, float, a numpy real scalar or 0-d array,
+    or another numbers.Real (Fraction, mpmath.mpf). Strings, bytes, bool,
+    complex and arrays of another shape are ValueErrors naming the field, and
+    so is a finite value too large for float64."""
+    if type(v) is float:
+        return v
+    if isinstance(v, np.ndarray):
+        if v.ndim != 0:
+            raise ValueError("%s: must be a real number, got %s" % (name, _what(v)))
+        v = v[()]
+    if isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real):
+        raise ValueError("%s: must be a real number (int, float or numpy real), got %s"
+                         % (name, _what(v)))
     try:
-        return float(v)
+        f = float(v)
+    except OverflowError:
+        f = None
     except (TypeError, ValueError):
-        raise ValueError("%s: must be a number, got %r" % (name, v)) from None
+        raise ValueError("%s: must be a real number, got %s" % (name, _what(v))) from None
+    if f is None or (math.isinf(f) and not v == f):
+        raise ValueError("%s: %s is too large for float64" % (name, _brief(v)))
+    return f
+
+
+def _vec3(name, v):
+    """Three real numbers: a (3,) array or a sequence of 3 (list, tuple);
+    strings, bytes, mappings, sets and arrays of another shape are rejected."""
+    if isinstance(v, np.ndarray):
+        if v.shape != (3,):
+            raise ValueError("%s: must be 3 real numbers, got %s" % (name, _what(v)))
+    elif isinstance(v, (str, bytes, bytearray, Mapping, Set)) or not isinstance(v, Sequence):
+        raise ValueError("%s: must be a sequence of 3 numbers, got %s" % (name, _what(v)))
+    elif len(v) != 3:
+        raise ValueError("%s: must have 3 components, got %d" % (name, len(v)))
+    return [_scalar("%s[%d]" % (name, i), t) for i, t in enumerate(v)]
 
 
 def _message(status):
@@ -221,6 +271,8 @@ def front_facing(center, axis_x, axis_y, len_x, len_y, method="robust", want="al
     "axes"): only those are computed (robust method only); the others are None.
     Bad input raises ValueError naming the field.
     """
+    if not isinstance(method, str):
+        raise ValueError("method: must be 'robust', 'certified' or 'seed', got %s" % _brief(method))
     if method == "certified":
         if want != "all":
             raise ValueError("want: method 'certified' computes everything; use want='all'")
@@ -323,10 +375,11 @@ class ConeArrays:
     status: int array (0 ok; CULLED for items skipped by min_solid_angle; else
     the element's error status, see status_message). kind: int array, an index
     into KINDS, -1 where status is not ok. dir, major, minor: (n, 3);
-    tan_major, tan_minor, solid_angle: (n,); they are views into one record
-    array (np.ascontiguousarray(r.dir) for a contiguous copy). A field not
-    selected by `want` is None. Items whose status is not ok hold NaN in every
-    float field (never a value that looks valid).
+    tan_major, tan_minor, solid_angle: (n,), float64, C-contiguous (separate
+    arrays). A field not selected by `want` is None. Items whose status is not
+    ok hold NaN in every float field (never a value that looks valid).
+    ConeArrays.empty(n, want) makes arrays to pass as front_facing_many(...,
+    out=...).
     """
 
     status: np.ndarray
@@ -337,6 +390,19 @@ class ConeArrays:
     tan_major: Optional[np.ndarray]
     tan_minor: Optional[np.ndarray]
     solid_angle: Optional[np.ndarray]
+
+    @classmethod
+    def empty(cls, n, want="all"):
+        """Uninitialised arrays for n results of `want`, for out= of
+        front_facing_many: status, kind int64 (n,); dir, major, minor float64
+        (n, 3); tan_major, tan_minor, solid_angle float64 (n,); None where not
+        wanted."""
+        if isinstance(n, (bool, np.bool_)) or not isinstance(n, (int, np.integer)) or n < 0:
+            raise ValueError("n: must be an integer >= 0, got %s" % _brief(n))
+        wanted = _wanted(_want_flags(want))
+        return cls(status=np.empty(n, np.int64), kind=np.empty(n, np.int64),
+                   **{f: (np.empty((n, 3) if f in _VEC_FIELDS else n) if w else None)
+                      for f, w in wanted.items()})
 
     @property
     def ok(self):
@@ -359,78 +425,163 @@ def status_message(status):
     return _message(int(status))
 
 
-def _array(name, v, shape):
-    try:
-        a = np.ascontiguousarray(v, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise ValueError("%s: must be an array of numbers" % name) from None
-    if a.shape != shape:
-        raise ValueError("%s: must have shape %s, got %s" % (name, shape, a.shape))
-    return a
+_VEC_FIELDS = ("dir", "major", "minor")
+# Elements per thread in one C call: about 20 ms at 0.6 us per element, so that
+# Python sees a KeyboardInterrupt (and other signals) between calls within
+# about 0.05 s; the calls' results are the same as one call's (each element is
+# computed alone).
+_CHUNK = 1 << 15
+_BATCH_MAX_THREADS = 64  # src/batch.c: the C entry starts at most this many
+_INT_MAX = 2 ** 31 - 1
+
+
+def _wanted(flags):
+    axes = bool(flags & lib.FFE_WANT_AXES)
+    tangents = bool(flags & lib.FFE_WANT_TANGENTS)
+    return {"dir": bool(flags & lib.FFE_WANT_DIR), "major": axes, "minor": axes,
+            "tan_major": tangents, "tan_minor": tangents,
+            "solid_angle": bool(flags & lib.FFE_WANT_SOLID_ANGLE)}
+
+
+def _array(name, v, shape=None):
+    """An ndarray of real numbers (not copied when it already is one; the
+    conversion to contiguous float64 is done per chunk). Strings, bytes,
+    mappings, sets, bool, complex and non-numbers are ValueErrors naming the
+    field; shape, where given, must match exactly (no squeezing)."""
+    if isinstance(v, (str, bytes, bytearray, Mapping, Set)):
+        raise ValueError("%s: must be an array of real numbers, got %s" % (name, _what(v)))
+    if not isinstance(v, np.ndarray):
+        try:
+            v = np.asarray(v)
+        except (TypeError, ValueError, OverflowError) as exc:
+            raise ValueError("%s: must be an array of real numbers (%s)" % (name, exc)) from None
+    k = v.dtype.kind
+    if k == "c":
+        raise ValueError("%s: complex values are not accepted (dtype %s)" % (name, v.dtype))
+    if k not in "iufO":
+        raise ValueError("%s: must be an array of real numbers, got dtype %s" % (name, v.dtype))
+    if shape is not None and v.shape != shape:
+        raise ValueError("%s: must have shape %s, got %s" % (name, shape, v.shape))
+    if k == "O":  # e.g. Python ints beyond int64, or mixed objects: each element checked
+        flat = [_scalar("%s[%d]" % (name, i), t) for i, t in enumerate(v.flat)]
+        v = np.array(flat, dtype=np.float64).reshape(v.shape)
+    return v
+
+
+def _threads(threads):
+    if isinstance(threads, (bool, np.bool_)) or not isinstance(threads, (int, np.integer)) \
+            or not 1 <= threads <= _INT_MAX:
+        raise ValueError("threads: must be an integer in [1, 2^31 - 1], got %s" % _brief(threads))
+    return int(threads)
+
+
+def _check_out(out, n, wanted, inputs):
+    if not isinstance(out, ConeArrays):
+        raise ValueError("out: must be a ConeArrays (ConeArrays.empty(n, want)), got %s"
+                         % _what(out))
+    fields = {"status": True, "kind": True, **wanted}
+    for f, w in fields.items():
+        if not w:
+            continue
+        a = getattr(out, f)
+        want_dtype = np.int64 if f in ("status", "kind") else np.float64
+        shape = (n, 3) if f in _VEC_FIELDS else (n,)
+        if not isinstance(a, np.ndarray) or a.dtype != want_dtype or a.shape != shape \
+                or not a.flags.writeable:
+            raise ValueError("out: %s must be a writable %s array of shape %s, got %s"
+                             % (f, np.dtype(want_dtype), shape, _what(a)))
+        for name, x in inputs:
+            if np.may_share_memory(a, x):
+                raise ValueError("out: %s overlaps the input %s" % (f, name))
+    return {f: getattr(out, f) for f in fields}
 
 
 def front_facing_many(centers, axes_x, axes_y, len_x, len_y, want="all",
-                      min_solid_angle=0.0, threads=1, errors="raise") -> ConeArrays:
-    """The robust path over arrays, in one C call (no Python-level loop).
+                      min_solid_angle=0.0, threads=1, errors="raise", out=None) -> ConeArrays:
+    """The robust path over arrays, in C calls of 2^15 x threads elements (no
+    Python-level loop over elements; Ctrl-C interrupts between calls).
 
-    centers, axes_x, axes_y: shape (n, 3); len_x, len_y: shape (n,). want: as
-    in front_facing. min_solid_angle: skip (status CULLED) ellipses whose
-    solid angle is provably below it (ffe_solid_angle_bounds). threads: C
-    threads to use (results are identical bit for bit for any count).
-    errors="raise": a bad element raises ValueError naming its index and
-    field; errors="mark": bad elements get their status and NaN fields, and
-    the others are computed as usual.
+    centers, axes_x, axes_y: shape (n, 3); len_x, len_y: shape (n,); arrays
+    of real numbers (int or float dtypes; converted to float64 chunk by chunk,
+    so no copy is made of an input that is already float64). want: as in
+    front_facing. min_solid_angle: skip (status CULLED) ellipses whose solid
+    angle is provably below it (ffe_solid_angle_bounds). threads: C threads to
+    use (results are identical bit for bit for any count). errors="raise": a
+    bad element raises ValueError naming its index and field; errors="mark":
+    bad elements get their status and NaN fields, and the others are computed
+    as usual. out: a ConeArrays to write into (ConeArrays.empty(n, want), or
+    an earlier result for the same n and want): status and kind int64 (n,),
+    the wanted float fields float64 (n, 3) or (n,), writable, not overlapping
+    the inputs; the results are identical to a call without out; it is
+    returned (with None for the fields not wanted).
     """
-    c = np.asarray(centers)
+    c = _array("centers", centers)
     if c.ndim != 2:
         raise ValueError("centers: must have shape (n, 3), got %s" % (c.shape,))
     n = c.shape[0]
-    arrays = [_array("centers", centers, (n, 3)), _array("axes_x", axes_x, (n, 3)),
+    arrays = [_array("centers", c, (n, 3)), _array("axes_x", axes_x, (n, 3)),
               _array("axes_y", axes_y, (n, 3)), _array("len_x", len_x, (n,)),
               _array("len_y", len_y, (n,))]
+    names = ("centers", "axes_x", "axes_y", "len_x", "len_y")
     flags = _want_flags(want)
     msa = _scalar("min_solid_angle", min_solid_angle)
     if not msa >= 0.0:
         raise ValueError("min_solid_angle: must be >= 0, got %r" % (min_solid_angle,))
-    if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or threads < 1:
-        raise ValueError("threads: must be an integer >= 1, got %r" % (threads,))
+    nthreads = _threads(threads)
     if errors not in ("raise", "mark"):
-        raise ValueError("errors: must be 'raise' or 'mark', got %r" % (errors,))
-    out = np.empty(n, dtype=_CONE_DTYPE)  # every field that is returned is written below
-    status = np.empty(n, dtype=_STATUS_DTYPE)
+        raise ValueError("errors: must be 'raise' or 'mark', got %s" % _brief(errors))
+    wanted = _wanted(flags)
+    if out is None:
+        res = {"status": np.empty(n, np.int64), "kind": np.empty(n, np.int64)}
+        for f, w in wanted.items():
+            res[f] = np.empty((n, 3) if f in _VEC_FIELDS else n) if w else None
+    else:
+        res = _check_out(out, n, wanted, list(zip(names, arrays)))
+    per_call = _CHUNK * min(nthreads, _BATCH_MAX_THREADS)
+    m_max = min(n, per_call)
+    cones = np.empty(m_max, dtype=_CONE_DTYPE)  # scratch: one chunk of C structs
+    status = np.empty(m_max, dtype=_STATUS_DTYPE)
+    cones_ptr = ffi.cast("ffe_cone *", ffi.from_buffer(cones))
+    status_ptr = ffi.cast("ffe_status *", ffi.from_buffer(status))
     opt = ffi.new("ffe_batch_options *", {"want": flags, "min_solid_angle": msa,
-                                          "threads": int(threads)})
-    ptrs = [ffi.cast("const double *", ffi.from_buffer(a)) for a in arrays]
-    st = lib.ffe_front_facing_batch(
-        n, *ptrs, opt, ffi.cast("ffe_cone *", ffi.from_buffer(out)),
-        ffi.cast("ffe_status *", ffi.from_buffer(status)))
-    if st != lib.FFE_OK:  # the arguments were checked above
-        raise ValueError("front_facing_many: %s" % _message(st))
-    bad = np.flatnonzero((status != lib.FFE_OK) & (status != lib.FFE_CULLED))
-    if errors == "raise" and bad.size:
-        i = int(bad[0])
-        args = (arrays[0][i].tolist(), arrays[1][i].tolist(), arrays[2][i].tolist(),
-                float(arrays[3][i]), float(arrays[4][i]))
+                                          "threads": nthreads})
+    fields = [f for f, w in wanted.items() if w]
+    n_bad, first_bad = 0, None
+    for start in range(0, n, per_call):
+        stop = min(n, start + per_call)
+        m = stop - start
+        chunk = [np.ascontiguousarray(a[start:stop], dtype=np.float64) for a in arrays]
+        ptrs = [ffi.cast("const double *", ffi.from_buffer(a)) for a in chunk]
+        st = lib.ffe_front_facing_batch(m, *ptrs, opt, cones_ptr, status_ptr)
+        if st != lib.FFE_OK:  # the arguments were checked above
+            raise ValueError("front_facing_many: %s" % _message(st))
+        s = status[:m]
+        not_ok = s != lib.FFE_OK
+        no_result = np.flatnonzero(not_ok)
+        c = cones[:m]
+        if no_result.size:  # never a value that looks valid (nor the previous chunk's)
+            if _NAN_COLUMNS is not None:
+                c.view(np.float64).reshape(m, -1)[no_result, _NAN_COLUMNS] = np.nan
+            else:
+                for f in _FLOAT_FIELDS:
+                    c[f][no_result] = np.nan
+            c["kind"][no_result] = -1
+            bad = np.flatnonzero(not_ok & (s != lib.FFE_CULLED))
+            if bad.size:
+                if first_bad is None:
+                    first_bad = start + int(bad[0])
+                n_bad += bad.size
+        res["status"][start:stop] = s
+        res["kind"][start:stop] = c["kind"]
+        for f in fields:
+            res[f][start:stop] = c[f]
+    if errors == "raise" and first_bad is not None:
+        i = first_bad
+        args = [[float(t) for t in arrays[k][i]] for k in range(3)] + \
+               [float(arrays[3][i]), float(arrays[4][i])]
         where = ffi.new("int *")
         lib.ffe_check_ellipse(*args, where)
-        fields = ("centers", "axes_x", "axes_y", "len_x", "len_y")
-        field = fields[where[0]] if 0 <= where[0] < len(fields) else "input"
+        field = names[where[0]] if 0 <= where[0] < len(names) else "input"
         raise ValueError("%s[%d]: %s (%d bad elements in all)"
-                         % (field, i, _message(int(status[i])), bad.size))
-    axes = bool(flags & lib.FFE_WANT_AXES)
-    tangents = bool(flags & lib.FFE_WANT_TANGENTS)
-    wanted = {"dir": bool(flags & lib.FFE_WANT_DIR), "major": axes, "minor": axes,
-              "tan_major": tangents, "tan_minor": tangents,
-              "solid_angle": bool(flags & lib.FFE_WANT_SOLID_ANGLE)}
-    not_ok = status != lib.FFE_OK
-    no_result = np.flatnonzero(not_ok)
-    if no_result.size:  # never a value that looks valid
-        if _NAN_COLUMNS is not None:
-            out.view(np.float64).reshape(n, -1)[no_result, _NAN_COLUMNS] = np.nan
-        else:
-            for f in _FLOAT_FIELDS:
-                out[f][no_result] = np.nan
-    kind = out["kind"].astype(np.int64)
-    fields = {f: out[f] if w else None for f, w in wanted.items()}  # views into one array, no copies
-    kind[not_ok] = -1
-    return ConeArrays(status=status.astype(np.int64), kind=kind, **fields)
+                         % (field, i, _message(int(res["status"][i])), n_bad))
+    return ConeArrays(**res)
