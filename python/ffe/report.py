@@ -10,17 +10,30 @@ numbers. Invalid cases are reported with the reason and do not stop the
 report. Without a file the built-in sweeps toward each degeneracy run, with
 one plot each.
 
-Writes DIR/report.md, DIR/report.json and DIR/*.png.
+Writes DIR/report.md, DIR/report.json and DIR/*.png (the sweeps: one plot
+per sweep; a cases file: cases-error-kappa.png, the error against kappa per
+method, and cases-kinds.png, the kinds found). The cases are read and analysed
+first; DIR is created only then, and every output is written to a temporary
+file in DIR and renamed over its name (os.replace) once all are written, so a
+failure leaves the previous outputs as they were. Errors (ReportError) name
+the file they concern.
 """
 import json
 import math
 import os
+import tempfile
 
 import mpmath as mp
 
 from . import SeedBreakdown, front_facing
 from . import reference as oracle
+from ._numbers import describe as _describe, loads as _loads, vector as _vector
 from ._numbers import number as _number
+
+
+class ReportError(Exception):
+    """The cases file cannot be read or is not a list, or an output cannot
+    be written; the message names the path."""
 from .exact_kind import classify
 
 
@@ -133,16 +146,23 @@ def analyze(case):
     return row
 
 
+def case_name(obj, i):
+    v = obj.get("name") if isinstance(obj, dict) else None
+    if isinstance(v, str):
+        return v if len(v) <= 200 else v[:200] + "..."
+    if isinstance(v, (int, float)) and not isinstance(v, bool):
+        return repr(v)
+    return "case %d" % i
+
+
 def parse_case(obj, i):
-    name = str(obj.get("name", "case %d" % i)) if isinstance(obj, dict) else "case %d" % i
+    name = case_name(obj, i)
     if not isinstance(obj, dict):
-        raise ValueError("expected an object with center, axis_x, axis_y, len_x, len_y")
+        raise ValueError("expected an object with center, axis_x, axis_y, len_x, len_y, got %s"
+                         % _describe(obj))
     out = []
     for f in ("center", "axis_x", "axis_y"):
-        v = obj.get(f)
-        if not isinstance(v, list) or len(v) != 3:
-            raise ValueError("%s: expected a list of 3 numbers" % f)
-        out.append(tuple(_number(t, "%s[%d]" % (f, k)) for k, t in enumerate(v)))
+        out.append(tuple(_vector(obj.get(f), f)))
     for f in ("len_x", "len_y"):
         if f not in obj:
             raise ValueError("%s: missing" % f)
@@ -203,40 +223,138 @@ def _first_failure(points, method):
     return None
 
 
-def _plot(sweep, rows, path):
+def _log_limits(values):
+    """Log-axis limits covering the positive finite values with a margin of
+    3% of the span in decades (at least 0.1 decade), kept inside the float64
+    range: matplotlib's own margins overflow for data up to 1e300 and it then
+    fell back to 1..10."""
+    vals = [v for v in values if v is not None and 0.0 < v < math.inf]
+    if not vals:
+        return None
+    lo, hi = math.log10(min(vals)), math.log10(max(vals))
+    pad = max(0.1, 0.03 * (hi - lo))
+    return 10.0 ** max(lo - pad, min(lo, -307.0)), 10.0 ** min(hi + pad, max(hi, 307.0))
+
+
+def _set_log_axis(ax, which, limits):
+    """Log scale on ax.xaxis or ax.yaxis with these limits and decade ticks
+    placed here: matplotlib's LogLocator steps past 1e308 for data spanning
+    hundreds of decades and its formatter then overflows."""
+    import matplotlib.ticker as mticker
+    lo, hi = limits
+    getattr(ax, "set_%slim" % which)(lo, hi)  # first: no autoscaling on the change of scale
+    getattr(ax, "set_%sscale" % which)("log")
+    a, b = math.ceil(math.log10(lo)), math.floor(math.log10(hi))
+    step = max(1, math.ceil((b - a + 1) / 12))
+    axis = getattr(ax, "%saxis" % which)
+    axis.set_major_locator(mticker.FixedLocator([10.0 ** k for k in range(a, b + 1, step)]))
+    axis.set_major_formatter(mticker.FuncFormatter(lambda v, _: "$10^{%d}$" % round(math.log10(v))))
+    if step > 1:
+        axis.set_minor_locator(mticker.NullLocator())
+
+
+def _pyplot():
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    return plt
+
+
+def draw_sweep(sweep, rows):
+    """The plot of one sweep, as a matplotlib Figure (closed to pyplot; save
+    it with fig.savefig). rows: {curve label: [(parameter, analyze row)]}."""
+    plt = _pyplot()
     name, title, xlabel, curves = sweep
     fig, ax = plt.subplots(figsize=(8, 5))
     styles = {"robust": ("o", "-"), "seed": ("s", "--")}
     colors = ["#1f77b4", "#ff7f0e", "#2ca02c"]
+    all_x = []
     for ci, (label, _) in enumerate(curves):
         pts = rows[label]
         for m in ("robust", "seed"):
             xs = [p for p, r in pts if "invalid" not in r]
             ys = [max(0.5, r[m]["max_error_ulp"]) for p, r in pts if "invalid" not in r]
+            all_x += xs
             mk, ls = styles[m]
             ax.plot(xs, ys, marker=mk, linestyle=ls, color=colors[ci], markersize=4,
                     label="%s, %s" % ("robust" if m == "robust" else "seed (published)", label))
             first = _first_failure(pts, m)
             if first is not None:
                 ax.axvline(first, color=colors[ci], linestyle=ls, alpha=0.3)
-    ax.set_xscale("log")
-    ax.set_yscale("log")
+    _set_log_axis(ax, "x", _log_limits(all_x) or (0.1, 10.0))
+    _set_log_axis(ax, "y", (0.3, NO_DIGIT * 30))
     ax.axhline(NO_DIGIT, color="grey", linestyle=":")
     ax.annotate("2^52 ulp: no correct digit, no result or wrong kind", xy=(0.01, NO_DIGIT),
                 xycoords=("axes fraction", "data"), xytext=(0, -12), textcoords="offset points",
                 fontsize=8, color="grey")
-    ax.set_ylim(0.3, NO_DIGIT * 30)
     ax.set_xlabel(xlabel + " (log scale)")
     ax.set_ylabel("worst error of tan_major, tan_minor, solid angle [ulp]")
     ax.set_title(title + "\n(vertical lines: first value where a method fails)", fontsize=10)
     ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     ax.grid(True, alpha=0.3)
     fig.tight_layout()
-    fig.savefig(path, dpi=100)
     plt.close(fig)
+    return fig
+
+
+METHOD_STYLE = {"robust": ("o", "#1f77b4"), "seed": ("s", "#ff7f0e"), "exact": ("^", "#2ca02c"),
+                "certified": ("D", "#9467bd")}
+
+
+def draw_cases_error(data):
+    """Cases file: the worst error (ulp) of each method against kappa, for the
+    cases with a finite cone (a Figure)."""
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(8, 5))
+    kappas = [r["kappa"] for r in data if r.get("kappa") is not None]
+    for m, (mk, color) in METHOD_STYLE.items():
+        pts = [(r["kappa"], max(0.5, r[m]["max_error_ulp"])) for r in data
+               if r.get("kappa") is not None and "max_error_ulp" in r.get(m, {})]
+        if pts:
+            ax.scatter([max(k, 1.0) for k, _ in pts], [e for _, e in pts], marker=mk, color=color,
+                       s=18, label="%s (%d cases)" % (m, len(pts)), alpha=0.8)
+    xlim = _log_limits([max(k, 1.0) for k in kappas] or [1.0])
+    _set_log_axis(ax, "x", xlim)
+    _set_log_axis(ax, "y", (0.3, NO_DIGIT * 30))
+    ks = [10.0 ** (math.log10(xlim[0]) + t * (math.log10(xlim[1]) - math.log10(xlim[0])) / 50)
+          for t in range(51)]
+    ax.plot(ks, [8 * k for k in ks], color="grey", linestyle="--", label="contract: 8 ulp x kappa")
+    ax.axhline(NO_DIGIT, color="grey", linestyle=":")
+    ax.set_xlabel("kappa (condition number, log scale; 1 where below)")
+    ax.set_ylabel("worst error of tan_major, tan_minor, solid angle [ulp]")
+    ax.set_title("error against kappa per method (%d cases with a finite cone; 2^52: no digit)"
+                 % len(kappas), fontsize=10)
+    if kappas:
+        ax.legend(fontsize=8, loc="upper left")
+    ax.grid(True, alpha=0.3)
+    fig.tight_layout()
+    plt.close(fig)
+    return fig
+
+
+def draw_cases_kinds(data):
+    """Cases file: how many cases of each kind, exact and per method (a Figure)."""
+    plt = _pyplot()
+    from . import KINDS
+    fig, ax = plt.subplots(figsize=(8, 5))
+    series = [("exact kind", [r.get("exact_kind") for r in data])] + \
+        [(m, [r[m]["kind"] for r in data if m in r]) for m in ("robust", "seed", "certified")]
+    labels = list(KINDS) + ["other"]
+    width = 0.8 / len(series)
+    for si, (label, kinds) in enumerate(series):
+        counts = [sum(1 for k in kinds if k == name) for name in KINDS]
+        counts.append(sum(1 for k in kinds if k is not None and k not in KINDS))
+        ax.bar([j + si * width for j in range(len(labels))], counts, width=width, label=label)
+    ax.set_xticks([j + 0.4 - width / 2 for j in range(len(labels))])
+    ax.set_xticklabels(labels, rotation=30, ha="right", fontsize=8)
+    ax.set_ylabel("cases")
+    n_invalid = sum(1 for r in data if "invalid" in r or "failed" in r)
+    ax.set_title("kinds found (%d cases, %d invalid or failed; 'other': breakdown or limit)"
+                 % (len(data), n_invalid), fontsize=10)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    plt.close(fig)
+    return fig
 
 
 def _fmt(v):
@@ -247,7 +365,10 @@ def _fmt(v):
     return "%.3g" % v
 
 
-def run_sweeps(outdir):
+def run_sweeps(outdir=None):
+    """(report lines, report.json rows, {png name: Figure}); outdir unused
+    (kept for callers of the earlier signature)."""
+    figures = {}
     data = []
     lines = []
     summary = []
@@ -258,7 +379,7 @@ def run_sweeps(outdir):
         for label, pts in curves:
             rows[label] = [(p, analyze(case)) for p, case in pts]
         png = "sweep-%s.png" % name
-        _plot(sweep, rows, os.path.join(outdir, png))
+        figures[png] = draw_sweep(sweep, rows)
         lines.append("## %s\n\n![%s](%s)\n" % (title, name, png))
         lines.append("| curve | %s | exact kind | robust kind | robust worst ulp | seed kind | seed worst ulp |" % xlabel)
         lines.append("|---|---|---|---|---|---|---|")
@@ -299,22 +420,45 @@ def run_sweeps(outdir):
                 "answered with the certified float result or fell back to the exact path, and the "
                 "relative bound it proved.")
     head.append("")
-    return head + lines, data
+    return head + lines, data, figures
 
 
-def run_cases(cases_path):
-    with open(cases_path) as f:
-        raw = json.load(f)
+def read_cases(cases_path):
+    """The cases file as a list (ReportError naming the path otherwise)."""
+    try:
+        with open(cases_path, encoding="utf-8-sig") as f:
+            raw = _loads(f.read())
+    except UnicodeDecodeError as exc:
+        raise ReportError("cannot read cases %s: not UTF-8 text (offset %d)" % (cases_path, exc.start)) from None
+    except OSError as exc:
+        raise ReportError("cannot read cases %s: %s" % (cases_path, exc.strerror or exc)) from None
+    except json.JSONDecodeError as exc:
+        raise ReportError("cannot read cases %s: not JSON: %s" % (cases_path, exc)) from None
+    except RecursionError:
+        raise ReportError("cannot read cases %s: JSON nested too deeply" % cases_path) from None
     if not isinstance(raw, list):
-        raise ValueError("the cases file must hold a JSON list of objects")
+        raise ReportError("%s: the cases file must hold a JSON list of objects, got %s"
+                          % (cases_path, _describe(raw)))
+    return raw
+
+
+def run_cases(cases_path, raw=None):
+    """(report lines, report.json rows, {png name: Figure}). One case that
+    is invalid, or whose analysis fails, is reported as such and does not
+    stop the others."""
+    if raw is None:
+        raw = read_cases(cases_path)
     data, lines = [], []
     n_invalid = 0
     for i, obj in enumerate(raw):
+        name = case_name(obj, i)
         try:
             name, case = parse_case(obj, i)
             row = analyze(case)
         except ValueError as exc:
-            name, row = (obj.get("name", "case %d" % i) if isinstance(obj, dict) else "case %d" % i), {"invalid": str(exc)}
+            row = {"invalid": str(exc)}
+        except Exception as exc:  # noqa: BLE001 -- one case never stops the report
+            row = {"invalid": "analysis failed: %s: %s" % (type(exc).__name__, exc)}
         row["name"] = name
         data.append(row)
         if "invalid" in row:
@@ -346,7 +490,11 @@ def run_cases(cases_path):
             _fmt(r["seed"].get("max_error_ulp")), _fmt(r.get("exact", {}).get("max_error_ulp")),
             r["certified_fallback"]))
     lines.append("")
-    return lines, data
+    lines.append("Plots: cases-error-kappa.png (the worst error of each method against kappa), "
+                 "cases-kinds.png (the kinds found).")
+    lines.append("")
+    figures = {"cases-error-kappa.png": draw_cases_error(data), "cases-kinds.png": draw_cases_kinds(data)}
+    return lines, data, figures
 
 
 def _json_safe(v):
@@ -359,14 +507,60 @@ def _json_safe(v):
     return v
 
 
+def _umask():
+    mask = os.umask(0o22)
+    os.umask(mask)
+    return mask
+
+
+def _write_outputs(outdir, outputs):
+    """outputs: {file name: writer(binary file)}. Each goes to a temporary
+    file in outdir; when all are written they are renamed over their names.
+    ReportError names the path that failed; no temporary file is left."""
+    try:
+        os.makedirs(outdir, exist_ok=True)
+    except OSError as exc:
+        raise ReportError("cannot create the output directory %s: %s" % (outdir, exc.strerror or exc)) from None
+    temps = []
+    try:
+        for name, write in outputs.items():
+            final = os.path.join(outdir, name)
+            if os.path.isdir(final):
+                raise ReportError("cannot write %s: it is a directory" % final)
+            try:
+                fd, tmp = tempfile.mkstemp(prefix="." + name + ".", suffix=".tmp", dir=outdir)
+            except OSError as exc:
+                raise ReportError("cannot write %s: %s" % (final, exc.strerror or exc)) from None
+            temps.append((tmp, final))
+            try:
+                os.chmod(tmp, 0o666 & ~_umask())  # as open() would create it (mkstemp: 0600)
+                with os.fdopen(fd, "wb") as f:
+                    write(f)
+            except OSError as exc:
+                raise ReportError("cannot write %s: %s" % (final, exc.strerror or exc)) from None
+        for tmp, final in temps:
+            try:
+                os.replace(tmp, final)
+            except OSError as exc:
+                raise ReportError("cannot write %s: %s" % (final, exc.strerror or exc)) from None
+    finally:
+        for tmp, _ in temps:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+
+
 def main(cases_path, outdir):
-    os.makedirs(outdir, exist_ok=True)
+    """Run the report (a cases file, or the sweeps when cases_path is None)
+    and write DIR/report.md, report.json and the plots; returns the report's
+    lines. ReportError names the file concerned."""
     if cases_path:
-        lines, data = run_cases(cases_path)
+        lines, data, figures = run_cases(cases_path, read_cases(cases_path))
     else:
-        lines, data = run_sweeps(outdir)
-    with open(os.path.join(outdir, "report.md"), "w") as f:
-        f.write("\n".join(lines) + "\n")
-    with open(os.path.join(outdir, "report.json"), "w") as f:
-        json.dump(_json_safe(data), f, indent=1)
+        lines, data, figures = run_sweeps()
+    md = ("\n".join(lines) + "\n").encode("utf-8")
+    js = json.dumps(_json_safe(data), indent=1).encode("utf-8")
+    outputs = {"report.md": lambda f: f.write(md), "report.json": lambda f: f.write(js)}
+    for png, fig in figures.items():
+        outputs[png] = (lambda fig: lambda f: fig.savefig(f, format="png", dpi=100))(fig)
+    _write_outputs(outdir, outputs)
     return lines
