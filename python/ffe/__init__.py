@@ -120,6 +120,9 @@ class Cone:
         center = tuple(d * v for v in self.dir)
         a = tuple(d * self.tan_major * v for v in self.major)
         b = tuple(d * self.tan_minor * v for v in self.minor)
+        if not all(map(math.isfinite, center + a + b)):
+            raise ValueError("distance: %r makes the ellipse overflow float64 (tan_major %r)"
+                             % (d, self.tan_major))
         return center, a, b
 
 
@@ -170,42 +173,66 @@ def _what(v):
     return "%s (%s)" % (_brief(v), type(v).__name__)
 
 
-def _scalar(name, v):
+def _scalar(name, v, index=None):
     """A real number as a float: int, float, a numpy real scalar or 0-d array,
     or another numbers.Real (Fraction, mpmath.mpf). Strings, bytes, bool,
-    complex and arrays of another shape are ValueErrors naming the field, and
-    so is a finite value too large for float64."""
-    if type(v) is float:
+    complex and arrays of another shape are ValueErrors naming the field
+    (name[index] for a component), and so is a finite value too large for
+    float64."""
+    t = type(v)
+    if t is float:
         return v
-    if isinstance(v, np.ndarray):
-        if v.ndim != 0:
-            raise ValueError("%s: must be a real number, got %s" % (name, _what(v)))
-        v = v[()]
-    if isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real):
-        raise ValueError("%s: must be a real number (int, float or numpy real), got %s"
-                         % (name, _what(v)))
-    try:
-        f = float(v)
-    except OverflowError:
-        f = None
-    except (TypeError, ValueError):
-        raise ValueError("%s: must be a real number, got %s" % (name, _what(v))) from None
-    if f is None or (math.isinf(f) and not v == f):
-        raise ValueError("%s: %s is too large for float64" % (name, _brief(v)))
-    return f
+    if t is int:
+        try:
+            return float(v)
+        except OverflowError:
+            pass
+    elif isinstance(v, float):  # numpy.float64 and other float subclasses
+        return float(v)
+    else:
+        if t is np.ndarray:
+            if v.ndim != 0:
+                raise ValueError("%s: must be a real number, got %s" % (_field(name, index), _what(v)))
+            v = v[()]
+        if isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real):
+            raise ValueError("%s: must be a real number (int, float or numpy real), got %s"
+                             % (_field(name, index), _what(v)))
+        try:
+            f = float(v)
+        except OverflowError:
+            f = None
+        except (TypeError, ValueError):
+            raise ValueError("%s: must be a real number, got %s" % (_field(name, index), _what(v))) from None
+        if f is not None and not (math.isinf(f) and not v == f):
+            return f
+    raise ValueError("%s: %s is too large for float64" % (_field(name, index), _brief(v)))
+
+
+def _field(name, index):
+    return name if index is None else "%s[%d]" % (name, index)
 
 
 def _vec3(name, v):
     """Three real numbers: a (3,) array or a sequence of 3 (list, tuple);
     strings, bytes, mappings, sets and arrays of another shape are rejected."""
-    if isinstance(v, np.ndarray):
+    t = type(v)
+    if t is tuple or t is list:
+        if len(v) != 3:
+            raise ValueError("%s: must have 3 components, got %d" % (name, len(v)))
+    elif isinstance(v, np.ndarray):
         if v.shape != (3,):
             raise ValueError("%s: must be 3 real numbers, got %s" % (name, _what(v)))
+        if v.dtype.kind in "iuf":
+            try:
+                return v.astype(np.float64).tolist() if v.dtype.kind == "f" \
+                    else [_scalar(name, x, i) for i, x in enumerate(v.tolist())]
+            except OverflowError:
+                pass
     elif isinstance(v, (str, bytes, bytearray, Mapping, Set)) or not isinstance(v, Sequence):
         raise ValueError("%s: must be a sequence of 3 numbers, got %s" % (name, _what(v)))
     elif len(v) != 3:
         raise ValueError("%s: must have 3 components, got %d" % (name, len(v)))
-    return [_scalar("%s[%d]" % (name, i), t) for i, t in enumerate(v)]
+    return [_scalar(name, x, i) for i, x in enumerate(v)]
 
 
 def _message(status):
@@ -450,6 +477,10 @@ def _array(name, v, shape=None):
     field; shape, where given, must match exactly (no squeezing)."""
     if isinstance(v, (str, bytes, bytearray, Mapping, Set)):
         raise ValueError("%s: must be an array of real numbers, got %s" % (name, _what(v)))
+    if isinstance(v, np.ma.MaskedArray):
+        if np.ma.getmaskarray(v).any():
+            raise ValueError("%s: masked elements have no value (fill them first)" % name)
+        v = v.data
     if not isinstance(v, np.ndarray):
         try:
             v = np.asarray(v)

@@ -16,25 +16,32 @@ import time
 import numpy as np
 
 from . import front_facing_many
+from ._numbers import describe as _describe, loads as _loads, number as _number, vector as _vector
 
 
 def load_pairs(path):
-    with open(path) as f:
-        scene = json.load(f)
-    if not isinstance(scene, dict) or "observers" not in scene or "lights" not in scene:
+    """The room's (observer, light) pairs as arrays. Numbers follow the scene
+    files' rule (JSON numbers or hex-float strings, ffe._numbers); a bad
+    file is a ValueError naming the path in it (observers[3][1], lights[2].len_x)."""
+    with open(path, encoding="utf-8-sig") as f:
+        scene = _loads(f.read())
+    if not isinstance(scene, dict) or not isinstance(scene.get("observers"), list) \
+            or not isinstance(scene.get("lights"), list):
         raise ValueError("observers, lights: a room file needs both lists (see examples/room.json)")
-    obs = np.asarray(scene["observers"], dtype=np.float64)
-    lights = scene["lights"]
-    try:
-        c = np.asarray([l["center"] for l in lights], dtype=np.float64)
-        ax = np.asarray([l["axis_x"] for l in lights], dtype=np.float64)
-        ay = np.asarray([l["axis_y"] for l in lights], dtype=np.float64)
-        lx = np.asarray([l["len_x"] for l in lights], dtype=np.float64)
-        ly = np.asarray([l["len_y"] for l in lights], dtype=np.float64)
-    except KeyError as exc:
-        raise ValueError("lights: every light needs %s" % exc) from None
-    if obs.ndim != 2 or obs.shape[1] != 3:
-        raise ValueError("observers: must be a list of 3-vectors")
+    obs = np.array([_vector(o, "observers[%d]" % i) for i, o in enumerate(scene["observers"])],
+                   dtype=np.float64).reshape(-1, 3)
+    cols = {k: [] for k in ("center", "axis_x", "axis_y", "len_x", "len_y")}
+    for i, light in enumerate(scene["lights"]):
+        where = "lights[%d]" % i
+        if not isinstance(light, dict):
+            raise ValueError("%s: expected an object, got %s" % (where, _describe(light)))
+        for k, vals in cols.items():
+            if k not in light:
+                raise ValueError("lights: every light needs '%s' (%s has none)" % (k, where))
+            conv = _vector if k.startswith(("center", "axis")) else _number
+            vals.append(conv(light[k], "%s.%s" % (where, k)))
+    c, ax, ay = (np.array(cols[k], dtype=np.float64).reshape(-1, 3) for k in ("center", "axis_x", "axis_y"))
+    lx, ly = (np.array(cols[k], dtype=np.float64) for k in ("len_x", "len_y"))
     n_obs, n_l = obs.shape[0], c.shape[0]
     centers = (c[None, :, :] - obs[:, None, :]).reshape(-1, 3)
     rep = lambda a: np.tile(a, (n_obs, 1)) if a.ndim == 2 else np.tile(a, n_obs)

@@ -335,3 +335,18 @@ def test_fuzz_raw_and_truncated_bytes(tmp_path_factory, capsys, data):
         assert rc in (0, 1, 2)
         if rc == 2:
             assert out == "" and err.startswith("error: ")
+
+
+@pytest.mark.parametrize("room, message", [
+    ({"observers": [[0, 0, "1.5"]], "lights": []}, r"observers\[0\]\[2\]: expected a JSON number or a hex-float string"),
+    ({"observers": [[0, 0, 1]], "lights": [dict(GOOD, len_x=int("9" * 400))]}, r"lights\[0\]\.len_x: the number 9999"),
+    ({"observers": [[0, 0, 1]], "lights": [dict(GOOD, len_x="0x1p+99999")]}, r"lights\[0\]\.len_x: the string '0x1p\+99999' is outside"),
+    ({"observers": [[0, 0, 1]], "lights": [7]}, r"lights\[0\]: expected an object, got the integer 7"),
+    ("[" * 100000, r"nested too deeply|maximum recursion"),
+])
+def test_savings_room_files_follow_the_same_rule(tmp_path, capsys, room, message):
+    p = tmp_path / "room.json"
+    p.write_text(room if isinstance(room, str) else json.dumps(room))
+    assert main(["savings", str(p), "--repeat", "1"]) == 2
+    out, err = capsys.readouterr()
+    assert re.search(message, err) and str(p) in err, err

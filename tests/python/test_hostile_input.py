@@ -298,3 +298,15 @@ def test_memory_per_element(want, limit):
     batch grew by 125 bytes per element whatever was wanted)."""
     per_element = float(_run(MEMORY % want))
     assert per_element < limit, per_element
+
+
+def test_masked_arrays_and_overflowing_ellipses():
+    c, vx, vy, lx, ly = _arrays(4)
+    m = np.ma.masked_array(lx, mask=[False, True, False, False])
+    with pytest.raises(ValueError, match="^len_x: masked"):
+        ffe.front_facing_many(c, vx, vy, m, ly)
+    full = ffe.front_facing_many(c, vx, vy, np.ma.masked_array(lx, mask=False), ly)
+    assert _same(full.solid_angle, ffe.front_facing_many(c, vx, vy, lx, ly).solid_angle)
+    cone = ffe.front_facing((0, 0, 1e-300), EX, EY, 1.0, 0.5)
+    with pytest.raises(ValueError, match="^distance: .*overflow"):
+        cone.ellipse(distance=1e300)
