@@ -110,6 +110,45 @@ class ParsedScene:
         return self.kinds[i], [list(v[0:3]), list(v[3:6]), list(v[6:9]), v[9], v[10]]
 
 
+_STRING = re.compile(r'"(?:[^"\\\x00-\x1f]|\\.)*"', re.S)
+
+
+class TooDeep:
+    """A JSON value nested too deeply for the parser (Python's recursion
+    limit), skipped by a bracket count so that the rest of the file is read."""
+
+    def __repr__(self):
+        return "a value nested too deeply to read"
+
+
+def _decode(text, i):
+    """DECODER.raw_decode, but a value nested too deeply is skipped (its
+    brackets counted without recursion) and returned as TooDeep()."""
+    try:
+        return DECODER.raw_decode(text, i)
+    except RecursionError:
+        pass
+    depth, n = 0, len(text)
+    while i < n:
+        ch = text[i]
+        if ch == '"':
+            m = _STRING.match(text, i)
+            if m is None:
+                raise json.JSONDecodeError("Unterminated string", text, i)
+            i = m.end()
+            continue
+        if ch in "[{":
+            depth += 1
+        elif ch in "]}":
+            depth -= 1
+            if depth < 0:
+                raise json.JSONDecodeError("Unbalanced brackets", text, i)
+        i += 1
+        if depth == 0:
+            return TooDeep(), i
+    raise json.JSONDecodeError("Unterminated nesting", text, n)
+
+
 def _expect(text, i, ch, what):
     if not text.startswith(ch, i):
         raise json.JSONDecodeError("Expecting %s" % what, text, i)
@@ -145,7 +184,7 @@ def scan_scene(text):
                     i += 1
                 else:
                     while True:
-                        e, i = DECODER.raw_decode(text, i)
+                        e, i = _decode(text, i)
                         scene.add(e)
                         i = _WS.match(text, i).end()
                         if text.startswith("]", i):
@@ -153,7 +192,7 @@ def scan_scene(text):
                             break
                         i = _expect(text, i, ",", "',' delimiter")
             else:
-                members[key], i = DECODER.raw_decode(text, i)
+                members[key], i = _decode(text, i)
             i = _WS.match(text, i).end()
             if text.startswith("}", i):
                 i += 1

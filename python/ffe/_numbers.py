@@ -70,7 +70,7 @@ def describe(v):
         return repr(v)
     if isinstance(v, int):
         return "the integer %s" % _short_text(str(v), quote=str)
-    return type(v).__name__
+    return repr(v) if type(v).__name__ == "TooDeep" else type(v).__name__
 
 
 def number(v, where):

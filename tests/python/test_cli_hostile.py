@@ -45,7 +45,8 @@ def solve(tmp_path, content, *args, capsys):
     ({"observer": [0, 0], "ellipses": [GOOD]}, r"observer: expected a list of 3 numbers, got a list of 2"),
     ({"observer": ["0x1p+99999", 0, 0], "ellipses": [GOOD]}, r"observer\[0\]: .*outside the float64 range"),
     ("[" * 100000 + "]" * 100000, r"cannot read scene .*: JSON nested too deeply"),
-    ('{"ellipses": [' + "[" * 100000 + "]" * 100000 + "]}", r"JSON nested too deeply"),
+    ('{"ellipses": [' + "[" * 100000 + "]", r"not JSON: Unterminated nesting"),
+    ('{"observer": ' + "[" * 100000 + "]" * 100000 + ', "ellipses": []}', r"observer: .*nested too deeply"),
     (b'{"ellipses": [\xff\xfe]}', r"not UTF-8 text \(byte 0xff at offset 14\)"),
     ("{not json", r"cannot read scene .*: not JSON: Expecting property name"),
     ('{"ellipses": []} x', r"not JSON: Extra data"),
@@ -96,6 +97,17 @@ def test_one_bad_ellipse_never_stops_the_others(tmp_path, capsys, bad, message):
         (0, 0, 2), (1, 0, 0), (0, 1, 0), 1, 0.5)
     rc, out, err = solve(tmp_path, scene, "--strict", capsys=capsys)
     assert rc == 1 and "2 solved, 1 rejected" in out
+
+
+def test_a_deeply_nested_ellipse_is_rejected_alone(tmp_path, capsys):
+    deep = "[" * 100000 + r'"]}\"[{"' + "]" * 100000  # brackets (and an escaped quote) inside a string do not count
+    scene = '{"comment": %s, "ellipses": [%s, %s, %s]}' % (
+        deep, json.dumps(GOOD), deep, json.dumps(dict(GOOD, name="last")))
+    rc, out, err = solve(tmp_path, scene, capsys=capsys)
+    assert rc == 0 and err == "", err
+    assert out.startswith("3 ellipses, 2 solved, 1 rejected")
+    assert "rejected: ellipses[1]: expected an object with center, axis_x, axis_y, len_x, len_y " \
+           "(or center, a, b), got a value nested too deeply to read" in out
 
 
 def test_numbers_json_hex_and_overflow(tmp_path, capsys):
