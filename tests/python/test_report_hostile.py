@@ -10,10 +10,13 @@ import os
 import stat
 
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from ffe import report
 ReportError = getattr(report, "ReportError", Exception)  # (the tests also run against the earlier code)
 from test_cli import run
+from test_cli_hostile import FUZZ, ellipse, json_like
 
 GOOD = {"name": "frontal", "center": [0, 0, 2], "axis_x": [1, 0, 0], "axis_y": [0, 1, 0],
         "len_x": 1, "len_y": 0.5}
@@ -157,3 +160,28 @@ def test_case_plots_cover_their_data(tmp_path):
     assert max(heights) == 3 and kinds.get_ylim()[1] >= 3  # 3 generic cases, all visible
     for fig in figures.values():
         fig.savefig(io.BytesIO(), format="png")
+
+
+@FUZZ
+@given(st.one_of(st.lists(ellipse, max_size=5), json_like))
+def test_fuzz_cases_files_parse_or_name_their_error(tmp_path_factory, doc):
+    """The report's reading layer on arbitrary JSON documents (the analysis
+    itself is slow and is tested on chosen cases above): a list is parsed
+    case by case, each case parses or raises ValueError; anything else is a
+    ReportError naming the file."""
+    p = tmp_path_factory.mktemp("cases") / "cases.json"
+    p.write_text(json.dumps(doc))
+    if not isinstance(doc, list):
+        with pytest.raises(ReportError, match="^%s: the cases file must hold a JSON list" % p):
+            report.read_cases(str(p))
+        return
+    raw = report.read_cases(str(p))
+    assert len(raw) == len(doc)
+    for i, obj in enumerate(raw):
+        try:
+            name, case = report.parse_case(obj, i)
+        except ValueError as exc:
+            assert str(exc)
+            continue
+        assert isinstance(name, str) and len(case) == 5
+        assert all(isinstance(x, float) for v in case[:3] for x in v)
