@@ -559,7 +559,7 @@ def front_facing_many(centers, axes_x, axes_y, len_x, len_y, want="all",
     if not msa >= 0.0:
         raise ValueError("min_solid_angle: must be >= 0, got %r" % (min_solid_angle,))
     nthreads = _threads(threads)
-    if errors not in ("raise", "mark"):
+    if not isinstance(errors, str) or errors not in ("raise", "mark"):
         raise ValueError("errors: must be 'raise' or 'mark', got %s" % _brief(errors))
     wanted = _wanted(flags)
     if out is None:

@@ -310,3 +310,43 @@ def test_masked_arrays_and_overflowing_ellipses():
     cone = ffe.front_facing((0, 0, 1e-300), EX, EY, 1.0, 0.5)
     with pytest.raises(ValueError, match="^distance: .*overflow"):
         cone.ellipse(distance=1e300)
+
+
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+from hypothesis.extra import numpy as hnp  # noqa: E402
+
+hostile = st.recursive(
+    st.one_of(st.none(), st.booleans(), st.integers(), st.integers(10 ** 300, 10 ** 400), st.floats(),
+              st.complex_numbers(), st.text(max_size=4), st.binary(max_size=4), st.fractions(),
+              st.just(np.float32(1.5)), st.just(np.bool_(True)), st.just(np.int64(2)),
+              hnp.arrays(st.sampled_from([np.float64, np.int32, np.complex128, np.bool_, "U2", object]),
+                         hnp.array_shapes(min_dims=0, max_dims=2, max_side=4),
+                         )),
+    lambda ch: st.one_of(st.lists(ch, max_size=4), st.tuples(ch, ch, ch), st.sets(st.integers(), max_size=3),
+                         st.dictionaries(st.integers(0, 3), ch, max_size=3)),
+    max_leaves=6)
+
+
+@settings(max_examples=max(200, settings.default.max_examples * 5))
+@given(st.integers(0, 4), hostile, st.sampled_from(["front_facing", "solid_angle", "bounded", "many"]))
+def test_fuzz_any_argument_gives_a_result_or_a_value_error(i, value, entry):
+    """Whatever object is passed as one argument: a result, or a ValueError
+    whose message starts with that argument's name (never TypeError,
+    OverflowError or a numpy warning turned into garbage)."""
+    import warnings
+    if entry == "many":
+        args = list(_arrays(3))
+        args[i] = value
+        names, call = BATCH, ffe.front_facing_many
+    else:
+        args = _with(i, value)
+        names = FIELDS
+        call = {"front_facing": ffe.front_facing, "solid_angle": ffe.solid_angle,
+                "bounded": ffe.front_facing_bounded}[entry]
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # e.g. ComplexWarning: a silent loss of the imaginary part
+        try:
+            call(*args)
+        except ValueError as exc:
+            assert str(exc).startswith(names[i]), (names[i], str(exc))
