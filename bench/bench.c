@@ -19,10 +19,19 @@
  * taken round by round (methods timed back to back see the same machine).
  * The disks / generic target compares two scenes, which the scene loop times
  * minutes apart: OUTDIR/pairs.tsv times the robust path on the generic and
- * the disks inputs alternately, PAIR_CHUNK of each at a time, REPS rounds.
+ * the disks and the near-edge-on inputs alternately, PAIR_CHUNK of each at a
+ * time, REPS rounds.
+ *
+ * Threads: next to the batch on 1 and 2 threads, every round also times a
+ * control loop (control_1_thread, control_2_threads): a fixed amount of
+ * independent scalar floating-point work per element (a chain of divisions
+ * and square roots, about the robust path's cost), split in chunks claimed
+ * dynamically, thread creation included as in the batch. Its 1 / 2 thread
+ * ratio is the parallelism the machine gave in that round.
  */
-#define _POSIX_C_SOURCE 199309L
+#define _POSIX_C_SOURCE 200112L
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -124,6 +133,11 @@ static ffe_status robust_tangents_sa(const double *c, const double *x, const dou
 {
     return ffe_front_facing_want(c, x, y, a, b, FFE_WANT_TANGENTS | FFE_WANT_SOLID_ANGLE, o);
 }
+static ffe_status robust_tangents_dir(const double *c, const double *x, const double *y, double a,
+                                      double b, ffe_cone *o)
+{
+    return ffe_front_facing_want(c, x, y, a, b, FFE_WANT_TANGENTS | FFE_WANT_DIR, o);
+}
 static ffe_status robust_tangents_sa_dir(const double *c, const double *x, const double *y,
                                          double a, double b, ffe_cone *o)
 {
@@ -179,6 +193,7 @@ static const struct {
     {"robust", ffe_front_facing, 1},
     {"robust_tangents", robust_tangents, 0},
     {"robust_tangents_solid_angle", robust_tangents_sa, 0},
+    {"robust_tangents_dir", robust_tangents_dir, 1},
     {"robust_tangents_solid_angle_dir", robust_tangents_sa_dir, 0},
     {"bounds_only", bounds_only, 0},
     {"bounded", bounded_path, 0},
@@ -186,7 +201,11 @@ static const struct {
     {"seed_analytic", ffe_front_facing_seed, 1},
     {"seed_jacobi", bench_seed_jacobi, 1},
     {"seed_dsyevr", bench_seed_dsyevr, 1},
-    {"ltc_blinn", bench_ltc_blinn, 1},
+    {"ltc_blinn_guarded", bench_ltc_blinn, 1},
+    {"tight_published_tangents_dir", bench_tight_published_tangents_dir, 1},
+    {"tight_published_full", bench_tight_published_full, 1},
+    {"tight_ltc_tangents_dir", bench_tight_ltc_tangents_dir, 1},
+    {"tight_ltc_full", bench_tight_ltc_full, 1},
     {"exact", exact_path, 1},
 };
 /* the exact path is timed on the first EXACT_TIMED inputs only (about a
@@ -212,8 +231,10 @@ static double time_method(method_fn fn, const input *in, size_t n, double *sink)
     memset(&c, 0, sizeof c);
     double s = 0.0, t0 = now();
     for (size_t i = 0; i < n; ++i)
-        if (fn(in[i].c, in[i].vx, in[i].vy, in[i].lx, in[i].ly, &c) == FFE_OK)
-            s += fold(&c);
+        if (fn(in[i].c, in[i].vx, in[i].vy, in[i].lx, in[i].ly, &c) == FFE_OK) {
+            double f = fold(&c);
+            s += f == f ? f : 1.0; /* the tight baselines' NaN would poison the checksum */
+        }
     double t = now() - t0;
     *sink += s;
     return t / (double)n * 1e9;
@@ -235,6 +256,61 @@ static double time_batch(const soa *a, size_t n, int threads, double *sink)
     for (size_t i = 0; i < n; i += 97)
         if (a->st[i] == FFE_OK)
             s += fold(&a->out[i]);
+    *sink += s;
+    return t / (double)n * 1e9;
+}
+
+/* The control loop: CONTROL_STEPS dependent (division, square root) steps
+ * per element, elements independent; chunks of CONTROL_CHUNK claimed under a
+ * mutex by the calling thread and the started ones. */
+enum { CONTROL_STEPS = 64, CONTROL_CHUNK = 256 };
+
+typedef struct {
+    const double *in;
+    double *out;
+    size_t n, next;
+    pthread_mutex_t lock;
+} control_job;
+
+static void *control_worker(void *arg)
+{
+    control_job *job = arg;
+    for (;;) {
+        pthread_mutex_lock(&job->lock);
+        size_t begin = job->next;
+        job->next = begin + CONTROL_CHUNK;
+        pthread_mutex_unlock(&job->lock);
+        if (begin >= job->n)
+            return NULL;
+        size_t end = begin + CONTROL_CHUNK < job->n ? begin + CONTROL_CHUNK : job->n;
+        for (size_t i = begin; i < end; ++i) {
+            double x = job->in[i], y = x;
+            for (int k = 0; k < CONTROL_STEPS; ++k)
+                y = sqrt(y + 1.0 / (y + x));
+            job->out[i] = y;
+        }
+    }
+}
+
+static double time_control(const double *in, double *out, size_t n, int threads, double *sink)
+{
+    control_job job;
+    job.in = in;
+    job.out = out;
+    job.n = n;
+    job.next = 0;
+    pthread_mutex_init(&job.lock, NULL);
+    double t0 = now();
+    pthread_t id;
+    int started = threads > 1 && pthread_create(&id, NULL, control_worker, &job) == 0;
+    control_worker(&job);
+    if (started)
+        pthread_join(id, NULL);
+    double t = now() - t0;
+    pthread_mutex_destroy(&job.lock);
+    double s = 0.0;
+    for (size_t i = 0; i < n; i += 97)
+        s += out[i];
     *sink += s;
     return t / (double)n * 1e9;
 }
@@ -320,9 +396,11 @@ int main(int argc, char **argv)
     FILE *ff = open_table(dir, "fallback.tsv",
                           "# scene\tn\tfallbacks\tnot_generic\tnot_proved\tabove_tolerance\n");
     FILE *rf = open_table(dir, "rounds.tsv", "# method\tscene\tround\tns\n");
-    FILE *pf = open_table(dir, "pairs.tsv", "# round\tgeneric_ns\tdisks_ns\tn\n");
+    FILE *pf = open_table(dir, "pairs.tsv", "# round\tgeneric_ns\tdisks_ns\tnear_edge_on_ns\tn\n");
     input *kept_generic = malloc(n * sizeof *kept_generic), *kept_disks = malloc(n * sizeof *kept_disks);
-    if (!tf || !ff || !rf || !pf || !kept_generic || !kept_disks)
+    input *kept_edge = malloc(n * sizeof *kept_edge);
+    double *control_out = malloc(n * sizeof *control_out);
+    if (!tf || !ff || !rf || !pf || !kept_generic || !kept_disks || !kept_edge || !control_out)
         return 1;
     double sink = 0.0;
     for (int s = 0; s < NSCENES; ++s) {
@@ -340,6 +418,8 @@ int main(int argc, char **argv)
             memcpy(kept_generic, in, n * sizeof *in);
         if (strcmp(scenes[s], "disks") == 0)
             memcpy(kept_disks, in, n * sizeof *in);
+        if (strcmp(scenes[s], "near_edge_on") == 0)
+            memcpy(kept_edge, in, n * sizeof *in);
         /* the certified path's exact fallbacks over all n inputs: the kind is
          * not certifiable, the certificate fails, or its bound misses the tolerance */
         size_t not_generic = 0, not_proved = 0, above = 0;
@@ -358,21 +438,27 @@ int main(int argc, char **argv)
         fprintf(ff, "%s\t%zu\t%zu\t%zu\t%zu\t%zu\n", scenes[s], n, not_generic + not_proved + above,
                 not_generic, not_proved, above);
         fflush(ff);
-        double t[NMETHODS + 2][MAX_REPS];
+        enum { NROWS = NMETHODS + 4 };
+        static const char *const extra_rows[] = {"batch_1_thread", "batch_2_threads",
+                                                 "control_1_thread", "control_2_threads"};
+        double t[NROWS][MAX_REPS];
         for (int m = 0; m < NMETHODS; ++m) /* warm-up */
             (void)time_method(methods[m].fn, in, timed_count(methods[m].fn, n), &sink);
         (void)time_batch(&a, n, 1, &sink);
         (void)time_batch(&a, n, 2, &sink);
+        (void)time_control(a.lx, control_out, n, 1, &sink);
+        (void)time_control(a.lx, control_out, n, 2, &sink);
         for (int r = 0; r < reps; ++r) {
             for (int m = 0; m < NMETHODS; ++m)
                 t[m][r] = time_method(methods[m].fn, in, timed_count(methods[m].fn, n), &sink);
             t[NMETHODS][r] = time_batch(&a, n, 1, &sink);
             t[NMETHODS + 1][r] = time_batch(&a, n, 2, &sink);
+            t[NMETHODS + 2][r] = time_control(a.lx, control_out, n, 1, &sink);
+            t[NMETHODS + 3][r] = time_control(a.lx, control_out, n, 2, &sink);
         }
-        for (int m = 0; m < NMETHODS + 2; ++m) {
+        for (int m = 0; m < NROWS; ++m) {
             double st[3];
-            const char *name = m < NMETHODS ? methods[m].name
-                                            : (m == NMETHODS ? "batch_1_thread" : "batch_2_threads");
+            const char *name = m < NMETHODS ? methods[m].name : extra_rows[m - NMETHODS];
             for (int r = 0; r < reps; ++r)
                 fprintf(rf, "%s\t%s\t%d\t%.2f\n", name, scenes[s], r, t[m][r]);
             summarize(t[m], reps, st);
@@ -388,22 +474,27 @@ int main(int argc, char **argv)
      * machine), the times of the chunks summed per scene */
     (void)time_method(ffe_front_facing, kept_generic, n, &sink);
     (void)time_method(ffe_front_facing, kept_disks, n, &sink);
+    (void)time_method(ffe_front_facing, kept_edge, n, &sink);
     for (int r = 0; r < reps; ++r) {
-        double tg = 0.0, td = 0.0;
+        double tg = 0.0, td = 0.0, te = 0.0;
         for (size_t i = 0; i < n; i += PAIR_CHUNK) {
             size_t k = n - i < PAIR_CHUNK ? n - i : PAIR_CHUNK;
             tg += time_method(ffe_front_facing, kept_generic + i, k, &sink) * (double)k;
             td += time_method(ffe_front_facing, kept_disks + i, k, &sink) * (double)k;
+            te += time_method(ffe_front_facing, kept_edge + i, k, &sink) * (double)k;
         }
-        fprintf(pf, "%d\t%.2f\t%.2f\t%zu\n", r, tg / (double)n, td / (double)n, n);
+        fprintf(pf, "%d\t%.2f\t%.2f\t%.2f\t%zu\n", r, tg / (double)n, td / (double)n,
+                te / (double)n, n);
     }
-    fprintf(stderr, "bench: paired generic / disks run done\n");
+    fprintf(stderr, "bench: paired generic / disks / near-edge-on run done\n");
     fclose(tf);
     fclose(ff);
     fclose(rf);
     fclose(pf);
     free(kept_generic);
     free(kept_disks);
+    free(kept_edge);
+    free(control_out);
     printf("checksum %.17g\n", sink);
     free(in);
     free(a.c); free(a.vx); free(a.vy); free(a.lx); free(a.ly); free(a.out); free(a.st);
