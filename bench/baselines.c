@@ -237,9 +237,9 @@ ffe_status bench_ltc_blinn(const double c[3], const double vx[3], const double v
  * The "full" variants add major, minor and the solid angle, the latter from
  * the library's own kernel (ffe_cone_solid_angle), so that only the cone
  * computation differs from the robust path. The kernel needs
- * tan_major >= tan_minor, so the two tangents are ordered by fmax / fmin
- * (where a rounded middle eigenvalue crosses the largest one); a NaN tangent
- * leaves the solid angle NaN.
+ * tan_major >= tan_minor, so the two tangents are ordered by one comparison
+ * (where a rounded middle eigenvalue crosses the largest one), which keeps a
+ * NaN tangent NaN; a NaN tangent leaves the solid angle NaN.
  * ------------------------------------------------------------------------ */
 
 static void world(const double vx[3], const double vy[3], const double vz[3], const double l[3],
@@ -247,15 +247,6 @@ static void world(const double vx[3], const double vy[3], const double vz[3], co
 {
     for (int i = 0; i < 3; ++i)
         w[i] = vx[i] * l[0] + vy[i] * l[1] + vz[i] * l[2];
-}
-
-/* the cross product of rows i, j of q - e I */
-static void shifted_row_cross(const double q[3][3], double e, int i, int j, double out[3])
-{
-    double ri[3] = {q[i][0], q[i][1], q[i][2]}, rj[3] = {q[j][0], q[j][1], q[j][2]};
-    ri[i] -= e;
-    rj[j] -= e;
-    vec3_cross(ri, rj, out);
 }
 
 /*
@@ -294,18 +285,23 @@ static void tight_published(const double c[3], const double vx[3], const double 
     double p = sqrt((b00 * b00 + b11 * b11 + b22 * b22 + 2.0 * p1) / 6.0);
     double det = b00 * (b11 * b22 - q[1][2] * q[1][2]) - q[0][1] * (q[0][1] * b22 - q[1][2] * q[0][2])
                  + q[0][2] * (q[0][1] * q[1][2] - b11 * q[0][2]);
-    double r = fmin(fmax(0.5 * det / (p * p * p), -1.0), 1.0);
+    double r = 0.5 * det / (p * p * p);
+    r = r < -1.0 ? -1.0 : (r > 1.0 ? 1.0 : r);
     double phi = acos(r) / 3.0;
     double e_hi = m + 2.0 * p * cos(phi);                           /* e2+ */
     double e_lo = m + 2.0 * p * cos(phi + 2.0943951023931957);      /* e-  */
     double e_mid = 3.0 * m - e_hi - e_lo;                           /* e1+ */
     double t1 = sqrt(-e_lo / e_mid), t2 = sqrt(-e_lo / e_hi);
     out->kind = FFE_KIND_GENERIC;
-    out->tan_major = fmax(t1, t2);
-    out->tan_minor = fmin(t1, t2);
+    int ordered = t1 >= t2; /* false for a NaN t1: the NaN goes to tan_minor */
+    out->tan_major = ordered ? t1 : t2;
+    out->tan_minor = ordered ? t2 : t1;
     /* dir: rows 0 and 1 of Q - e- I */
     double v[3], d[3];
-    shifted_row_cross(q, e_lo, 0, 1, v);
+    {
+        const double r0[3] = {q[0][0] - e_lo, q[0][1], q[0][2]}, r1[3] = {q[1][0], q[1][1] - e_lo, q[1][2]};
+        vec3_cross(r0, r1, v);
+    }
     world(vx, vy, vz, v, d);
     double s = copysign(1.0 / sqrt(vec3_dot(d, d)), vec3_dot(d, c));
     for (int i = 0; i < 3; ++i)
@@ -313,15 +309,16 @@ static void tight_published(const double c[3], const double vx[3], const double 
     if (!full)
         return;
     /* major: the largest of the three row cross products of Q - e1+ I */
+    const double r0[3] = {q[0][0] - e_mid, q[0][1], q[0][2]}, r1[3] = {q[1][0], q[1][1] - e_mid, q[1][2]},
+                 r2[3] = {q[2][0], q[2][1], q[2][2] - e_mid};
     double c01[3], c02[3], c12[3], mw[3];
-    shifted_row_cross(q, e_mid, 0, 1, c01);
-    shifted_row_cross(q, e_mid, 0, 2, c02);
-    shifted_row_cross(q, e_mid, 1, 2, c12);
+    vec3_cross(r0, r1, c01);
+    vec3_cross(r0, r2, c02);
+    vec3_cross(r1, r2, c12);
     double n01 = vec3_dot(c01, c01), n02 = vec3_dot(c02, c02), n12 = vec3_dot(c12, c12);
-    for (int i = 0; i < 3; ++i) {
-        double a = n01 >= n02 ? c01[i] : c02[i];
-        v[i] = fmax(n01, n02) >= n12 ? a : c12[i];
-    }
+    int first = n01 >= n02, not_last = (first ? n01 : n02) >= n12;
+    for (int i = 0; i < 3; ++i)
+        v[i] = not_last ? (first ? c01[i] : c02[i]) : c12[i];
     world(vx, vy, vz, v, mw);
     double sm = 1.0 / sqrt(vec3_dot(mw, mw));
     for (int i = 0; i < 3; ++i)
@@ -359,8 +356,8 @@ ffe_status bench_tight_published_full(const double c[3], const double vx[3], con
  *   c2 = 1 - a (1 + x0^2) - b (1 + y0^2),
  * solved by Blinn's method as in the shader (below: no clamp of the
  * discriminant, the shader has none), the negative root moved to the middle as
- * the shader does, tangents sqrt(-e2/e3), sqrt(-e2/e1) (ordered here by
- * fmax / fmin, as the output requires), and dir = normalize of
+ * the shader does, tangents sqrt(-e2/e3), sqrt(-e2/e1) (ordered here by one
+ * comparison, as the output requires), and dir = normalize of
  * (a x0/(a - e2), b y0/(b - e2), 1) in the frame (V1, V2, V3). The shader has
  * no major / minor; the full variant forms major by the same closed form for
  * the smaller positive root (the eigenvector of the larger tangent) and
@@ -415,8 +412,9 @@ static void tight_ltc(const double c[3], const double vx[3], const double vy[3],
     blinn_cubic_shader(c0, c1, c2, e);
     double l1 = sqrt(-e[1] / e[2]), l2 = sqrt(-e[1] / e[0]);
     out->kind = FFE_KIND_GENERIC;
-    out->tan_major = fmax(l1, l2);
-    out->tan_minor = fmin(l1, l2);
+    int ordered = l1 >= l2; /* false for a NaN l1: the NaN goes to tan_minor */
+    out->tan_major = ordered ? l1 : l2;
+    out->tan_minor = ordered ? l2 : l1;
     double loc[3] = {a * x0 / (a - e[1]), b * y0 / (b - e[1]), 1.0}, d[3];
     world(vx, vy, v3, loc, d);
     double s = 1.0 / sqrt(vec3_dot(d, d));
@@ -424,7 +422,7 @@ static void tight_ltc(const double c[3], const double vx[3], const double vy[3],
         out->dir[i] = s * d[i];
     if (!full)
         return;
-    double em = fmin(e[0], e[2]), mw[3];
+    double em = ordered ? e[2] : e[0], mw[3]; /* the smaller positive root: tan_major's */
     double ml[3] = {a * x0 / (a - em), b * y0 / (b - em), 1.0};
     world(vx, vy, v3, ml, mw);
     double sm = 1.0 / sqrt(vec3_dot(mw, mw));

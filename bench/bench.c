@@ -233,7 +233,7 @@ static double time_method(method_fn fn, const input *in, size_t n, double *sink)
     for (size_t i = 0; i < n; ++i)
         if (fn(in[i].c, in[i].vx, in[i].vy, in[i].lx, in[i].ly, &c) == FFE_OK) {
             double f = fold(&c);
-            s += f == f ? f : 1.0; /* the tight baselines' NaN would poison the checksum */
+            s += isfinite(f) ? f : 1.0; /* the tight baselines' NaN or inf would poison the checksum */
         }
     double t = now() - t0;
     *sink += s;
@@ -263,7 +263,7 @@ static double time_batch(const soa *a, size_t n, int threads, double *sink)
 /* The control loop: CONTROL_STEPS dependent (division, square root) steps
  * per element, elements independent; chunks of CONTROL_CHUNK claimed under a
  * mutex by the calling thread and the started ones. */
-enum { CONTROL_STEPS = 64, CONTROL_CHUNK = 256 };
+enum { CONTROL_STEPS = 24, CONTROL_CHUNK = 256 };
 
 typedef struct {
     const double *in;

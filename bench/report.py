@@ -35,22 +35,43 @@ import oracle  # noqa: E402
 
 NO_DIGIT = 2.0 ** 52
 SCENES = ["generic", "far", "near_edge_on", "disks", "near_circles", "thin"]
-SAMPLED = ["robust", "certified", "seed_analytic", "seed_jacobi", "seed_dsyevr", "ltc_blinn", "exact"]
+# Methods whose outputs are sampled, by output set: "full" errors are taken
+# over tan_major, tan_minor and the solid angle; "tangents_dir" (methods that
+# return no solid angle) over the two tangents only.
+SAMPLED_FULL = ["robust", "certified", "seed_analytic", "seed_jacobi", "seed_dsyevr", "ltc_blinn_guarded",
+                "tight_published_full", "tight_ltc_full", "exact"]
+SAMPLED_TD = ["robust_tangents_dir", "tight_published_tangents_dir", "tight_ltc_tangents_dir"]
+SAMPLED = SAMPLED_FULL + SAMPLED_TD
+OUTPUTS = {m: "full" for m in SAMPLED_FULL}
+OUTPUTS.update({m: "tangents_dir" for m in SAMPLED_TD})
+OUTPUT_INDICES = {"full": [0, 1, 2], "tangents_dir": [0, 1]}
+OUTPUT_NAMES = {"full": "full result", "tangents_dir": "tangents + dir"}
+# the robust path and the tight baselines (the honest peers) per output set
+ROBUST = {"full": "robust", "tangents_dir": "robust_tangents_dir"}
+TIGHT = {"full": ["tight_published_full", "tight_ltc_full"],
+         "tangents_dir": ["tight_published_tangents_dir", "tight_ltc_tangents_dir"]}
 LABELS = {
-    "robust": "robust (this library)",
+    "robust": "robust (this library), full result",
     "robust_tangents": "robust, tangents only",
     "robust_tangents_solid_angle": "robust, tangents + solid angle",
+    "robust_tangents_dir": "robust, tangents + dir",
     "robust_tangents_solid_angle_dir": "robust, tangents + solid angle + dir",
     "bounds_only": "ffe_solid_angle_bounds (culling test)",
-    "seed_analytic": "published, analytic cubic",
-    "seed_jacobi": "published, cyclic Jacobi",
-    "seed_dsyevr": "published, LAPACK dsyevr",
-    "ltc_blinn": "LTC shaders, Blinn cubic",
+    "seed_analytic": "published, analytic cubic, guarded (library's seed)",
+    "seed_jacobi": "published, cyclic Jacobi, guarded",
+    "seed_dsyevr": "published, LAPACK dsyevr, guarded",
+    "ltc_blinn_guarded": "LTC shaders, Blinn cubic, guarded",
+    "tight_published_full": "published, tight, full",
+    "tight_published_tangents_dir": "published, tight, tangents + dir",
+    "tight_ltc_full": "LTC Blinn cubic, tight, full",
+    "tight_ltc_tangents_dir": "LTC Blinn cubic, tight, tangents + dir",
     "exact": "exact path (libffe_exact, CGAL)",
     "certified": "certified (bound, else exact)",
     "bounded": "robust + a-posteriori bound",
-    "batch_1_thread": "robust batch, 1 thread",
-    "batch_2_threads": "robust batch, 2 threads",
+    "batch_1_thread": "robust batch (all outputs), 1 thread",
+    "batch_2_threads": "robust batch (all outputs), 2 threads",
+    "control_1_thread": "control loop, 1 thread",
+    "control_2_threads": "control loop, 2 threads",
 }
 
 
@@ -117,19 +138,20 @@ def ulp_error(got, ref):
 
 
 def errors(cases, refs, method):
-    """Per case: (max error over the three outputs, the same divided by
-    max(1, kappa) output by output, failed)."""
+    """Per case: (max error over the method's outputs (OUTPUTS), the same
+    divided by max(1, kappa) output by output, failed)."""
+    idx = OUTPUT_INDICES[OUTPUTS[method]]
     out = []
     for key, _, outs in cases:
         ref = refs.get(key)
         if ref is None:
             continue
         o = outs[method]
-        if o["status"] != 0 or not all(math.isfinite(v) for v in o["values"][:3]):
+        if o["status"] != 0 or not all(math.isfinite(o["values"][i]) for i in idx):
             out.append((NO_DIGIT, NO_DIGIT, True))
             continue
-        errs = [ulp_error(o["values"][i], ref[i]) for i in range(3)]
-        scaled = [e / max(1.0, k) for e, k in zip(errs, ref[3:6])]
+        errs = [ulp_error(o["values"][i], ref[i]) for i in idx]
+        scaled = [e / max(1.0, ref[3 + i]) for e, i in zip(errs, idx)]
         out.append((max(errs), max(scaled), False))
     return out
 
@@ -157,53 +179,89 @@ def fmt_ulp(v):
     return "%.2f" % v
 
 
+MARKERS = {"robust": "o", "certified": "P", "seed_analytic": "s", "seed_jacobi": "^", "seed_dsyevr": "D",
+           "ltc_blinn_guarded": "v", "tight_published_full": "X", "tight_ltc_full": "<", "exact": "*",
+           "robust_tangents_dir": "o", "tight_published_tangents_dir": "X", "tight_ltc_tangents_dir": "<"}
+SCENE_COLORS = dict(zip(SCENES, ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b"]))
+
+
 def plot(results, path):
+    """Two panels, time against error, one point per (method, scene): the
+    full result (errors over the tangents and the solid angle), and tangents
+    + dir (errors over the tangents)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-
-    markers = {"robust": "o", "seed_analytic": "s", "seed_jacobi": "^", "seed_dsyevr": "D",
-               "ltc_blinn": "v", "exact": "*", "certified": "P"}
-    colors = dict(zip(SCENES, ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b"]))
-    fig, ax = plt.subplots(figsize=(11, 6.2))
-    for r in results["errors"]:
-        m, s = r["method"], r["scene"]
-        t = r["median_ns"]
-        ax.errorbar([t], [max(r["max_ulp"], 0.3)],
-                    xerr=[[t - r["min_ns"]], [r["max_ns"] - t]],
-                    marker=markers[m], color=colors[s], markersize=8, linestyle="none",
-                    elinewidth=0.8, capsize=2)
-        ax.plot([t], [max(r["median_ulp"], 0.3)], marker=markers[m], color=colors[s],
-                markerfacecolor="none", markersize=7, linestyle="none")
-        ax.plot([t, t], [max(r["median_ulp"], 0.3), max(r["max_ulp"], 0.3)], color=colors[s],
-                linewidth=0.5, alpha=0.6)
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.axhline(NO_DIGIT, color="grey", linestyle=":", linewidth=1)
-    ax.annotate("2^52 ulp: no correct digit, or no result", xy=(0.01, NO_DIGIT), xycoords=("axes fraction", "data"),
-                xytext=(0, -12), textcoords="offset points", fontsize=8, color="grey")
+    from matplotlib.lines import Line2D
     from matplotlib.ticker import FuncFormatter, LogLocator
-    ax.xaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 3.0)))
 
     def _ns(v, _):
         return "%g ns" % v if v < 1e3 else ("%g µs" % (v / 1e3) if v < 1e6 else "%g ms" % (v / 1e6))
-    ax.xaxis.set_major_formatter(FuncFormatter(_ns))
-    ax.xaxis.set_minor_formatter(FuncFormatter(lambda v, _: ""))
-    ax.set_xlabel("run time per ellipse (median of the rounds; bars: min to max)")
-    ax.set_ylabel("relative error [ulp] (filled: worst case; hollow: median)")
-    ax.set_title("Front-facing ellipse: run time against error, %d-case samples per scene"
-                 % results["sample_size"])
-    from matplotlib.lines import Line2D
-    handles = [Line2D([], [], marker=markers[m], color="black", linestyle="none", label=LABELS[m])
-               for m in SAMPLED]
-    handles += [Line2D([], [], marker="o", color=colors[s], linestyle="none", label=s.replace("_", " "))
-                for s in SCENES]
-    ax.legend(handles=handles, fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), framealpha=0.9,
-              title="marker: method; colour: scene", title_fontsize=8)
-    ax.set_ylim(0.2, NO_DIGIT * 20)
-    ax.grid(True, which="major", alpha=0.3)
-    fig.tight_layout()
+
+    fig, axes = plt.subplots(1, 2, figsize=(15, 6.8), gridspec_kw={"width_ratios": [1.6, 1.0]})
+    for ax, oset, methods in ((axes[0], "full", SAMPLED_FULL), (axes[1], "tangents_dir", SAMPLED_TD)):
+        ts = []
+        for r in results["errors"]:
+            m, sc = r["method"], r["scene"]
+            if m not in methods:
+                continue
+            t = r["median_ns"]
+            ts += [r["min_ns"], r["max_ns"]]
+            filled = m in ("robust", "robust_tangents_dir") or m.startswith("tight_")
+            ax.errorbar([t], [max(r["max_ulp"], 0.3)], xerr=[[t - r["min_ns"]], [r["max_ns"] - t]],
+                        marker=MARKERS[m], color=SCENE_COLORS[sc], markersize=9 if filled else 7,
+                        markeredgecolor="black" if filled else SCENE_COLORS[sc], markeredgewidth=0.6,
+                        linestyle="none", elinewidth=0.8, capsize=2, alpha=1.0 if filled else 0.75)
+            ax.plot([t], [max(r["median_ulp"], 0.3)], marker=MARKERS[m], color=SCENE_COLORS[sc],
+                    markerfacecolor="none", markersize=6, linestyle="none")
+            ax.plot([t, t], [max(r["median_ulp"], 0.3), max(r["max_ulp"], 0.3)], color=SCENE_COLORS[sc],
+                    linewidth=0.5, alpha=0.6)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        lo, hi = min(ts), max(ts)
+        ax.set_xlim(lo / 1.4, hi * 1.4)
+        ax.axhline(NO_DIGIT, color="grey", linestyle=":", linewidth=1)
+        ax.annotate("2^52 ulp: no correct digit, or no result", xy=(0.01, NO_DIGIT),
+                    xycoords=("axes fraction", "data"), xytext=(0, -12), textcoords="offset points",
+                    fontsize=8, color="grey")
+        ax.xaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+        ax.xaxis.set_major_formatter(FuncFormatter(_ns))
+        ax.xaxis.set_minor_formatter(FuncFormatter(lambda v, _: ""))
+        ax.set_ylim(0.2, NO_DIGIT * 20)
+        ax.grid(True, which="major", alpha=0.3)
+        ax.set_xlabel("run time per ellipse (median of the rounds; bars: min to max)")
+        ax.set_title({"full": "full result (errors: tangents and solid angle)",
+                      "tangents_dir": "tangents + dir (errors: tangents)"}[oset], fontsize=10)
+        handles = [Line2D([], [], marker=MARKERS[m], color="black", linestyle="none", label=LABELS[m])
+                   for m in methods]
+        ax.legend(handles=handles, fontsize=7.5, loc="upper left" if oset == "tangents_dir" else "upper right",
+                  bbox_to_anchor=(0.0, 0.93) if oset == "tangents_dir" else (1.0, 0.93), framealpha=0.9,
+                  title="marker: method", title_fontsize=8)
+    axes[0].set_ylabel("relative error [ulp] (filled: worst case; hollow: median)")
+    scene_handles = [Line2D([], [], marker="o", color=SCENE_COLORS[sc], linestyle="none",
+                            label=sc.replace("_", " ")) for sc in SCENES]
+    fig.legend(handles=scene_handles, loc="lower center", ncol=len(SCENES), fontsize=8,
+               title="colour: scene", title_fontsize=8, bbox_to_anchor=(0.5, 0.0))
+    fig.suptitle("Front-facing ellipse: run time against error, %d-case samples per scene (%s)"
+                 % (results["sample_size"], results["command"]), fontsize=11)
+    fig.tight_layout(rect=(0, 0.08, 1, 0.97))
     fig.savefig(path, dpi=110)
+
+
+def target(name, ratio, goal, op, what, met=None, condition=None):
+    """One entry of results.json `targets`: value, min, max (min = max for a
+    single figure), goal and op (the value must satisfy value OP goal), met."""
+    if isinstance(ratio, dict):
+        value, lo, hi = ratio["median"], ratio["min"], ratio["max"]
+    else:
+        value = lo = hi = ratio
+    if met is None:
+        met = bool(value <= goal) if op == "<=" else bool(value >= goal)
+    entry = {"name": name, "value": value, "min": lo, "max": hi, "goal": goal, "op": op,
+             "met": met, "what": what}
+    if condition is not None:
+        entry["condition"] = condition
+    return entry
 
 
 def main():
@@ -211,6 +269,7 @@ def main():
     ap.add_argument("outdir")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--command", default="make bench")
+    ap.add_argument("--no-plot", action="store_true", help="skip pareto.png (tests)")
     args = ap.parse_args()
     timing = read_timing(os.path.join(args.outdir, "timing.tsv"))
     tindex = {(r["method"], r["scene"]): r for r in timing}
@@ -225,23 +284,35 @@ def main():
                 cache[k] = v
         json.dump(cache, open(cache_path, "w"))
     refs = cache
+    rounds = read_rounds(os.path.join(args.outdir, "rounds.tsv"))
     results = {"command": args.command, "machine": machine(), "timing": timing, "errors": [],
-               "sample_size": len(samples[SCENES[0]]), "ratios": {}}
+               "sample_size": len(samples[SCENES[0]]), "peers": {}}
+    # the honest peers: per scene and output set, the fastest tight baseline
+    # (by its median) and the robust path's per-round ratio to it and to each
+    for s in SCENES:
+        results["peers"][s] = {}
+        for oset, peers in TIGHT.items():
+            fastest = min(peers, key=lambda m: tindex[(m, s)]["median_ns"])
+            rob = rounds[(ROBUST[oset], s)]
+            results["peers"][s][oset] = {
+                "robust": ROBUST[oset], "fastest": fastest,
+                "robust_over_fastest": round_ratio(rob, rounds[(fastest, s)]),
+                "robust_over": {m: round_ratio(rob, rounds[(m, s)]) for m in peers},
+            }
     for s in SCENES:
         for m in SAMPLED:
             e = errors(samples[s], refs, m)
             t = tindex[(m, s)]
+            fastest = results["peers"][s][OUTPUTS[m]]["fastest"]
             results["errors"].append({
-                "method": m, "scene": s, "cases": len(e),
+                "method": m, "scene": s, "outputs": OUTPUTS[m], "cases": len(e),
                 "median_ns": t["median_ns"], "min_ns": t["min_ns"], "max_ns": t["max_ns"],
+                "over_fastest_tight": round_ratio(rounds[(m, s)], rounds[(fastest, s)]),
                 "median_ulp": statistics.median(x[0] for x in e),
                 "max_ulp": max(x[0] for x in e),
                 "max_ulp_over_kappa": max(x[1] for x in e),
                 "failed_fraction": sum(1 for x in e if x[2]) / len(e),
             })
-        base = tindex[("seed_analytic", s)]["median_ns"]
-        results["ratios"][s] = {m: tindex[(m, s)]["median_ns"] / base
-                                for m in LABELS if (m, s) in tindex}
     fallback = {}
     for line in open(os.path.join(args.outdir, "fallback.tsv")):
         if line.startswith("#"):
@@ -251,83 +322,166 @@ def main():
                            "not_proved": int(not_proved), "above_tolerance": int(above)}
     results["fallback"] = fallback
     eindex = {(r["method"], r["scene"]): r for r in results["errors"]}
-    rounds = read_rounds(os.path.join(args.outdir, "rounds.tsv"))
-    pairs = [line.split("\t") for line in open(os.path.join(args.outdir, "pairs.tsv"))
+    pairs = [line.rstrip("\n").split("\t") for line in open(os.path.join(args.outdir, "pairs.tsv"))
              if not line.startswith("#")]
-    results["round_ratios"] = {
+    rr = {
         "robust_over_seed_generic": round_ratio(rounds[("robust", "generic")],
                                                 rounds[("seed_analytic", "generic")]),
         "certified_over_robust_generic": round_ratio(rounds[("certified", "generic")],
                                                      rounds[("robust", "generic")]),
         "disks_over_generic": round_ratio([float(p[2]) for p in pairs], [float(p[1]) for p in pairs]),
+        "near_edge_on_over_generic": round_ratio([float(p[3]) for p in pairs], [float(p[1]) for p in pairs]),
     }
-    results["pairs"] = [{"generic_ns": float(p[1]), "disks_ns": float(p[2])} for p in pairs]
-    rr = results["round_ratios"]
-    results["targets"] = {
-        "robust_over_seed_generic": rr["robust_over_seed_generic"]["median"],
-        "certified_over_robust_generic": rr["certified_over_robust_generic"]["median"],
-        "disks_over_generic": rr["disks_over_generic"]["median"],
-        "accuracy_gain_far": eindex[("seed_analytic", "far")]["max_ulp"] / max(1.0, eindex[("robust", "far")]["max_ulp"]),
-        "accuracy_gain_near_edge_on": eindex[("seed_analytic", "near_edge_on")]["max_ulp"]
-        / max(1.0, eindex[("robust", "near_edge_on")]["max_ulp"]),
-    }
+    for s in SCENES:
+        rr["batch1_over_single_" + s] = round_ratio(rounds[("batch_1_thread", s)], rounds[("robust", s)])
+        rr["batch2_over_batch1_" + s] = round_ratio(rounds[("batch_2_threads", s)],
+                                                    rounds[("batch_1_thread", s)])
+        rr["threads_control_speedup_" + s] = round_ratio(rounds[("control_1_thread", s)],
+                                                         rounds[("control_2_threads", s)])
+        rr["batch_speedup_" + s] = round_ratio(rounds[("batch_1_thread", s)], rounds[("batch_2_threads", s)])
+    results["round_ratios"] = rr
+    results["pairs"] = [{"generic_ns": float(p[1]), "disks_ns": float(p[2]), "near_edge_on_ns": float(p[3])}
+                        for p in pairs]
+    pg = results["peers"]["generic"]
+    control = rr["threads_control_speedup_generic"]
+    control_ok = control["median"] >= 1.9
+    b21 = rr["batch2_over_batch1_generic"]
+    gain_far = eindex[("seed_analytic", "far")]["max_ulp"] / max(1.0, eindex[("robust", "far")]["max_ulp"])
+    gain_edge = (eindex[("seed_analytic", "near_edge_on")]["max_ulp"]
+                 / max(1.0, eindex[("robust", "near_edge_on")]["max_ulp"]))
+    results["targets"] = [
+        # issue 15 (speed); time ratios are medians over rounds of the ratio within a round
+        target("robust_over_tight_published_tangents_dir_generic",
+               pg["tangents_dir"]["robust_over"]["tight_published_tangents_dir"], 1.5, "<=",
+               "robust want=TANGENTS|DIR / tight published method (tangents + dir), generic"),
+        target("robust_over_tight_published_full_generic", pg["full"]["robust_over"]["tight_published_full"],
+               1.5, "<=", "robust full result / tight published method, full, same solid-angle kernel, generic"),
+        target("robust_over_ltc_blinn_generic", pg["full"]["robust_over"]["tight_ltc_full"], 0.8, "<=",
+               "robust full result / tight LTC Blinn cubic, full, same solid-angle kernel, generic"),
+        target("robust_over_ltc_blinn_tangents_dir_generic",
+               pg["tangents_dir"]["robust_over"]["tight_ltc_tangents_dir"], 0.8, "<=",
+               "robust want=TANGENTS|DIR / tight LTC Blinn cubic (tangents + dir, as the shader), generic"),
+        target("robust_over_fastest_tight_tangents_dir_generic", pg["tangents_dir"]["robust_over_fastest"],
+               1.5, "<=", "robust want=TANGENTS|DIR / the fastest tight baseline with those outputs (%s), generic"
+               % pg["tangents_dir"]["fastest"]),
+        target("robust_over_fastest_tight_full_generic", pg["full"]["robust_over_fastest"], 1.5, "<=",
+               "robust full result / the fastest tight full baseline (%s), generic" % pg["full"]["fastest"]),
+        target("near_edge_on_over_generic", rr["near_edge_on_over_generic"], 1.2, "<=",
+               "robust full result, near edge-on / generic (paired run, pairs.tsv)"),
+        target("batch1_over_single_generic", rr["batch1_over_single_generic"], 0.35, "<=",
+               "ffe_front_facing_batch (all outputs, 1 thread) per element / ffe_front_facing, generic"),
+        target("batch1_over_single_thin", rr["batch1_over_single_thin"], 0.35, "<=",
+               "the same, thin ellipses"),
+        target("batch1_over_single_near_edge_on", rr["batch1_over_single_near_edge_on"], 0.5, "<=",
+               "the same, near edge-on"),
+        target("batch1_over_single_disks", rr["batch1_over_single_disks"], 0.5, "<=", "the same, disks"),
+        target("batch2_over_batch1_generic", b21, 0.55, "<=",
+               "batch wall time, 2 threads / 1 thread, generic (applies when the control loop shows >= 1.9)",
+               met=(bool(b21["median"] <= 0.55) if control_ok else None),
+               condition={"threads_control_speedup": control["median"], "at_least": 1.9,
+                          "applicable": control_ok}),
+        target("threads_control_speedup", control, 1.9, ">=",
+               "control loop (fixed scalar work per element), 1 thread / 2 threads, in the generic rounds: "
+               "the parallelism the machine gave (the condition of batch2_over_batch1_generic)"),
+        # the earlier benchmark issue's targets
+        target("robust_over_seed_generic", rr["robust_over_seed_generic"], 1.0, "<=",
+               "robust full result / the library's guarded published-method seed, generic"),
+        target("certified_over_robust_generic", rr["certified_over_robust_generic"], 1.5, "<=",
+               "certified path / robust full result, generic"),
+        target("disks_over_generic", rr["disks_over_generic"], 0.5, "<=",
+               "robust full result, disks / generic (paired run, pairs.tsv)"),
+        target("accuracy_gain_far", gain_far, 1e6, ">=",
+               "worst ulp of the published method (guarded seed) over the robust path's, far"),
+        target("accuracy_gain_near_edge_on", gain_edge, 1e6, ">=",
+               "worst ulp of the published method (guarded seed) over the robust path's, near edge-on"),
+    ]
     json.dump(results, open(os.path.join(args.outdir, "results.json"), "w"), indent=1)
-    write_markdown(results, tindex, os.path.join(args.outdir, "results.md"))
-    plot(results, os.path.join(args.outdir, "pareto.png"))
+    write_markdown(results, tindex, rounds, os.path.join(args.outdir, "results.md"))
+    if not args.no_plot:
+        plot(results, os.path.join(args.outdir, "pareto.png"))
     print(open(os.path.join(args.outdir, "results.md")).read())
 
 
-def write_markdown(results, tindex, path):
+def span(r):
+    return "%.2f (%.2f-%.2f)" % (r["median"], r["min"], r["max"])
+
+
+def write_markdown(results, tindex, rounds, path):
     L = []
     n = results["timing"][0]["n"]
     reps = results["timing"][0]["reps"]
     L.append("Benchmark (`%s`): %d ellipses per scene for timing, %d rounds (median, min-max ns "
              "per ellipse), errors on the first %d of each scene against the mpmath oracle. "
-             "Machine: %s, %s cores; %s."
+             "Machine: %s, %s cores; %s. Time ratios are the median over the rounds of the ratio "
+             "within a round (min-max over the rounds)."
              % (results["command"], n, reps, results["sample_size"], results["machine"].get("cpu", "?"),
                 results["machine"].get("cores", "?"), results["machine"].get("cc", "?")))
     L.append("")
-    tg = results["targets"]
-    rr = results["round_ratios"]
-    span = lambda k: "%.2f-%.2f" % (rr[k]["min"], rr[k]["max"])
-    L.append("Targets (time ratios: the median over rounds of the ratio within a round, min-max over "
-             "the rounds): robust / published-analytic on generic = **%.2f** (%s; target <= 1.0); "
-             "accuracy gain (worst ulp of the published method over the robust path's) far **%.1e**, "
-             "near edge-on **%.1e** (target >= 1e6); disks / generic (robust, the two scenes timed back "
-             "to back in each of %d rounds) = **%.2f** (%s; target <= 0.5)."
-             % (tg["robust_over_seed_generic"], span("robust_over_seed_generic"), tg["accuracy_gain_far"],
-                tg["accuracy_gain_near_edge_on"], rr["disks_over_generic"]["rounds"], tg["disks_over_generic"],
-                span("disks_over_generic")))
+    L.append("Targets (`results.json`, key `targets`):")
     L.append("")
-    L.append("Certified path: certified / robust on generic = **%.2f** (%s; target <= 1.5)."
-             % (tg["certified_over_robust_generic"], span("certified_over_robust_generic")))
+    L.append("| target | value (min-max) | goal | met |")
+    L.append("|---|---|---|---|")
+    for t in results["targets"]:
+        val = ("%.2f (%.2f-%.2f)" % (t["value"], t["min"], t["max"]) if t["min"] != t["max"]
+               else ("%.2f" % t["value"] if t["value"] < 1e4 else "%.1e" % t["value"]))
+        met = {True: "yes", False: "**no**", None: "n/a (control < 1.9)"}[t["met"]]
+        goal = "%g" % t["goal"]
+        L.append("| %s | %s | %s %s | %s |" % (t["name"], val, t["op"], goal, met))
     L.append("")
-    L.append("| scene | method | ns (min-max) | / published analytic | median ulp | max ulp | max ulp/kappa | no result or non-finite |")
+    L.append("The robust path against the tight baselines with the same outputs (ns per ellipse, "
+             "median of the rounds; ratio: robust / baseline, within each round). Full results use the "
+             "library's solid-angle kernel in every method, so only the cone computation differs.")
+    L.append("")
+    L.append("| scene | outputs | robust ns | tight published ns | robust / published | tight LTC ns "
+             "| robust / LTC | robust / fastest |")
+    L.append("|---|---|---|---|---|---|---|---|")
+    for s in SCENES:
+        for oset in ("tangents_dir", "full"):
+            p = results["peers"][s][oset]
+            pub, ltc = TIGHT[oset]
+            L.append("| %s | %s | %.0f | %.0f | %s | %.0f | %s | **%s** |" % (
+                s.replace("_", " "), OUTPUT_NAMES[oset], tindex[(p["robust"], s)]["median_ns"],
+                tindex[(pub, s)]["median_ns"], span(p["robust_over"][pub]), tindex[(ltc, s)]["median_ns"],
+                span(p["robust_over"][ltc]), span(p["robust_over_fastest"])))
+    L.append("")
+    L.append("Every sampled method (errors over the tangents and the solid angle for the full result, over "
+             "the tangents for tangents + dir; a method returning no result or a non-finite value is "
+             "charged 2^52 ulp there, \"no digit\"):")
+    L.append("")
+    L.append("| scene | method | ns (min-max) | / fastest tight, same outputs | median ulp | max ulp "
+             "| max ulp/kappa | no result or non-finite |")
     L.append("|---|---|---|---|---|---|---|---|")
     for r in results["errors"]:
-        L.append("| %s | %s | %.0f (%.0f-%.0f) | %.2f | %s | %s | %s | %.1f%% |" % (
+        L.append("| %s | %s | %.0f (%.0f-%.0f) | %s | %s | %s | %s | %.1f%% |" % (
             r["scene"].replace("_", " "), LABELS[r["method"]], r["median_ns"], r["min_ns"], r["max_ns"],
-            results["ratios"][r["scene"]][r["method"]], fmt_ulp(r["median_ulp"]), fmt_ulp(r["max_ulp"]),
+            span(r["over_fastest_tight"]), fmt_ulp(r["median_ulp"]), fmt_ulp(r["max_ulp"]),
             fmt_ulp(r["max_ulp_over_kappa"]), 100 * r["failed_fraction"]))
     L.append("")
-    L.append("Output subsets and batch (robust path; the values are bit-identical to the full "
-             "result, so the errors are those of `robust` above):")
+    L.append("Output subsets (`want`), batch and threads (robust path; values bit-identical to the full "
+             "result). In parentheses: relative to the full robust result in the same scene, per round:")
     L.append("")
-    extra = ["robust", "bounded", "certified", "robust_tangents", "robust_tangents_solid_angle", "robust_tangents_solid_angle_dir",
-             "bounds_only", "batch_1_thread", "batch_2_threads"]
+    extra = ["robust", "robust_tangents", "robust_tangents_solid_angle", "robust_tangents_dir",
+             "robust_tangents_solid_angle_dir", "bounds_only", "bounded", "certified",
+             "batch_1_thread", "batch_2_threads"]
     L.append("| method | " + " | ".join(s.replace("_", " ") for s in SCENES) + " |")
     L.append("|---|" + "---|" * len(SCENES))
     for m in extra:
         cells = []
         for s in SCENES:
-            t = tindex[(m, s)]
-            full = tindex[("robust", s)]["median_ns"]
-            cells.append("%.0f ns (%.2f)" % (t["median_ns"], t["median_ns"] / full))
+            q = round_ratio(rounds[(m, s)], rounds[("robust", s)])
+            cells.append("%.0f ns (%.2f)" % (tindex[(m, s)]["median_ns"], q["median"]))
         L.append("| %s | %s |" % (LABELS[m], " | ".join(cells)))
+    rr = results["round_ratios"]
+    for m in ("control_1_thread", "control_2_threads"):
+        L.append("| %s | %s |" % (LABELS[m], " | ".join("%.0f ns" % tindex[(m, s)]["median_ns"] for s in SCENES)))
+    L.append("| batch speed-up, 1 / 2 threads | %s |" % " | ".join(span(rr["batch_speedup_" + s]) for s in SCENES))
+    L.append("| control speed-up, 1 / 2 threads | %s |"
+             % " | ".join(span(rr["threads_control_speedup_" + s]) for s in SCENES))
     L.append("")
-    L.append("(in parentheses: relative to the full robust result in the same scene; batch rows are "
-             "wall time per ellipse, so 2 threads show the parallel speed-up; the certified "
-             "row is timed on the first 10000 inputs of each scene.)")
+    L.append("(batch and control rows are wall time per element, thread creation included; the control "
+             "loop is a fixed scalar floating-point work per element with chunks claimed dynamically, "
+             "timed in the same rounds as the batch, so its speed-up is the parallelism the machine gave; "
+             "the certified row is timed on the first 10000 inputs of each scene, the exact path on the first 300.)")
     L.append("")
     L.append("Exact fallbacks of the certified path (default tolerance 2^-40), over all inputs "
              "of each scene: the float kind is not generic (in-plane, circular, segment), the "
