@@ -224,7 +224,8 @@ def plot(results, path):
         ax.annotate("2^52 ulp: no correct digit, or no result", xy=(0.01, NO_DIGIT),
                     xycoords=("axes fraction", "data"), xytext=(0, -12), textcoords="offset points",
                     fontsize=8, color="grey")
-        ax.xaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+        ax.xaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0) if hi / lo > 30
+                                              else (1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 7.0)))
         ax.xaxis.set_major_formatter(FuncFormatter(_ns))
         ax.xaxis.set_minor_formatter(FuncFormatter(lambda v, _: ""))
         ax.set_ylim(0.2, NO_DIGIT * 20)
@@ -234,8 +235,8 @@ def plot(results, path):
                       "tangents_dir": "tangents + dir (errors: tangents)"}[oset], fontsize=10)
         handles = [Line2D([], [], marker=MARKERS[m], color="black", linestyle="none", label=LABELS[m])
                    for m in methods]
-        ax.legend(handles=handles, fontsize=7.5, loc="upper left" if oset == "tangents_dir" else "upper right",
-                  bbox_to_anchor=(0.0, 0.93) if oset == "tangents_dir" else (1.0, 0.93), framealpha=0.9,
+        ax.legend(handles=handles, fontsize=7.5, loc="center right" if oset == "tangents_dir" else "upper right",
+                  bbox_to_anchor=None if oset == "tangents_dir" else (1.0, 0.93), framealpha=0.9,
                   title="marker: method", title_fontsize=8)
     axes[0].set_ylabel("relative error [ulp] (filled: worst case; hollow: median)")
     scene_handles = [Line2D([], [], marker="o", color=SCENE_COLORS[sc], linestyle="none",
