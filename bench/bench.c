@@ -339,7 +339,7 @@ static void write_sample(const char *dir, int scene, const input *in, size_t n)
         exit(1);
     }
     fprintf(f, "# cx cy cz vxx vxy vxz vyx vyy vyz lx ly, then per method: name status kind "
-               "tan_major tan_minor solid_angle dir0 dir1 dir2\n");
+               "tan_major tan_minor solid_angle dir0 dir1 dir2 major0 major1 major2\n");
     for (size_t i = 0; i < n; ++i) {
         const input *p = &in[i];
         fprintf(f, "%a %a %a %a %a %a %a %a %a %a %a", p->c[0], p->c[1], p->c[2], p->vx[0], p->vx[1],
@@ -350,8 +350,9 @@ static void write_sample(const char *dir, int scene, const input *in, size_t n)
             ffe_cone c;
             memset(&c, 0, sizeof c);
             ffe_status st = methods[m].fn(p->c, p->vx, p->vy, p->lx, p->ly, &c);
-            fprintf(f, "\t%s %d %d %a %a %a %a %a %a", methods[m].name, (int)st, (int)c.kind,
-                    c.tan_major, c.tan_minor, c.solid_angle, c.dir[0], c.dir[1], c.dir[2]);
+            fprintf(f, "\t%s %d %d %a %a %a %a %a %a %a %a %a", methods[m].name, (int)st, (int)c.kind,
+                    c.tan_major, c.tan_minor, c.solid_angle, c.dir[0], c.dir[1], c.dir[2], c.major[0],
+                    c.major[1], c.major[2]);
         }
         fprintf(f, "\n");
     }

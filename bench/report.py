@@ -9,8 +9,11 @@ OUTDIR/pareto.png.
 
 Error of one output: |got - ref| / ulp(ref) (ulp = spacing of binary64 at the
 reference). A method that returns no result (a breakdown status) or a
-non-finite value on a case is charged 2^52 ulp there (no correct digit), and
-errors above 2^52 ulp are capped at that value.
+non-finite value among its outputs on a case (tangents, solid angle, dir and
+major for the full result; tangents and dir for tangents + dir) is charged
+2^52 ulp there (no correct digit), and errors above 2^52 ulp are capped at
+that value. Errors are measured on the tangents and the solid angle (full
+result) or the tangents (tangents + dir).
 
 References are cached in OUTDIR/reference-cache.json (keyed by the input's
 hex floats), so a rerun on the same inputs skips the oracle.
@@ -45,6 +48,11 @@ SAMPLED = SAMPLED_FULL + SAMPLED_TD
 OUTPUTS = {m: "full" for m in SAMPLED_FULL}
 OUTPUTS.update({m: "tangents_dir" for m in SAMPLED_TD})
 OUTPUT_INDICES = {"full": [0, 1, 2], "tangents_dir": [0, 1]}
+# the outputs that must be finite for a result to count (sample fields: 0, 1
+# tangents, 2 solid angle, 3-5 dir, 6-8 major): a method that cannot produce
+# dir or major (NaN) has no result there, although only the tangents and the
+# solid angle are compared with the reference
+FINITE_INDICES = {"full": list(range(9)), "tangents_dir": [0, 1, 3, 4, 5]}
 OUTPUT_NAMES = {"full": "full result", "tangents_dir": "tangents + dir"}
 # the robust path and the tight baselines (the honest peers) per output set
 ROBUST = {"full": "robust", "tangents_dir": "robust_tangents_dir"}
@@ -147,7 +155,7 @@ def errors(cases, refs, method):
         if ref is None:
             continue
         o = outs[method]
-        if o["status"] != 0 or not all(math.isfinite(o["values"][i]) for i in idx):
+        if o["status"] != 0 or not all(math.isfinite(o["values"][i]) for i in FINITE_INDICES[OUTPUTS[method]]):
             out.append((NO_DIGIT, NO_DIGIT, True))
             continue
         errs = [ulp_error(o["values"][i], ref[i]) for i in idx]

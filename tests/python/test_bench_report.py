@@ -108,7 +108,9 @@ def write_build_dir(d, mod):
             major = 0.5
             if m == "seed_analytic":            # the guarded seed: 2^20 ulp far and near edge-on, else no result
                 major = 0.5 + 2.0 ** -33 if s in ("far", "near_edge_on") else float("nan")
-            vals = [major, 0.25, 0.375, 0.0, 0.0, 1.0]
+            vals = [major, 0.25, 0.375, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0]
+            if m.startswith("tight_ltc") and s == "disks":  # no major axis: no result for the full variant only
+                vals[6:9] = [float("nan")] * 3
             fields.append("%s 0 0 %s" % (m, " ".join(v.hex() for v in vals)))
         with open(os.path.join(d, "sample-%s.tsv" % s), "w") as f:
             f.write("# synthetic\n" + "\t".join(fields) + "\n")
@@ -147,6 +149,15 @@ def test_targets_values_are_the_round_ratios(results):
     assert t["accuracy_gain_far"]["value"] == pytest.approx(2.0 ** 20)
     # the fastest honest peer with the same outputs is named
     assert results["peers"]["generic"]["full"]["fastest"] == "tight_published_full"
+
+
+def test_non_finite_outputs_are_no_result(results):
+    e = {(r["method"], r["scene"]): r for r in results["errors"]}
+    assert e[("tight_ltc_full", "disks")]["failed_fraction"] == 1.0
+    assert e[("tight_ltc_full", "disks")]["max_ulp"] == 2.0 ** 52
+    assert e[("tight_ltc_tangents_dir", "disks")]["failed_fraction"] == 0.0
+    assert e[("tight_ltc_full", "generic")]["failed_fraction"] == 0.0
+    assert e[("seed_analytic", "generic")]["failed_fraction"] == 1.0
 
 
 def test_check_targets_rejects_malformed(results):
