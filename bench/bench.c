@@ -12,11 +12,16 @@
  *
  * Timing guards: inputs are generated first (random order, no sorting by
  * regime), one untimed warm-up pass per method, then REPS rounds in which
- * every method is timed once, round-robin (so drift of a shared machine hits
- * all methods alike); each result is folded into a checksum that is printed,
+ * every method is timed once on all inputs, round-robin in segments of
+ * SEGMENT inputs (each method on a segment in turn, so drift of a shared
+ * machine hits all methods alike); each result is folded into a checksum that is printed,
  * so no call can be optimized away. The median of the rounds is reported with
  * min and max; OUTDIR/rounds.tsv keeps every round, so that ratios can be
- * taken round by round (methods timed back to back see the same machine).
+ * taken round by round (methods timed back to back see the same machine),
+ * with the fastest segment of the round next to it (on a machine shared with
+ * other jobs a segment of a millisecond or two either escapes preemption or
+ * is hit by a whole time slice: the fastest segment is the round's figure
+ * least disturbed).
  * The disks / generic target compares two scenes, which the scene loop times
  * minutes apart: OUTDIR/pairs.tsv times the robust path on the generic and
  * the disks and the near-edge-on inputs alternately, PAIR_CHUNK of each at a
@@ -25,7 +30,7 @@
  * Threads: next to the batch on 1 and 2 threads, every round also times a
  * control loop (control_1_thread, control_2_threads): a fixed amount of
  * independent scalar floating-point work per element (a chain of divisions
- * and square roots, about the robust path's cost), split in chunks claimed
+ * and square roots, about half the robust path's cost), split in chunks claimed
  * dynamically, thread creation included as in the batch. Its 1 / 2 thread
  * ratio is the parallelism the machine gave in that round.
  */
@@ -41,7 +46,7 @@
 #include "ffe_exact.h"
 #include "random_frame.h"
 
-enum { SAMPLE = 1000, MAX_REPS = 31, PAIR_CHUNK = 5000 };
+enum { SAMPLE = 1000, MAX_REPS = 31, PAIR_CHUNK = 5000, SEGMENT = 5000 };
 
 typedef struct { double c[3], vx[3], vy[3], lx, ly; } input;
 
@@ -396,7 +401,7 @@ int main(int argc, char **argv)
     FILE *tf = open_table(dir, "timing.tsv", "# method\tscene\tmedian_ns\tmin_ns\tmax_ns\treps\tn\n");
     FILE *ff = open_table(dir, "fallback.tsv",
                           "# scene\tn\tfallbacks\tnot_generic\tnot_proved\tabove_tolerance\n");
-    FILE *rf = open_table(dir, "rounds.tsv", "# method\tscene\tround\tns\n");
+    FILE *rf = open_table(dir, "rounds.tsv", "# method\tscene\tround\tns\tmin_segment_ns\n");
     FILE *pf = open_table(dir, "pairs.tsv", "# round\tgeneric_ns\tdisks_ns\tnear_edge_on_ns\tn\n");
     input *kept_generic = malloc(n * sizeof *kept_generic), *kept_disks = malloc(n * sizeof *kept_disks);
     input *kept_edge = malloc(n * sizeof *kept_edge);
@@ -442,26 +447,58 @@ int main(int argc, char **argv)
         enum { NROWS = NMETHODS + 4 };
         static const char *const extra_rows[] = {"batch_1_thread", "batch_2_threads",
                                                  "control_1_thread", "control_2_threads"};
-        double t[NROWS][MAX_REPS];
+        double t[NROWS][MAX_REPS], tseg[NROWS][MAX_REPS];
         for (int m = 0; m < NMETHODS; ++m) /* warm-up */
             (void)time_method(methods[m].fn, in, timed_count(methods[m].fn, n), &sink);
         (void)time_batch(&a, n, 1, &sink);
         (void)time_batch(&a, n, 2, &sink);
         (void)time_control(a.lx, control_out, n, 1, &sink);
         (void)time_control(a.lx, control_out, n, 2, &sink);
+        /* a round: the inputs in segments of SEGMENT, every row timed on
+         * each segment in turn (the starting row rotating from segment to
+         * segment), so that all rows of a round sample the same stretch of
+         * a shared machine's time at a grain of a few milliseconds */
         for (int r = 0; r < reps; ++r) {
-            for (int m = 0; m < NMETHODS; ++m)
-                t[m][r] = time_method(methods[m].fn, in, timed_count(methods[m].fn, n), &sink);
-            t[NMETHODS][r] = time_batch(&a, n, 1, &sink);
-            t[NMETHODS + 1][r] = time_batch(&a, n, 2, &sink);
-            t[NMETHODS + 2][r] = time_control(a.lx, control_out, n, 1, &sink);
-            t[NMETHODS + 3][r] = time_control(a.lx, control_out, n, 2, &sink);
+            double total[NROWS] = {0}, segmin[NROWS];
+            size_t count[NROWS] = {0};
+            for (int m = 0; m < NROWS; ++m)
+                segmin[m] = INFINITY;
+            size_t seg = 0;
+            for (size_t i = 0; i < n; i += SEGMENT, ++seg) {
+                size_t k = n - i < SEGMENT ? n - i : SEGMENT;
+                for (int j = 0; j < NROWS; ++j) {
+                    int m = (int)((j + seg) % NROWS);
+                    size_t kk = k;
+                    double ns;
+                    if (m < NMETHODS) {
+                        size_t lim = timed_count(methods[m].fn, n);
+                        if (i >= lim)
+                            continue;
+                        kk = lim - i < k ? lim - i : k;
+                        ns = time_method(methods[m].fn, in + i, kk, &sink);
+                    } else if (m < NMETHODS + 2) {
+                        soa v = {a.c + 3 * i, a.vx + 3 * i, a.vy + 3 * i, a.lx + i, a.ly + i,
+                                 a.out + i, a.st + i};
+                        ns = time_batch(&v, k, m == NMETHODS ? 1 : 2, &sink);
+                    } else {
+                        ns = time_control(a.lx + i, control_out + i, k, m == NMETHODS + 2 ? 1 : 2,
+                                          &sink);
+                    }
+                    total[m] += ns * (double)kk;
+                    count[m] += kk;
+                    segmin[m] = ns < segmin[m] ? ns : segmin[m];
+                }
+            }
+            for (int m = 0; m < NROWS; ++m) {
+                t[m][r] = total[m] / (double)count[m];
+                tseg[m][r] = segmin[m];
+            }
         }
         for (int m = 0; m < NROWS; ++m) {
             double st[3];
             const char *name = m < NMETHODS ? methods[m].name : extra_rows[m - NMETHODS];
             for (int r = 0; r < reps; ++r)
-                fprintf(rf, "%s\t%s\t%d\t%.2f\n", name, scenes[s], r, t[m][r]);
+                fprintf(rf, "%s\t%s\t%d\t%.2f\t%.2f\n", name, scenes[s], r, t[m][r], tseg[m][r]);
             summarize(t[m], reps, st);
             fprintf(tf, "%s\t%s\t%.2f\t%.2f\t%.2f\t%d\t%zu\n", name, scenes[s], st[0], st[1], st[2],
                     reps, m < NMETHODS ? timed_count(methods[m].fn, n) : n);

@@ -94,14 +94,17 @@ def read_timing(path):
     return rows
 
 
-def read_rounds(path):
-    """{(method, scene): [ns of round 0, 1, ...]} from rounds.tsv."""
+def read_rounds(path, column=3):
+    """{(method, scene): [ns of round 0, 1, ...]} from rounds.tsv: column 3 is
+    the round's time per element (all its inputs), column 4 the round's
+    fastest segment (absent in older files: the round's time)."""
     rounds = {}
     for line in open(path):
         if line.startswith("#"):
             continue
-        m, s, r, ns = line.split("\t")
-        rounds.setdefault((m, s), []).append((int(r), float(ns)))
+        f = line.rstrip("\n").split("\t")
+        ns = float(f[column] if len(f) > column else f[3])
+        rounds.setdefault((f[0], f[1]), []).append((int(f[2]), ns))
     return {k: [ns for _, ns in sorted(v)] for k, v in rounds.items()}
 
 
@@ -268,6 +271,9 @@ def target(name, ratio, goal, op, what, met=None, condition=None):
         met = bool(value <= goal) if op == "<=" else bool(value >= goal)
     entry = {"name": name, "value": value, "min": lo, "max": hi, "goal": goal, "op": op,
              "met": met, "what": what}
+    if isinstance(ratio, dict) and "min_segment" in ratio:
+        # the same ratio from each round's fastest segment (informative; met uses value)
+        entry["value_min_segment"] = ratio["min_segment"]["median"]
     if condition is not None:
         entry["condition"] = condition
     return entry
@@ -294,6 +300,15 @@ def main():
         json.dump(cache, open(cache_path, "w"))
     refs = cache
     rounds = read_rounds(os.path.join(args.outdir, "rounds.tsv"))
+    rounds_seg = read_rounds(os.path.join(args.outdir, "rounds.tsv"), column=4)
+
+    def ratio(num, den):
+        """round_ratio of the rounds' times, with the same from the rounds'
+        fastest segments under "min_segment" (the least disturbed estimate)."""
+        r = round_ratio(rounds[num], rounds[den])
+        r["min_segment"] = round_ratio(rounds_seg[num], rounds_seg[den])
+        return r
+
     results = {"command": args.command, "machine": machine(), "timing": timing, "errors": [],
                "sample_size": len(samples[SCENES[0]]), "peers": {}}
     # the honest peers: per scene and output set, the fastest tight baseline
@@ -302,11 +317,10 @@ def main():
         results["peers"][s] = {}
         for oset, peers in TIGHT.items():
             fastest = min(peers, key=lambda m: tindex[(m, s)]["median_ns"])
-            rob = rounds[(ROBUST[oset], s)]
             results["peers"][s][oset] = {
                 "robust": ROBUST[oset], "fastest": fastest,
-                "robust_over_fastest": round_ratio(rob, rounds[(fastest, s)]),
-                "robust_over": {m: round_ratio(rob, rounds[(m, s)]) for m in peers},
+                "robust_over_fastest": ratio((ROBUST[oset], s), (fastest, s)),
+                "robust_over": {m: ratio((ROBUST[oset], s), (m, s)) for m in peers},
             }
     for s in SCENES:
         for m in SAMPLED:
@@ -316,7 +330,7 @@ def main():
             results["errors"].append({
                 "method": m, "scene": s, "outputs": OUTPUTS[m], "cases": len(e),
                 "median_ns": t["median_ns"], "min_ns": t["min_ns"], "max_ns": t["max_ns"],
-                "over_fastest_tight": round_ratio(rounds[(m, s)], rounds[(fastest, s)]),
+                "over_fastest_tight": ratio((m, s), (fastest, s)),
                 "median_ulp": statistics.median(x[0] for x in e),
                 "max_ulp": max(x[0] for x in e),
                 "max_ulp_over_kappa": max(x[1] for x in e),
@@ -334,20 +348,16 @@ def main():
     pairs = [line.rstrip("\n").split("\t") for line in open(os.path.join(args.outdir, "pairs.tsv"))
              if not line.startswith("#")]
     rr = {
-        "robust_over_seed_generic": round_ratio(rounds[("robust", "generic")],
-                                                rounds[("seed_analytic", "generic")]),
-        "certified_over_robust_generic": round_ratio(rounds[("certified", "generic")],
-                                                     rounds[("robust", "generic")]),
+        "robust_over_seed_generic": ratio(("robust", "generic"), ("seed_analytic", "generic")),
+        "certified_over_robust_generic": ratio(("certified", "generic"), ("robust", "generic")),
         "disks_over_generic": round_ratio([float(p[2]) for p in pairs], [float(p[1]) for p in pairs]),
         "near_edge_on_over_generic": round_ratio([float(p[3]) for p in pairs], [float(p[1]) for p in pairs]),
     }
     for s in SCENES:
-        rr["batch1_over_single_" + s] = round_ratio(rounds[("batch_1_thread", s)], rounds[("robust", s)])
-        rr["batch2_over_batch1_" + s] = round_ratio(rounds[("batch_2_threads", s)],
-                                                    rounds[("batch_1_thread", s)])
-        rr["threads_control_speedup_" + s] = round_ratio(rounds[("control_1_thread", s)],
-                                                         rounds[("control_2_threads", s)])
-        rr["batch_speedup_" + s] = round_ratio(rounds[("batch_1_thread", s)], rounds[("batch_2_threads", s)])
+        rr["batch1_over_single_" + s] = ratio(("batch_1_thread", s), ("robust", s))
+        rr["batch2_over_batch1_" + s] = ratio(("batch_2_threads", s), ("batch_1_thread", s))
+        rr["threads_control_speedup_" + s] = ratio(("control_1_thread", s), ("control_2_threads", s))
+        rr["batch_speedup_" + s] = ratio(("batch_1_thread", s), ("batch_2_threads", s))
     results["round_ratios"] = rr
     results["pairs"] = [{"generic_ns": float(p[1]), "disks_ns": float(p[2]), "near_edge_on_ns": float(p[3])}
                         for p in pairs]
@@ -428,30 +438,34 @@ def write_markdown(results, tindex, rounds, path):
     L.append("")
     L.append("Targets (`results.json`, key `targets`):")
     L.append("")
-    L.append("| target | value (min-max) | goal | met |")
-    L.append("|---|---|---|---|")
+    L.append("| target | value (min-max) | from the rounds' fastest segments | goal | met |")
+    L.append("|---|---|---|---|---|")
     for t in results["targets"]:
         val = ("%.2f (%.2f-%.2f)" % (t["value"], t["min"], t["max"]) if t["min"] != t["max"]
                else ("%.2f" % t["value"] if t["value"] < 1e4 else "%.1e" % t["value"]))
         met = {True: "yes", False: "**no**", None: "n/a (control < 1.9)"}[t["met"]]
         goal = "%g" % t["goal"]
-        L.append("| %s | %s | %s %s | %s |" % (t["name"], val, t["op"], goal, met))
+        seg = "%.2f" % t["value_min_segment"] if "value_min_segment" in t else "-"
+        L.append("| %s | %s | %s | %s %s | %s |" % (t["name"], val, seg, t["op"], goal, met))
     L.append("")
     L.append("The robust path against the tight baselines with the same outputs (ns per ellipse, "
              "median of the rounds; ratio: robust / baseline, within each round). Full results use the "
-             "library's solid-angle kernel in every method, so only the cone computation differs.")
+             "library's solid-angle kernel in every method, so only the cone computation differs. Last "
+             "column: the same ratio from each round's fastest segment of %d inputs (the least disturbed "
+             "figure on a shared machine)." % 5000)
     L.append("")
     L.append("| scene | outputs | robust ns | tight published ns | robust / published | tight LTC ns "
-             "| robust / LTC | robust / fastest |")
-    L.append("|---|---|---|---|---|---|---|---|")
+             "| robust / LTC | robust / fastest | the same, fastest segments |")
+    L.append("|---|---|---|---|---|---|---|---|---|")
     for s in SCENES:
         for oset in ("tangents_dir", "full"):
             p = results["peers"][s][oset]
             pub, ltc = TIGHT[oset]
-            L.append("| %s | %s | %.0f | %.0f | %s | %.0f | %s | **%s** |" % (
+            L.append("| %s | %s | %.0f | %.0f | %s | %.0f | %s | **%s** | %s |" % (
                 s.replace("_", " "), OUTPUT_NAMES[oset], tindex[(p["robust"], s)]["median_ns"],
                 tindex[(pub, s)]["median_ns"], span(p["robust_over"][pub]), tindex[(ltc, s)]["median_ns"],
-                span(p["robust_over"][ltc]), span(p["robust_over_fastest"])))
+                span(p["robust_over"][ltc]), span(p["robust_over_fastest"]),
+                span(p["robust_over_fastest"]["min_segment"])))
     L.append("")
     L.append("Every sampled method (errors over the tangents and the solid angle for the full result, over "
              "the tangents for tangents + dir; a method returning no result or a non-finite value is "
