@@ -46,7 +46,10 @@
 #include "ffe_exact.h"
 #include "random_frame.h"
 
-enum { SAMPLE = 1000, MAX_REPS = 31, PAIR_CHUNK = 5000, SEGMENT = 5000 };
+/* SEGMENT: the grain of the round-robin within a round; the batch and
+ * control rows run on BATCH_SEGMENTS segments at a time (thread start-up is
+ * part of their time, and a call of SEGMENT elements would overweight it) */
+enum { SAMPLE = 1000, MAX_REPS = 31, PAIR_CHUNK = 5000, SEGMENT = 5000, BATCH_SEGMENTS = 4 };
 
 typedef struct { double c[3], vx[3], vy[3], lx, ly; } input;
 
@@ -476,13 +479,18 @@ int main(int argc, char **argv)
                             continue;
                         kk = lim - i < k ? lim - i : k;
                         ns = time_method(methods[m].fn, in + i, kk, &sink);
-                    } else if (m < NMETHODS + 2) {
-                        soa v = {a.c + 3 * i, a.vx + 3 * i, a.vy + 3 * i, a.lx + i, a.ly + i,
-                                 a.out + i, a.st + i};
-                        ns = time_batch(&v, k, m == NMETHODS ? 1 : 2, &sink);
                     } else {
-                        ns = time_control(a.lx + i, control_out + i, k, m == NMETHODS + 2 ? 1 : 2,
-                                          &sink);
+                        if (seg % BATCH_SEGMENTS != 0)
+                            continue;
+                        kk = n - i < BATCH_SEGMENTS * SEGMENT ? n - i : BATCH_SEGMENTS * SEGMENT;
+                        if (m < NMETHODS + 2) {
+                            soa v = {a.c + 3 * i, a.vx + 3 * i, a.vy + 3 * i, a.lx + i, a.ly + i,
+                                     a.out + i, a.st + i};
+                            ns = time_batch(&v, kk, m == NMETHODS ? 1 : 2, &sink);
+                        } else {
+                            ns = time_control(a.lx + i, control_out + i, kk,
+                                              m == NMETHODS + 2 ? 1 : 2, &sink);
+                        }
                     }
                     total[m] += ns * (double)kk;
                     count[m] += kk;
