@@ -56,6 +56,8 @@ FINITE_INDICES = {"full": list(range(9)), "tangents_dir": [0, 1, 3, 4, 5]}
 OUTPUT_NAMES = {"full": "full result", "tangents_dir": "tangents + dir"}
 # the robust path and the tight baselines (the honest peers) per output set
 ROBUST = {"full": "robust", "tangents_dir": "robust_tangents_dir"}
+# rows timed on 4 segments at a time (bench.c, BATCH_SEGMENTS)
+SEGMENT_ROWS = {"batch_1_thread", "batch_2_threads", "control_1_thread", "control_2_threads"}
 TIGHT = {"full": ["tight_published_full", "tight_ltc_full"],
          "tangents_dir": ["tight_published_tangents_dir", "tight_ltc_tangents_dir"]}
 LABELS = {
@@ -260,15 +262,15 @@ def plot(results, path):
     fig.savefig(path, dpi=110)
 
 
-def target(name, ratio, goal, op, what, met=None, condition=None):
+def target(name, ratio, goal, op, what, applicable=True, condition=None):
     """One entry of results.json `targets`: value, min, max (min = max for a
-    single figure), goal and op (the value must satisfy value OP goal), met."""
+    single figure), goal and op (the value must satisfy value OP goal), met
+    (None when the target does not apply: its condition is not met)."""
     if isinstance(ratio, dict):
         value, lo, hi = ratio["median"], ratio["min"], ratio["max"]
     else:
         value = lo = hi = ratio
-    if met is None:
-        met = bool(value <= goal) if op == "<=" else bool(value >= goal)
+    met = (bool(value <= goal) if op == "<=" else bool(value >= goal)) if applicable else None
     entry = {"name": name, "value": value, "min": lo, "max": hi, "goal": goal, "op": op,
              "met": met, "what": what}
     if isinstance(ratio, dict) and "min_segment" in ratio:
@@ -304,9 +306,13 @@ def main():
 
     def ratio(num, den):
         """round_ratio of the rounds' times, with the same from the rounds'
-        fastest segments under "min_segment" (the least disturbed estimate)."""
+        fastest segments under "min_segment" (the least disturbed estimate),
+        only where both rows have segments of the same size (the batch and
+        control rows run on BATCH_SEGMENTS segments at a time: the minimum
+        over fewer, longer segments is not comparable with the single call's)."""
         r = round_ratio(rounds[num], rounds[den])
-        r["min_segment"] = round_ratio(rounds_seg[num], rounds_seg[den])
+        if (num[0] in SEGMENT_ROWS) == (den[0] in SEGMENT_ROWS):
+            r["min_segment"] = round_ratio(rounds_seg[num], rounds_seg[den])
         return r
 
     results = {"command": args.command, "machine": machine(), "timing": timing, "errors": [],
@@ -396,8 +402,7 @@ def main():
         target("batch1_over_single_disks", rr["batch1_over_single_disks"], 0.5, "<=", "the same, disks"),
         target("batch2_over_batch1_generic", b21, 0.55, "<=",
                "batch wall time, 2 threads / 1 thread, generic (applies when the control loop shows >= 1.9)",
-               met=(bool(b21["median"] <= 0.55) if control_ok else None),
-               condition={"threads_control_speedup": control["median"], "at_least": 1.9,
+               applicable=control_ok, condition={"threads_control_speedup": control["median"], "at_least": 1.9,
                           "applicable": control_ok}),
         target("threads_control_speedup", control, 1.9, ">=",
                "control loop (fixed scalar work per element), 1 thread / 2 threads, in the generic rounds: "

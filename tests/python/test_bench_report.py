@@ -62,9 +62,11 @@ def check_targets(targets):
         if t["name"] in REQUIRED:
             assert (t["op"], t["goal"]) == REQUIRED[t["name"]], "%s: goal %s %s" % (t["name"], t["op"], t["goal"])
         holds = t["value"] <= t["goal"] if t["op"] == "<=" else t["value"] >= t["goal"]
+        cond = t.get("condition")
+        if cond is not None:
+            assert cond["applicable"] is (t["met"] is not None), "%s: met must be null exactly when the condition fails" % t["name"]
         if t["met"] is None:
-            cond = t.get("condition")
-            assert cond is not None and cond["applicable"] is False, "%s: met is null without a condition" % t["name"]
+            assert cond is not None, "%s: met is null without a condition" % t["name"]
         else:
             assert t["met"] is holds, "%s: met = %r but value %s goal is %r" % (t["name"], t["met"], t["op"], holds)
 
@@ -160,6 +162,16 @@ def test_non_finite_outputs_are_no_result(results):
     assert e[("seed_analytic", "generic")]["failed_fraction"] == 1.0
 
 
+def test_target_not_applicable_has_null_met():
+    mod = load_report()
+    t = mod.target("x", {"median": 9.0, "min": 8.0, "max": 10.0}, 0.55, "<=", "w", applicable=False,
+                   condition={"applicable": False})
+    assert t["met"] is None
+    check_targets([t] + [mod.target(n, 1.0, g, op, "w") for n, (op, g) in REQUIRED.items()])
+    assert mod.target("y", 0.5, 0.55, "<=", "w")["met"] is True
+    assert mod.target("y", 2.0, 1.9, ">=", "w")["met"] is True
+
+
 def test_check_targets_rejects_malformed(results):
     good = results["targets"]
     check_targets(good)
@@ -167,6 +179,8 @@ def test_check_targets_rejects_malformed(results):
     wrong_met = [dict(t, met=not t["met"]) if t["name"] == "robust_over_seed_generic" else t for t in good]
     wrong_goal = [dict(t, goal=2.0) if t["name"] == "robust_over_ltc_blinn_generic" else t for t in good]
     bad_span = [dict(t, min=t["value"] + 1) if t["name"] == "near_edge_on_over_generic" else t for t in good]
-    for bad in (dropped, wrong_met, wrong_goal, bad_span, {"a": 1}):
+    not_applicable_but_met = [dict(t, condition=dict(t["condition"], applicable=False)) if "condition" in t else t
+                              for t in good]
+    for bad in (dropped, wrong_met, wrong_goal, bad_span, not_applicable_but_met, {"a": 1}):
         with pytest.raises(AssertionError):
             check_targets(bad)
