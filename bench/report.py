@@ -237,8 +237,9 @@ def plot(results, path):
         ax.annotate("2^52 ulp: no correct digit, or no result", xy=(0.01, NO_DIGIT),
                     xycoords=("axes fraction", "data"), xytext=(0, -12), textcoords="offset points",
                     fontsize=8, color="grey")
-        ax.xaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0) if hi / lo > 30
-                                              else (1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 7.0)))
+        ax.xaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0) if hi / lo > 30 else
+                                              (1.0, 2.0, 3.0, 5.0) if hi / lo > 8 else
+                                              (1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 7.0)))
         ax.xaxis.set_major_formatter(FuncFormatter(_ns))
         ax.xaxis.set_minor_formatter(FuncFormatter(lambda v, _: ""))
         ax.set_ylim(0.2, NO_DIGIT * 20)
