@@ -169,6 +169,8 @@ def test_solve_scene_on_a_dict_still_works():
         list(solve_scene([GOOD]))
 
 
+@pytest.mark.skipif(os.environ.get("FFE_SANITIZED") == "1",
+                    reason="memory figures are not meaningful under AddressSanitizer (shadow memory, quarantine)")
 def test_a_large_scene_needs_a_few_times_its_size(tmp_path):
     """Peak RSS of `ffe solve` on a generated 20 MB scene: below 3 x its size
     + 60 MB (the interpreter and numpy). Measured on 50 MB: 130 MB (2.6 x;

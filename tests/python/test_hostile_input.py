@@ -290,6 +290,8 @@ MEMORY = """
     """
 
 
+@pytest.mark.skipif(os.environ.get("FFE_SANITIZED") == "1",
+                    reason="memory figures are not meaningful under AddressSanitizer (shadow memory, quarantine)")
 @pytest.mark.parametrize("want, limit", [("all", 120), ("solid_angle", 40)])
 def test_memory_per_element(want, limit):
     """Peak RSS growth per element of a 1e6 batch: the results only (112 bytes
