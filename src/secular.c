@@ -224,7 +224,7 @@ static void secular_start(const pole_table *pt, const double w[3], int lo, int h
     it->lower = origin == lo ? 0.0 : -gap; /* open bracket (lower, upper) */
     it->upper = origin == lo ? gap : 0.0;
     /* The side of the bracket that holds the far pole gets the lumped weight. */
-    it->far_with_lo = it->pole[far] < it->pole[lo];
+    it->far_with_lo = far == 2;
     it->done = 0;
     it->steps = 0;
 }
