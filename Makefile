@@ -12,7 +12,7 @@ SOVERSION := 0
 # transformations and the error bounds in proofs/ assume it). No -ffast-math.
 CFLAGS ?= -O2 -g
 FFE_CFLAGS := -std=c99 -Wall -Wextra -Wpedantic -ffp-contract=off -fvisibility=hidden -Iinclude
-SRC := src/ffe.c src/secular.c src/solid_angle.c src/seed.c src/bounds.c src/batch.c src/certify.c
+SRC := src/ffe.c src/secular.c src/solid_angle.c src/seed.c src/bounds.c src/batch.c src/batch_simd.c src/certify.c
 OBJ := $(SRC:src/%.c=build/obj/%.o)
 PIC_OBJ := $(SRC:src/%.c=build/pic/%.o)
 
@@ -66,11 +66,11 @@ build/libffe_exact.so: build/libffe_exact.so.$(VERSION)
 PC_SED = sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@LIBDIR@|$(LIBDIR)|g' \
 	     -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|g' -e 's|@VERSION@|$(VERSION)|g'
 
-build/obj/%.o: src/%.c src/internal.h src/eft.h src/vec3.h include/ffe.h
+build/obj/%.o: src/%.c src/internal.h src/eft.h src/vec3.h src/batch_lanes.h include/ffe.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $(FFE_CFLAGS) -c $< -o $@
 
-build/pic/%.o: src/%.c src/internal.h src/eft.h src/vec3.h include/ffe.h
+build/pic/%.o: src/%.c src/internal.h src/eft.h src/vec3.h src/batch_lanes.h include/ffe.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $(FFE_CFLAGS) -fPIC -c $< -o $@
 
@@ -90,7 +90,7 @@ build/ffe.pc: ffe.pc.in Makefile
 
 # The cffi extension (API mode) is compiled from the same sources.
 python: setup python/ffe/.built python/ffe/.built-exact
-python/ffe/.built: .venv/.requirements-installed $(SRC) src/internal.h src/eft.h src/vec3.h include/ffe.h python/ffe/_build_cffi.py
+python/ffe/.built: .venv/.requirements-installed $(SRC) src/internal.h src/eft.h src/vec3.h src/batch_lanes.h include/ffe.h python/ffe/_build_cffi.py
 	$(PYTHON) python/ffe/_build_cffi.py
 	@touch $@
 python/ffe/.built-exact: .venv/.requirements-installed build/libffe_exact.so include/ffe_exact.h include/ffe.h python/ffe/_build_exact_cffi.py
@@ -104,9 +104,14 @@ build/test_ffe: tests/test_ffe.c tests/random_frame.h tests/same_cone.h build/li
 build/test_aliasing: tests/test_aliasing.c tests/same_cone.h build/libffe.a
 	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Itests $< build/libffe.a -lm -pthread -o $@
 
-test-c: build/test_ffe build/test_aliasing build/stress/stress
+build/test_batch_simd: tests/test_batch_simd.c tests/random_frame.h build/libffe.a
+	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Isrc -Itests $< build/libffe.a -lm -pthread -o $@
+
+test-c: build/test_ffe build/test_aliasing build/test_batch_simd build/stress/stress
 	./build/test_ffe
 	./build/test_aliasing
+	@# the batch (every ISA here, want, thread count) against the single call, bit for bit
+	./build/test_batch_simd
 	@# a short stress run: consistency, the bounded entry, and the certified path against the exact path
 	./build/stress/stress 200000 3 build/stress/candidates-test.txt
 
@@ -160,7 +165,7 @@ clean:
 # writes build/bench/results.{json,md} and build/bench/pareto.png.
 BENCH_N ?= 100000
 BENCH_REPS ?= 7
-build/bench/bench_ffe: bench/bench.c bench/baselines.c bench/baselines.h tests/random_frame.h $(SRC) src/internal.h src/eft.h src/vec3.h include/ffe.h build/libffe_exact.so
+build/bench/bench_ffe: bench/bench.c bench/baselines.c bench/baselines.h tests/random_frame.h $(SRC) src/internal.h src/eft.h src/vec3.h src/batch_lanes.h include/ffe.h build/libffe_exact.so
 	@mkdir -p build/bench
 	bash scripts/setup-bench.sh
 	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Isrc -Itests -Ibench bench/bench.c bench/baselines.c $(SRC) \
@@ -178,18 +183,24 @@ bench-quick: setup build/bench/bench_ffe
 
 # The C tests against an AddressSanitizer + UndefinedBehaviorSanitizer build
 # of the library sources (part of `make test`).
-build/test_ffe_sanitized: tests/test_ffe.c tests/same_cone.h $(SRC) src/internal.h src/eft.h src/vec3.h include/ffe.h
+build/test_ffe_sanitized: tests/test_ffe.c tests/same_cone.h $(SRC) src/internal.h src/eft.h src/vec3.h src/batch_lanes.h include/ffe.h
 	@mkdir -p build
 	$(CC) -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer \
 	    $(FFE_CFLAGS) -Isrc -Itests tests/test_ffe.c $(SRC) -lm -pthread -o $@
 
-sanitize: build/test_ffe_sanitized sanitize-python
+build/test_batch_simd_sanitized: tests/test_batch_simd.c tests/random_frame.h $(SRC) src/internal.h src/eft.h src/vec3.h src/batch_lanes.h include/ffe.h
+	@mkdir -p build
+	$(CC) -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer \
+	    $(FFE_CFLAGS) -Isrc -Itests tests/test_batch_simd.c $(SRC) -lm -pthread -o $@
+
+sanitize: build/test_ffe_sanitized build/test_batch_simd_sanitized sanitize-python
 	ASAN_OPTIONS=detect_leaks=1 ./build/test_ffe_sanitized
+	ASAN_OPTIONS=detect_leaks=1 ./build/test_batch_simd_sanitized 3000
 
 # The pytest suite against the extension built with ASan + UBSan (the Python
 # interpreter itself is not instrumented: the ASan runtime is preloaded, leak
 # detection is off because CPython keeps its objects alive at exit).
-build/asan-python/ffe/.built: .venv/.requirements-installed python/ffe/.built-exact $(SRC) src/internal.h src/eft.h src/vec3.h include/ffe.h python/ffe/_build_cffi.py python/ffe/*.py
+build/asan-python/ffe/.built: .venv/.requirements-installed python/ffe/.built-exact $(SRC) src/internal.h src/eft.h src/vec3.h src/batch_lanes.h include/ffe.h python/ffe/_build_cffi.py python/ffe/*.py
 	$(PYTHON) python/ffe/_build_cffi.py --sanitize --outdir build/asan-python
 	@touch $@
 
@@ -204,7 +215,7 @@ sanitize-python: build/asan-python/ffe/.built
 # libFuzzer harness (clang from Debian) over every public entry; a bounded
 # run, FUZZ_SECONDS (default 60). Findings become regression tests.
 FUZZ_SECONDS ?= 60
-build/fuzz_ffe: tests/fuzz/fuzz_ffe.c tests/same_cone.h $(SRC) src/internal.h src/eft.h src/vec3.h include/ffe.h
+build/fuzz_ffe: tests/fuzz/fuzz_ffe.c tests/same_cone.h $(SRC) src/internal.h src/eft.h src/vec3.h src/batch_lanes.h include/ffe.h
 	@mkdir -p build
 	bash scripts/setup-fuzz.sh
 	clang -g -O1 -std=c99 -ffp-contract=off -fsanitize=fuzzer,address,undefined \
@@ -212,7 +223,7 @@ build/fuzz_ffe: tests/fuzz/fuzz_ffe.c tests/same_cone.h $(SRC) src/internal.h sr
 
 # The exact path has its own target: under the sanitizers it runs about 20
 # inputs per second (CGAL and GMP arithmetic), far too slow to share the main one.
-build/fuzz_exact: tests/fuzz/fuzz_ffe.c $(SRC) src/internal.h src/eft.h src/vec3.h include/ffe.h src/exact/exact.cpp include/ffe_exact.h
+build/fuzz_exact: tests/fuzz/fuzz_ffe.c $(SRC) src/internal.h src/eft.h src/vec3.h src/batch_lanes.h include/ffe.h src/exact/exact.cpp include/ffe_exact.h
 	@mkdir -p build/fuzzobj
 	bash scripts/setup-fuzz.sh
 	bash scripts/setup-exact.sh
@@ -234,7 +245,7 @@ fuzz-exact: build/fuzz_exact
 	  || { tail -n 40 build/fuzz-exact.log; echo "fuzz-exact: FAILED, the input is in build/exact-crash-*"; exit 1; }
 	@grep -E '^(stat::number_of_executed_units|Done)' build/fuzz-exact.log; grep -E ' DONE ' build/fuzz-exact.log | tail -n 1
 
-build/fuzz_replay: tests/fuzz/replay.c tests/fuzz/fuzz_ffe.c tests/same_cone.h $(SRC) src/internal.h src/eft.h src/vec3.h include/ffe.h
+build/fuzz_replay: tests/fuzz/replay.c tests/fuzz/fuzz_ffe.c tests/same_cone.h $(SRC) src/internal.h src/eft.h src/vec3.h src/batch_lanes.h include/ffe.h
 	@mkdir -p build
 	$(CC) -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all $(FFE_CFLAGS) -Isrc \
 	    tests/fuzz/replay.c tests/fuzz/fuzz_ffe.c $(SRC) -lm -pthread -o $@
@@ -278,12 +289,18 @@ coverage:
 	  && gcov -n $(notdir $(SRC:.c=.o)) | grep -A1 "^File '../../src" | grep -v "^--"
 
 # Concurrent calls under ThreadSanitizer, compared bit for bit (part of `make test`).
-build/test_threads: tests/test_threads.c tests/random_frame.h $(SRC) src/internal.h src/eft.h src/vec3.h include/ffe.h
+build/test_threads: tests/test_threads.c tests/random_frame.h $(SRC) src/internal.h src/eft.h src/vec3.h src/batch_lanes.h include/ffe.h
 	@mkdir -p build
 	$(CC) -O1 -g -fsanitize=thread $(FFE_CFLAGS) -Isrc -Itests tests/test_threads.c $(SRC) -lm -lpthread -o $@
 
-tsan: build/test_threads
+build/test_batch_simd_tsan: tests/test_batch_simd.c tests/random_frame.h $(SRC) src/internal.h src/eft.h src/vec3.h src/batch_lanes.h include/ffe.h
+	@mkdir -p build
+	$(CC) -O1 -g -fsanitize=thread $(FFE_CFLAGS) -Isrc -Itests tests/test_batch_simd.c $(SRC) -lm -lpthread -o $@
+
+# (test_batch_simd also runs the batch's chunk counter on 2, 3 and 7 threads)
+tsan: build/test_threads build/test_batch_simd_tsan
 	./build/test_threads
+	./build/test_batch_simd_tsan 3000
 
 fuzz: build/fuzz_ffe
 	@mkdir -p build/fuzz-corpus

@@ -1,16 +1,25 @@
 /*
- * The batch entry: n independent solves, optionally split over POSIX threads.
+ * The batch entry: n independent solves, optionally over POSIX threads.
  *
- * Determinism: every element is computed by ffe_front_facing_want alone, from
- * its own inputs, so the partition over threads cannot change a bit of any
- * result. The elements are split into contiguous chunks, one per thread; the
- * calling thread takes the first. If a thread cannot be created its chunk is
- * done by the calling thread. No heap allocation.
+ * Determinism: every element is computed from its own inputs alone, either by
+ * the lane kernel (src/batch_simd.c, the same operations in the same order as
+ * the single call) or by ffe_front_facing_want itself, so neither the ISA nor
+ * the partition over threads can change a bit of any result.
+ *
+ * Threads rebalance: the elements are claimed in chunks of BATCH_CHUNK from
+ * an atomic counter shared by the threads of one call (on the caller's stack:
+ * no allocation, no global state), so a thread slowed down by other work on
+ * its core takes fewer chunks. Below BATCH_MIN_PER_THREAD elements per thread
+ * fewer threads are started (thread start-up costs more than it saves). If a
+ * thread cannot be created the others take its share.
  *
  * Building with -DFFE_NO_THREADS removes the thread support (threads > 1 then
  * runs on the calling thread). With glibc >= 2.34 the POSIX threads are part of
  * libc itself; elsewhere link with -pthread.
  */
+#if !defined(FFE_NO_THREADS) && !defined(__GNUC__)
+#define FFE_NO_THREADS /* the chunk counter uses the __atomic builtins */
+#endif
 #ifndef FFE_NO_THREADS
 #define _POSIX_C_SOURCE 200112L
 #include <pthread.h>
@@ -21,87 +30,91 @@
 /* Largest number of threads a call starts (the rest is ignored). */
 enum { BATCH_MAX_THREADS = 64 };
 
-typedef struct batch_job {
-    size_t begin, end;
-    const double *centers, *axes_x, *axes_y, *len_x, *len_y;
-    unsigned want;
-    double min_solid_angle;
-    ffe_cone *out;
-    ffe_status *item_status;
-} batch_job;
+/* Elements claimed at a time (a multiple of every lane count): about 10-50 us
+ * of work, so that claiming costs nothing and the tail is short. */
+enum { BATCH_CHUNK = 256 };
 
-static void run_job(const batch_job *job)
+/* Fewest elements per started thread: starting and joining a thread costs
+ * about as much as this many elements in the kernel (measured by
+ * bench/bench_batch.c, README "Batch"). */
+enum { BATCH_MIN_PER_THREAD = 2048 };
+
+typedef struct batch_shared {
+    const ffe_batch_job *job;
+    ffe_batch_isa isa;
+    size_t n;
+    size_t next; /* the first element not yet claimed; only through __atomic builtins */
+} batch_shared;
+
+static void run_chunks(batch_shared *sh)
 {
-    for (size_t i = job->begin; i < job->end; ++i) {
-        const double *c = job->centers + 3 * i, *vx = job->axes_x + 3 * i, *vy = job->axes_y + 3 * i;
-        double lx = job->len_x[i], ly = job->len_y[i];
-        if (job->min_solid_angle > 0.0) {
-            double lower, upper;
-            ffe_status st = ffe_solid_angle_bounds(c, vx, vy, lx, ly, &lower, &upper);
-            if (st != FFE_OK) {
-                job->item_status[i] = st;
-                continue;
-            }
-            if (upper < job->min_solid_angle) {
-                job->item_status[i] = FFE_CULLED;
-                continue;
-            }
-        }
-        job->item_status[i] = ffe_front_facing_want(c, vx, vy, lx, ly, job->want, &job->out[i]);
+#ifndef FFE_NO_THREADS
+    for (;;) {
+        size_t begin = __atomic_fetch_add(&sh->next, (size_t)BATCH_CHUNK, __ATOMIC_RELAXED);
+        if (begin >= sh->n)
+            return;
+        size_t end = sh->n - begin < BATCH_CHUNK ? sh->n : begin + BATCH_CHUNK;
+        ffe_batch_range(sh->isa, sh->job, begin, end, NULL, NULL);
     }
+#else
+    ffe_batch_range(sh->isa, sh->job, 0, sh->n, NULL, NULL);
+#endif
 }
 
 #ifndef FFE_NO_THREADS
 static void *thread_main(void *arg)
 {
-    run_job((const batch_job *)arg);
+    run_chunks((batch_shared *)arg);
     return NULL;
 }
 #endif
+
+ffe_status ffe_batch_with_isa(ffe_batch_isa isa, size_t min_per_thread, size_t n,
+                              const double *centers,
+                              const double *axes_x, const double *axes_y, const double *len_x,
+                              const double *len_y, const ffe_batch_options *options,
+                              ffe_cone *out, ffe_status *item_status)
+{
+    ffe_batch_options opt = {FFE_WANT_ALL, 0.0, 1};
+    if (options)
+        opt = *options;
+    if ((opt.want & ~FFE_WANT_ALL) || !(opt.min_solid_angle >= 0.0) || opt.threads < 0
+        || !ffe_batch_isa_available(isa))
+        return FFE_ERR_BAD_OPTION;
+    if (n == 0)
+        return FFE_OK;
+    if (!centers || !axes_x || !axes_y || !len_x || !len_y || !out || !item_status)
+        return FFE_ERR_NULL_POINTER;
+    ffe_batch_job job = {centers, axes_x, axes_y, len_x, len_y, opt.want, opt.min_solid_angle,
+                         out, item_status};
+    batch_shared sh = {&job, isa, n, 0};
+    size_t threads = opt.threads > 1 ? (size_t)opt.threads : 1;
+    if (threads > BATCH_MAX_THREADS)
+        threads = BATCH_MAX_THREADS;
+    size_t useful = n / (min_per_thread > 0 ? min_per_thread : 1); /* threads worth starting */
+    if (threads > useful)
+        threads = useful > 1 ? useful : 1;
+#ifndef FFE_NO_THREADS
+    pthread_t ids[BATCH_MAX_THREADS];
+    int started[BATCH_MAX_THREADS] = {0};
+    for (size_t t = 1; t < threads; ++t)
+        started[t] = pthread_create(&ids[t], NULL, thread_main, &sh) == 0;
+    run_chunks(&sh);
+    for (size_t t = 1; t < threads; ++t)
+        if (started[t])
+            pthread_join(ids[t], NULL);
+#else
+    (void)threads;
+    run_chunks(&sh);
+#endif
+    return FFE_OK;
+}
 
 ffe_status ffe_front_facing_batch(size_t n, const double *centers, const double *axes_x,
                                   const double *axes_y, const double *len_x,
                                   const double *len_y, const ffe_batch_options *options,
                                   ffe_cone *out, ffe_status *item_status)
 {
-    ffe_batch_options opt = {FFE_WANT_ALL, 0.0, 1};
-    if (options)
-        opt = *options;
-    if ((opt.want & ~FFE_WANT_ALL) || !(opt.min_solid_angle >= 0.0) || opt.threads < 0)
-        return FFE_ERR_BAD_OPTION;
-    if (n == 0)
-        return FFE_OK;
-    if (!centers || !axes_x || !axes_y || !len_x || !len_y || !out || !item_status)
-        return FFE_ERR_NULL_POINTER;
-    size_t threads = opt.threads > 1 ? (size_t)opt.threads : 1;
-    if (threads > BATCH_MAX_THREADS)
-        threads = BATCH_MAX_THREADS;
-    if (threads > n)
-        threads = n;
-    batch_job jobs[BATCH_MAX_THREADS];
-    size_t chunk = n / threads, extra = n % threads, begin = 0;
-    for (size_t t = 0; t < threads; ++t) {
-        size_t len = chunk + (t < extra ? 1 : 0);
-        batch_job job = {begin, begin + len, centers, axes_x, axes_y, len_x, len_y,
-                         opt.want, opt.min_solid_angle, out, item_status};
-        jobs[t] = job;
-        begin += len;
-    }
-#ifndef FFE_NO_THREADS
-    pthread_t ids[BATCH_MAX_THREADS];
-    int started[BATCH_MAX_THREADS] = {0};
-    for (size_t t = 1; t < threads; ++t)
-        started[t] = pthread_create(&ids[t], NULL, thread_main, &jobs[t]) == 0;
-    run_job(&jobs[0]);
-    for (size_t t = 1; t < threads; ++t) {
-        if (started[t])
-            pthread_join(ids[t], NULL);
-        else
-            run_job(&jobs[t]);
-    }
-#else
-    for (size_t t = 0; t < threads; ++t)
-        run_job(&jobs[t]);
-#endif
-    return FFE_OK;
+    return ffe_batch_with_isa(ffe_batch_best_isa(), BATCH_MIN_PER_THREAD, n, centers, axes_x, axes_y, len_x, len_y,
+                              options, out, item_status);
 }

@@ -98,4 +98,56 @@ FFE_HIDDEN void ffe_certify_tangents(const ffe_local_problem *p, double t1, doub
                                      const double roots[2], double omega_error,
                                      ffe_error_bound *bound);
 
+/* The batch entry (src/batch.c, src/batch_simd.c). */
+
+/* Instruction sets of the batch kernel: SCALAR is the reference loop (one
+ * ffe_front_facing_want per element); PORTABLE the lane kernel in plain C
+ * (GNU vector extensions where the compiler has them); AVX2 (4 lanes) and
+ * AVX512 (8 lanes) the same kernel compiled for those ISAs. Every ISA gives
+ * results identical bit for bit to the single call. */
+typedef enum ffe_batch_isa {
+    FFE_BATCH_ISA_SCALAR = 0,
+    FFE_BATCH_ISA_PORTABLE = 1,
+    FFE_BATCH_ISA_AVX2 = 2,
+    FFE_BATCH_ISA_AVX512 = 3
+} ffe_batch_isa;
+enum { FFE_BATCH_NUM_ISAS = 4 };
+
+/* The arrays and options of one batch call (shared, read-only, by its threads;
+ * out and item_status are written at the indices each thread claims). */
+typedef struct ffe_batch_job {
+    const double *centers, *axes_x, *axes_y, *len_x, *len_y;
+    unsigned want;
+    double min_solid_angle;
+    ffe_cone *out;
+    ffe_status *item_status;
+} ffe_batch_job;
+
+/* 1 if the ISA can run on this machine (src/batch_simd.c). */
+FFE_HIDDEN int ffe_batch_isa_available(ffe_batch_isa isa);
+
+/* The fastest available ISA (src/batch_simd.c). */
+FFE_HIDDEN ffe_batch_isa ffe_batch_best_isa(void);
+
+/* Elements [begin, end) of the job with the given ISA, which must be
+ * available (src/batch_simd.c): culling, the lane kernel, and the single call
+ * for every element that leaves the common path. If lanes_left is not NULL,
+ * it is incremented by the number of elements that went through the kernel
+ * but were finished by the scalar code, and lanes_total by the number that
+ * entered the kernel (for the measurements of bench/bench_batch.c). */
+FFE_HIDDEN void ffe_batch_range(ffe_batch_isa isa, const ffe_batch_job *job, size_t begin,
+                                size_t end, size_t *lanes_left, size_t *lanes_total);
+
+/* ffe_front_facing_batch with an explicit ISA and thread threshold
+ * (src/batch.c): the public entry calls it with ffe_batch_best_isa() and the
+ * measured break-even (BATCH_MIN_PER_THREAD); the tests call it with each
+ * available ISA and min_per_thread = 1 (so that small inputs run on every
+ * requested thread). FFE_ERR_BAD_OPTION if the ISA is not available. */
+FFE_HIDDEN ffe_status ffe_batch_with_isa(ffe_batch_isa isa, size_t min_per_thread, size_t n,
+                                         const double *centers,
+                                         const double *axes_x, const double *axes_y,
+                                         const double *len_x, const double *len_y,
+                                         const ffe_batch_options *options, ffe_cone *out,
+                                         ffe_status *item_status);
+
 #endif

@@ -1,0 +1,439 @@
+/*
+ * The lane kernel of the batch entry: the common path of the robust solver
+ * (ffe_front_facing_want on an element of the generic case) for LANES
+ * elements at once, in GNU C vector extensions. Included by src/batch_simd.c
+ * once per ISA, with
+ *     LANES    the number of lanes (elements per vector),
+ *     KSUFFIX  the suffix of the names defined here,
+ *     KTARGET  the function attribute selecting the ISA (may be empty),
+ *     KSQRT(v), KFMA(a, b, c)  correctly rounded lane-wise sqrt and fma.
+ *
+ * Bit-identity with the single call: every lane performs exactly the
+ * operations of the scalar code, in the same order, with the same constants
+ * (IEEE +, -, *, /, sqrt and fma are correctly rounded in vector registers
+ * too, and the Makefile's -ffp-contract=off applies to vector code). Branches
+ * of the scalar code become selects, both sides being computed; a lane whose
+ * input takes any other path than the one transcribed here (checks that fail,
+ * scaling out of the fast range, the exact stage of the EFT filters,
+ * in-plane, deflation, circles, far field, segments, points, a squared norm
+ * outside vec3_norm2_in_range's range, to_world's fallbacks) is marked as
+ * leaving (mask ok = 0) and is solved again, from scratch, by the single call.
+ * Each block names the scalar function it transcribes; a change to one of
+ * those must be made here too (tests/test_batch_simd.c compares every field
+ * of every lane with the single call, on every available ISA).
+ */
+
+#define KCAT2(a, b) a##b
+#define KCAT(a, b) KCAT2(a, b)
+#define KN(name) KCAT(name, KSUFFIX)
+
+typedef double KN(vd_) __attribute__((vector_size(8 * LANES)));
+typedef long long KN(vi_) __attribute__((vector_size(8 * LANES)));
+#define vd KN(vd_)
+#define vi KN(vi_)
+
+/* masks are vi with every bit of a lane set (true) or clear (false) */
+#define VLT(a, b) ((vi)((a) < (b)))
+#define VLE(a, b) ((vi)((a) <= (b)))
+#define VGT(a, b) ((vi)((a) > (b)))
+#define VGE(a, b) ((vi)((a) >= (b)))
+#define VEQ(a, b) ((vi)((a) == (b)))
+#define VNE(a, b) ((vi)((a) != (b)))
+
+static inline KTARGET vd KN(vsplat_)(double x)
+{
+    vd v;
+    for (int l = 0; l < LANES; ++l)
+        v[l] = x;
+    return v;
+}
+#define VS(x) KN(vsplat_)(x)
+
+/* m ? a : b, lane-wise (bits, exact) */
+static inline KTARGET vd KN(vsel_)(vi m, vd a, vd b)
+{
+    return (vd)((m & (vi)a) | (~m & (vi)b));
+}
+#define VSEL(m, a, b) KN(vsel_)(m, a, b)
+
+/* fabs */
+static inline KTARGET vd KN(vabs_)(vd a)
+{
+    return (vd)((vi)a & 0x7fffffffffffffffLL); /* clears the sign bit only */
+}
+#define VABS(a) KN(vabs_)(a)
+
+/* vec3_max2 (src/vec3.h): a > b ? a : b */
+#define VMAX2(a, b) VSEL(VGT(a, b), a, b)
+
+static inline KTARGET int KN(vany_)(vi m)
+{
+    long long r = 0;
+    for (int l = 0; l < LANES; ++l)
+        r |= m[l];
+    return r != 0;
+}
+#define VANY(m) KN(vany_)(m)
+
+/* eft_two_sum (src/eft.h, EFT-1) */
+static inline KTARGET vd KN(vtwo_sum_)(vd a, vd b, vd *e)
+{
+    vd s = a + b;
+    vd bb = s - a;
+    *e = (a - (s - bb)) + (b - bb);
+    return s;
+}
+
+/* eft_two_prod (src/eft.h, EFT-2) */
+static inline KTARGET vd KN(vtwo_prod_)(vd a, vd b, vd *e)
+{
+    vd p = a * b;
+    *e = KFMA(a, b, -p);
+    return p;
+}
+
+/* accurate_dot3 (src/ffe.c), stage 1 (EFT-5); the lanes whose filter fails
+ * (the exact stage) are cleared from *ok. */
+static inline KTARGET vd KN(vdot3_)(const vd a[3], const vd b[3], vi *ok)
+{
+    vd e0, e1, e2, q1, q2;
+    vd p0 = KN(vtwo_prod_)(a[0], b[0], &e0);
+    vd p1 = KN(vtwo_prod_)(a[1], b[1], &e1);
+    vd p2 = KN(vtwo_prod_)(a[2], b[2], &e2);
+    vd s = KN(vtwo_sum_)(p0, p1, &q1);
+    s = KN(vtwo_sum_)(s, p2, &q2);
+    vd res = s + (((e0 + e1) + e2) + (q1 + q2));
+    vd mag = (VABS(p0) + VABS(p1)) + VABS(p2);
+    *ok &= VLE(0x1p-98 * mag, 0x1p-56 * VABS(res)); /* dot_filter, accept_ratio */
+    return res;
+}
+
+/* ffe_accurate_det3 (src/ffe.c), stage 1 (EFT-5); lanes needing stage 2 leave. */
+static inline KTARGET vd KN(vdet3_)(const vd c[3], const vd u[3], const vd v[3], vi *ok)
+{
+    vd res_hi = VS(0.0), res_err = VS(0.0), small = VS(0.0), mag = VS(0.0);
+    for (int i = 0; i < 3; ++i) {
+        int j = (i + 1) % 3, k = (i + 2) % 3;
+        vd pl, ql, ns, e, q;
+        vd ph = KN(vtwo_prod_)(u[j], v[k], &pl);
+        vd qh = KN(vtwo_prod_)(u[k], v[j], &ql);
+        vd nh = KN(vtwo_sum_)(ph, -qh, &ns);
+        vd nl = (pl - ql) + ns;
+        vd h = KN(vtwo_prod_)(c[i], nh, &e);
+        res_hi = KN(vtwo_sum_)(res_hi, h, &q);
+        res_err += e + q;
+        small += c[i] * nl;
+        mag += VABS(c[i]) * (VABS(ph) + VABS(qh));
+    }
+    vd res = res_hi + (res_err + small);
+    *ok &= VLE(0x1p-97 * mag, 0x1p-56 * VABS(res)); /* det_filter, accept_ratio */
+    return res;
+}
+
+/* vec3_dot (src/vec3.h) */
+#define VDOT(a, b) ((a)[0] * (b)[0] + (a)[1] * (b)[1] + (a)[2] * (b)[2])
+
+/* the fast range of vec3_norm2_in_range (src/vec3.h): outside it the lane leaves */
+#define VIN_RANGE(s) (VGE(s, VS(0x1p-1000)) & VLE(s, VS(0x1p+1000)))
+
+/* two_pole_model_root (src/secular.c, S-5), both branches and selects */
+static inline KTARGET vd KN(vmodel_root_)(vd c, vd w_near, vd w_other, vd gap)
+{
+    vd b = c * gap - w_near - w_other;
+    vd disc = b * b + 4.0 * c * w_near * gap;
+    vd sq = VSEL(VGT(disc, VS(0.0)), KSQRT(disc), VS(0.0));
+    vd s = VSEL(VGT(b, VS(0.0)), (b + sq) / (2.0 * c), (2.0 * w_near * gap) / (sq - b));
+    s = VSEL(VGT(s, VS(0.0)), s, 0x1p-1000 * gap);
+    s = VSEL(VLT(s, gap), s, gap * (1.0 - 0x1p-53));
+    return s;
+}
+
+/* secular_iteration (src/secular.c) over the lanes; lo, hi, far and
+ * far_with_lo are the same for every lane (constants of the root), origin is
+ * per lane: org_lo = (origin == lo). */
+typedef struct KN(vroot_) {
+    vd pole[3], tau, lower, upper, gap;
+    vi org_lo, done, steps;
+} KN(vroot_);
+#define vroot KN(vroot_)
+
+/* secular_start (src/secular.c): diff_far_lo = pt.diff[far][lo], pole_if_lo
+ * and pole_if_hi the columns diff[.][lo] and diff[.][hi] of the pole table. */
+static inline KTARGET void KN(vstart_)(vroot *it, const vd w[3], int lo, int hi, int far, vd gap,
+                                      vd diff_far_lo, const vd pole_if_lo[3],
+                                      const vd pole_if_hi[3])
+{
+    vd half = 0.5 * gap;
+    vd far_term = w[far] / (diff_far_lo - half);
+    vd f_mid = 1.0 + (w[lo] - w[hi]) * (1.0 / half) - far_term;
+    vi org_lo = ~VGE(f_mid, VS(0.0)); /* origin = f_mid >= 0 ? hi : lo */
+    vd sgn = VSEL(org_lo, VS(1.0), VS(-1.0));
+    for (int i = 0; i < 3; ++i)
+        it->pole[i] = VSEL(org_lo, pole_if_lo[i], pole_if_hi[i]);
+    vd c0 = 1.0 - far_term;
+    vd s = KN(vmodel_root_)(VSEL(org_lo, c0, -c0), VSEL(org_lo, w[lo], w[hi]),
+                           VSEL(org_lo, w[hi], w[lo]), gap);
+    it->gap = gap;
+    it->tau = sgn * s;
+    it->lower = VSEL(org_lo, VS(0.0), -gap);
+    it->upper = VSEL(org_lo, gap, VS(0.0));
+    it->org_lo = org_lo;
+    it->steps = (vi)VS(0.0);
+}
+
+/* secular_step (src/secular.c) on the lanes not done */
+static inline KTARGET void KN(vstep_)(vroot *it, const vd w[3], int lo, int hi, int far,
+                                     int far_with_lo)
+{
+    vd tau = it->tau, u[3], r[3], t[3];
+    for (int i = 0; i < 3; ++i) {
+        u[i] = it->pole[i] - tau;
+        r[i] = 1.0 / u[i];
+        t[i] = w[i] * r[i];
+    }
+    vd abs_sum = VABS(t[0]) + VABS(t[1]) + VABS(t[2]);
+    vd f = 1.0 - (t[0] + t[1] + t[2]);
+    vi active = ~it->done;
+    vi converged = VLE(VABS(f), 0x1.4p-51 * (1.0 + abs_sum)); /* secular_residual_bound */
+    vi go = active & ~converged;
+    it->steps -= go; /* ++steps on the lanes that did not converge */
+    vi capped = go & (vi)(it->steps >= 80); /* SECULAR_MAX_ITERATIONS */
+    go &= ~capped;
+    it->done |= active & (converged | capped);
+    vi fpos = VGT(f, VS(0.0));
+    vd lower = VSEL(go & fpos, tau, it->lower);
+    vd upper = VSEL(go & ~fpos, tau, it->upper);
+    vd b_lo, b_hi;
+    if (far_with_lo) {
+        b_hi = -w[hi];
+        b_lo = -(w[lo] + t[far] * (u[lo] * u[lo]) * r[far]);
+    } else {
+        b_lo = -w[lo];
+        b_hi = -(w[hi] + t[far] * (u[hi] * u[hi]) * r[far]);
+    }
+    vd cm = f - b_lo * r[lo] - b_hi * r[hi];
+    vi ol = it->org_lo;
+    vd mr = KN(vmodel_root_)(VSEL(ol, cm, -cm), VSEL(ol, -b_lo, -b_hi), VSEL(ol, -b_hi, -b_lo),
+                            it->gap);
+    vd next = VSEL(ol, mr, -mr);
+    next = VSEL(VGT(next, lower) & VLT(next, upper), next, 0.5 * (lower + upper));
+    it->done |= go & VEQ(next, tau);
+    it->tau = VSEL(go, next, tau);
+    it->lower = lower;
+    it->upper = upper;
+}
+
+/* The group: elements idx[0..k-1] (k <= LANES, culling already done). The
+ * kept lanes are written (out, FFE_OK); the others are solved by the single
+ * call. Returns the number of lanes that left. */
+static KTARGET int KN(group_)(const ffe_batch_job *job, const size_t *idx, int k)
+{
+    const unsigned want = job->want;
+    vd c[3], ax[3], ay[3], lx, ly;
+    for (int l = 0; l < LANES; ++l) {
+        size_t i = idx[l < k ? l : 0]; /* the unused lanes repeat the first element */
+        for (int q = 0; q < 3; ++q) {
+            c[q][l] = job->centers[3 * i + q];
+            ax[q][l] = job->axes_x[3 * i + q];
+            ay[q][l] = job->axes_y[3 * i + q];
+        }
+        lx[l] = job->len_x[i];
+        ly[l] = job->len_y[i];
+    }
+    /* ffe_check_ellipse (src/ffe.c): the fast path; its slow path leaves */
+    vd sum = ((c[0] + c[1]) + (c[2] + lx)) + ((ax[0] + ax[1]) + (ax[2] + ly))
+             + ((ay[0] + ay[1]) + ay[2]);
+    vd nx = VDOT(ax, ax), ny = VDOT(ay, ay), nxy = VDOT(ax, ay);
+    vi ok = VEQ(sum - sum, VS(0.0)) & VGE(lx, VS(0.0)) & VGE(ly, VS(0.0))
+            & VLE(VABS(nx - 1.0), VS(FFE_AXIS_TOLERANCE)) & VLE(VABS(ny - 1.0), VS(FFE_AXIS_TOLERANCE))
+            & VLE(VABS(nxy), VS(FFE_AXIS_TOLERANCE));
+
+    /* ffe_robust_local (src/ffe.c) */
+    vd normal[3] = {ax[1] * ay[2] - ax[2] * ay[1], ax[2] * ay[0] - ax[0] * ay[2],
+                    ax[0] * ay[1] - ax[1] * ay[0]}; /* vec3_cross */
+    vd m = VMAX2(VMAX2(VABS(c[0]), VMAX2(VABS(c[1]), VABS(c[2]))), VMAX2(lx, ly));
+    /* scale_exponent (src/vec3.h) for normal m, scale3/scale1 in their fast range */
+    vi biased = ((vi)m >> 52) & 0x7ff;
+    vi e = 1022 - biased;
+    ok &= (vi)(biased != 0) & (vi)(e > -1000) & (vi)(e < 1000);
+    vd f2 = (vd)((e + 1023) << 52); /* vec3_pow2 */
+    vd cs[3] = {c[0] * f2, c[1] * f2, c[2] * f2};
+    vd lxs = lx * f2, lys = ly * f2;
+    vd x0 = KN(vdot3_)(cs, ax, &ok);
+    vd y0 = KN(vdot3_)(cs, ay, &ok);
+    vd z0 = KN(vdet3_)(cs, ax, ay, &ok);
+    vi swap = VGT(lys, lxs); /* principal order: (Vy, Vx, -Vz) */
+    vd l1 = VSEL(swap, lys, lxs), l2 = VSEL(swap, lxs, lys);
+    vd x = VSEL(swap, y0, x0), y = VSEL(swap, x0, y0), z = VSEL(swap, -z0, z0);
+    vd e1[3], e2[3], e3[3];
+    for (int q = 0; q < 3; ++q) {
+        e1[q] = VSEL(swap, ay[q], ax[q]);
+        e2[q] = VSEL(swap, ax[q], ay[q]);
+        e3[q] = VSEL(swap, -normal[q], normal[q]);
+    }
+    vd a1 = l1 * l1, a2 = l2 * l2, gap = (l1 - l2) * (l1 + l2);
+    ok &= ~VLT(z * z, VS(FFE_NEGLIGIBLE_SQUARE)); /* the in-plane cases */
+
+    /* ffe_solve_local (src/secular.c): only the generic case stays */
+    vd w[3] = {x * x, y * y, z * z};
+    vd az = VABS(z);
+    for (int q = 0; q < 3; ++q)
+        ok &= ~VLT(w[q], VS(FFE_NEGLIGIBLE_SQUARE)); /* deflation, in plane */
+    ok &= VNE(l1, VS(0.0));                                        /* point */
+    ok &= ~(VGT(l2, VS(0.0)) & VLE(l1, VS(0x1p-30)));              /* far field */
+    ok &= VNE(a2, VS(0.0)) & VNE(gap, VS(0.0));                    /* segment, circle */
+
+    /* Generic: pole table (pole_table_init) columns and the two roots */
+    vd col0[3] = {VS(0.0), -gap, -a1}; /* diff[.][0] */
+    vd col1[3] = {gap, VS(0.0), -a2};  /* diff[.][1] */
+    vd col2[3] = {a1, a2, VS(0.0)};    /* diff[.][2] */
+    vroot i1, i2;
+    /* mu1 in (alpha2, alpha1): lo 1, hi 0, far 2, far_with_lo = (far == 2) */
+    KN(vstart_)(&i1, w, 1, 0, 2, gap, -a2, col1, col0);
+    /* mu2 in (0, alpha2): lo 2, hi 1, far 0 */
+    KN(vstart_)(&i2, w, 2, 1, 0, a2, a1, col2, col1);
+    i1.done = ~ok;
+    i2.done = ~ok;
+    while (VANY(~i1.done | ~i2.done)) {
+        KN(vstep_)(&i1, w, 1, 0, 2, 1);
+        KN(vstep_)(&i2, w, 2, 1, 0, 0);
+    }
+    vd mu1 = VSEL(i1.org_lo, a2, a1) + i1.tau;      /* pole_value[origin] + tau */
+    vd mu2 = VSEL(i2.org_lo, VS(0.0), a2) + i2.tau;
+    vd tan_major = ((mu1 / l1) * (KSQRT(mu2) / l2)) / az;
+    vd tan_minor = ((mu2 / l2) * (KSQRT(mu1) / l1)) / az;
+    /* finish_cone */
+    tan_minor = VSEL(VGT(tan_minor, tan_major), tan_major, tan_minor);
+    vi circular = VEQ(tan_major, tan_minor);
+    vd d[3] = {VS(0.0), VS(0.0), VS(0.0)}, mj[3] = {VS(0.0), VS(0.0), VS(0.0)};
+    if (want & FFE_WANT_VECTORS) {
+        /* -mu3 (S-3) and the eigenvectors (S-4), as in ffe_solve_local */
+        vd m3 = (a1 / mu1) * (a2 / mu2) * w[2];
+        vd inv_m3 = 1.0 / m3;
+        vd dl[3] = {x / (1.0 + a1 * inv_m3), y / (1.0 + a2 * inv_m3), z};
+        vd near = -i1.tau;
+        vd ml[3] = {VSEL(i1.org_lo, x * (near / (i1.pole[0] - i1.tau)), x), /* origin 0 or 1 */
+                    VSEL(i1.org_lo, y, y * (near / (i1.pole[1] - i1.tau))),
+                    z * (near / (i1.pole[2] - i1.tau))};
+        ok &= VIN_RANGE(VDOT(dl, dl)); /* finish_cone's vec3_norm2_in_range(dir) */
+        ml[0] = VSEL(circular, VS(1.0), ml[0]); /* the canonical major */
+        ml[1] = VSEL(circular, VS(0.0), ml[1]);
+        ml[2] = VSEL(circular, VS(0.0), ml[2]);
+        /* to_world (src/ffe.c): map_to_world, normalize */
+        for (int q = 0; q < 3; ++q)
+            d[q] = e1[q] * dl[0] + e2[q] * dl[1] + e3[q] * dl[2];
+        vd sd = VDOT(d, d);
+        ok &= VIN_RANGE(sd);
+        vd inv_d = 1.0 / KSQRT(sd);
+        for (int q = 0; q < 3; ++q)
+            d[q] *= inv_d;
+        if (want & FFE_WANT_AXES) {
+            /* attempt 0 of to_world's loop; later attempts leave */
+            vd mm[3];
+            for (int q = 0; q < 3; ++q)
+                mm[q] = e1[q] * ml[0] + e2[q] * ml[1] + e3[q] * ml[2];
+            vd sm0 = VDOT(mm, mm);
+            ok &= VIN_RANGE(sm0);
+            vd kk = VDOT(mm, d);
+            for (int q = 0; q < 3; ++q)
+                mm[q] -= kk * d[q];
+            vd sm = VDOT(mm, mm);
+            vi again = VLT(sm, 0.25 * sm0);
+            vd k2 = VDOT(mm, d), m2[3];
+            for (int q = 0; q < 3; ++q)
+                m2[q] = mm[q] - k2 * d[q];
+            vd sm2 = VDOT(m2, m2);
+            for (int q = 0; q < 3; ++q)
+                mm[q] = VSEL(again, m2[q], mm[q]);
+            sm = VSEL(again, sm2, sm);
+            ok &= VGE(sm, 0x1p-52 * sm0);
+            vd inv_m = 1.0 / KSQRT(sm);
+            vd n[3] = {d[1] * mm[2] - d[2] * mm[1], d[2] * mm[0] - d[0] * mm[2],
+                       d[0] * mm[1] - d[1] * mm[0]}; /* vec3_cross(d, m) */
+            for (int q = 0; q < 3; ++q) {
+                mj[q] = mm[q] * inv_m;
+                ml[q] = n[q] * inv_m; /* minor */
+            }
+            for (int q = 0; q < 3; ++q)
+                e3[q] = ml[q]; /* e3 no longer needed: holds minor */
+        }
+    }
+    int left = 0;
+    for (int l = 0; l < k; ++l) {
+        size_t i = idx[l];
+        if (!ok[l]) {
+            const double *ci = job->centers + 3 * i, *vx = job->axes_x + 3 * i,
+                         *vy = job->axes_y + 3 * i;
+            job->item_status[i] = ffe_front_facing_want(ci, vx, vy, job->len_x[i], job->len_y[i],
+                                                        want, &job->out[i]);
+            ++left;
+            continue;
+        }
+        ffe_cone *o = &job->out[i];
+        o->kind = circular[l] ? FFE_KIND_CIRCULAR_CONE : FFE_KIND_GENERIC;
+        if (want & FFE_WANT_TANGENTS) {
+            o->tan_major = tan_major[l];
+            o->tan_minor = tan_minor[l];
+        }
+        if (want & FFE_WANT_SOLID_ANGLE) /* the scalar kernel itself, per lane */
+            o->solid_angle = ffe_kind_solid_angle(o->kind, tan_major[l], tan_minor[l], NULL);
+        if (want & FFE_WANT_DIR)
+            for (int q = 0; q < 3; ++q)
+                o->dir[q] = d[q][l];
+        if (want & FFE_WANT_AXES)
+            for (int q = 0; q < 3; ++q) {
+                o->major[q] = mj[q][l];
+                o->minor[q] = e3[q][l];
+            }
+        job->item_status[i] = FFE_OK;
+    }
+    return left;
+}
+
+/* ffe_batch_range for this ISA: culling per element (as the scalar loop),
+ * then groups of LANES elements through the kernel. */
+static KTARGET void KN(range_)(const ffe_batch_job *job, size_t begin, size_t end,
+                               size_t *lanes_left, size_t *lanes_total)
+{
+    size_t idx[LANES];
+    int k = 0;
+    size_t left = 0, total = 0;
+    for (size_t i = begin; i < end; ++i) {
+        if (batch_culled(job, i))
+            continue;
+        idx[k++] = i;
+        if (k == LANES) {
+            left += (size_t)KN(group_)(job, idx, k);
+            total += (size_t)k;
+            k = 0;
+        }
+    }
+    if (k > 0) {
+        left += (size_t)KN(group_)(job, idx, k);
+        total += (size_t)k;
+    }
+    if (lanes_left)
+        *lanes_left += left;
+    if (lanes_total)
+        *lanes_total += total;
+}
+
+#undef vd
+#undef vi
+#undef vroot
+#undef VS
+#undef VSEL
+#undef VABS
+#undef VMAX2
+#undef VANY
+#undef VDOT
+#undef VIN_RANGE
+#undef VLT
+#undef VLE
+#undef VGT
+#undef VGE
+#undef VEQ
+#undef VNE
+#undef KN
+#undef KCAT
+#undef KCAT2
