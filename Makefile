@@ -17,7 +17,7 @@ OBJ := $(SRC:src/%.c=build/obj/%.o)
 PIC_OBJ := $(SRC:src/%.c=build/pic/%.o)
 
 .PHONY: .deps-exact all lib python setup demo proofs test test-c test-python test-example test-thorough \
-        accuracy bench bench-quick report stress coverage sanitize sanitize-python tsan fuzz fuzz-exact fuzz-regressions install uninstall clean help
+        accuracy bench bench-batch bench-quick report stress coverage sanitize sanitize-python tsan fuzz fuzz-exact fuzz-regressions install uninstall clean help
 
 all: lib python
 
@@ -174,6 +174,16 @@ build/bench/bench_ffe: bench/bench.c bench/baselines.c bench/baselines.h tests/r
 bench: setup build/bench/bench_ffe
 	./build/bench/bench_ffe build/bench $(BENCH_N) $(BENCH_REPS)
 	$(PYTHON) bench/report.py build/bench --command "make bench BENCH_N=$(BENCH_N) BENCH_REPS=$(BENCH_REPS)"
+
+# The batch entry against the single call per scene, ISA and thread count (issue 15).
+BENCH_BATCH_N ?= 20000
+BENCH_BATCH_ROUNDS ?= 11
+build/bench/bench_batch: bench/bench_batch.c tests/random_frame.h build/libffe.a
+	@mkdir -p build/bench
+	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Isrc -Itests $< build/libffe.a -lm -pthread -o $@
+
+bench-batch: build/bench/bench_batch
+	./build/bench/bench_batch $(BENCH_BATCH_N) $(BENCH_BATCH_ROUNDS)
 
 # A small run of the same pipeline (a smoke test, not for figures).
 bench-quick: setup build/bench/bench_ffe

@@ -223,6 +223,14 @@ static inline KTARGET void KN(vstep_)(vroot *it, const vd w[3], int lo, int hi, 
     it->upper = upper;
 }
 
+/* One element by the single call (a lane that left). */
+static void KN(single_)(const ffe_batch_job *job, size_t i)
+{
+    job->item_status[i] = ffe_front_facing_want(job->centers + 3 * i, job->axes_x + 3 * i,
+                                                job->axes_y + 3 * i, job->len_x[i], job->len_y[i],
+                                                job->want, &job->out[i]);
+}
+
 /* The group: elements idx[0..k-1] (k <= LANES, culling already done). The
  * kept lanes are written (out, FFE_OK); the others are solved by the single
  * call. Returns the number of lanes that left. */
@@ -274,47 +282,117 @@ static KTARGET int KN(group_)(const ffe_batch_job *job, const size_t *idx, int k
     vd a1 = l1 * l1, a2 = l2 * l2, gap = (l1 - l2) * (l1 + l2);
     ok &= ~VLT(z * z, VS(FFE_NEGLIGIBLE_SQUARE)); /* the in-plane cases */
 
-    /* ffe_solve_local (src/secular.c): only the generic case stays */
+    /* ffe_solve_local (src/secular.c): the generic case, circles (merged
+     * poles) and the far field stay; the other paths leave */
     vd w[3] = {x * x, y * y, z * z};
     vd az = VABS(z);
-    for (int q = 0; q < 3; ++q)
-        ok &= ~VLT(w[q], VS(FFE_NEGLIGIBLE_SQUARE)); /* deflation, in plane */
-    ok &= VNE(l1, VS(0.0));                                        /* point */
-    ok &= ~(VGT(l2, VS(0.0)) & VLE(l1, VS(0x1p-30)));              /* far field */
-    ok &= VNE(a2, VS(0.0)) & VNE(gap, VS(0.0));                    /* segment, circle */
-
-    /* Generic: pole table (pole_table_init) columns and the two roots */
-    vd col0[3] = {VS(0.0), -gap, -a1}; /* diff[.][0] */
-    vd col1[3] = {gap, VS(0.0), -a2};  /* diff[.][1] */
-    vd col2[3] = {a1, a2, VS(0.0)};    /* diff[.][2] */
-    vroot i1, i2;
-    /* mu1 in (alpha2, alpha1): lo 1, hi 0, far 2, far_with_lo = (far == 2) */
-    KN(vstart_)(&i1, w, 1, 0, 2, gap, -a2, col1, col0);
-    /* mu2 in (0, alpha2): lo 2, hi 1, far 0 */
-    KN(vstart_)(&i2, w, 2, 1, 0, a2, a1, col2, col1);
-    i1.done = ~ok;
-    i2.done = ~ok;
-    while (VANY(~i1.done | ~i2.done)) {
-        KN(vstep_)(&i1, w, 1, 0, 2, 1);
-        KN(vstep_)(&i2, w, 2, 1, 0, 0);
+    vi small0 = VLT(w[0], VS(FFE_NEGLIGIBLE_SQUARE)), small1 = VLT(w[1], VS(FFE_NEGLIGIBLE_SQUARE));
+    ok &= ~VLT(w[2], VS(FFE_NEGLIGIBLE_SQUARE)) & VNE(l1, VS(0.0)); /* in plane, point */
+    vi far = ok & VGT(l2, VS(0.0)) & VLE(l1, VS(0x1p-30));    /* far_field_threshold */
+    ok &= far | VNE(a2, VS(0.0));                              /* segment */
+    vd w0z = VSEL(small0, VS(0.0), w[0]), w1z = VSEL(small1, VS(0.0), w[1]); /* deflated */
+    vd wxy = w0z + w1z;
+    vi circle = ok & ~far & VEQ(gap, VS(0.0));
+    circle &= VNE(wxy, VS(0.0)); /* the frontal circle leaves */
+    vi generic = ok & ~far & VNE(gap, VS(0.0)) & ~small0 & ~small1; /* deflation leaves */
+    ok = far | circle | generic;
+    if (!VANY(ok)) {
+        for (int l = 0; l < k; ++l)
+            KN(single_)(job, idx[l]);
+        return k;
     }
-    vd mu1 = VSEL(i1.org_lo, a2, a1) + i1.tau;      /* pole_value[origin] + tau */
-    vd mu2 = VSEL(i2.org_lo, VS(0.0), a2) + i2.tau;
-    vd tan_major = ((mu1 / l1) * (KSQRT(mu2) / l2)) / az;
-    vd tan_minor = ((mu2 / l2) * (KSQRT(mu1) / l1)) / az;
+    vd tan_major = VS(0.0), tan_minor = VS(0.0);
+    vd dl[3] = {VS(0.0), VS(0.0), VS(0.0)}, ml[3] = {VS(0.0), VS(0.0), VS(0.0)};
+    const int vectors = (want & FFE_WANT_VECTORS) != 0;
+    if (VANY(generic)) {
+        /* Generic: pole table (pole_table_init) columns and the two roots */
+        vd col0[3] = {VS(0.0), -gap, -a1}; /* diff[.][0] */
+        vd col1[3] = {gap, VS(0.0), -a2};  /* diff[.][1] */
+        vd col2[3] = {a1, a2, VS(0.0)};    /* diff[.][2] */
+        vroot i1, i2;
+        /* mu1 in (alpha2, alpha1): lo 1, hi 0, far 2, far_with_lo = (far == 2) */
+        KN(vstart_)(&i1, w, 1, 0, 2, gap, -a2, col1, col0);
+        /* mu2 in (0, alpha2): lo 2, hi 1, far 0 */
+        KN(vstart_)(&i2, w, 2, 1, 0, a2, a1, col2, col1);
+        i1.done = ~generic;
+        i2.done = ~generic;
+        while (VANY(~i1.done | ~i2.done)) {
+            KN(vstep_)(&i1, w, 1, 0, 2, 1);
+            KN(vstep_)(&i2, w, 2, 1, 0, 0);
+        }
+        vd mu1 = VSEL(i1.org_lo, a2, a1) + i1.tau; /* pole_value[origin] + tau */
+        vd mu2 = VSEL(i2.org_lo, VS(0.0), a2) + i2.tau;
+        tan_major = VSEL(generic, ((mu1 / l1) * (KSQRT(mu2) / l2)) / az, tan_major);
+        tan_minor = VSEL(generic, ((mu2 / l2) * (KSQRT(mu1) / l1)) / az, tan_minor);
+        if (vectors) {
+            /* -mu3 (S-3) and the eigenvectors (S-4), as in ffe_solve_local */
+            vd m3 = (a1 / mu1) * (a2 / mu2) * w[2];
+            vd inv_m3 = 1.0 / m3;
+            vd near = -i1.tau;
+            vd gd[3] = {x / (1.0 + a1 * inv_m3), y / (1.0 + a2 * inv_m3), z};
+            vd gm[3] = {VSEL(i1.org_lo, x * (near / (i1.pole[0] - i1.tau)), x), /* origin 0 or 1 */
+                        VSEL(i1.org_lo, y, y * (near / (i1.pole[1] - i1.tau))),
+                        z * (near / (i1.pole[2] - i1.tau))};
+            for (int q = 0; q < 3; ++q) {
+                dl[q] = VSEL(generic, gd[q], dl[q]);
+                ml[q] = VSEL(generic, gm[q], ml[q]);
+            }
+        }
+    }
+    if (VANY(circle)) {
+        /* circle (ffe_solve_local, merged poles, S-7, S-7a): two_pole_stable_root */
+        vd lz = l1 * az;
+        vd beta = (a1 - wxy) - w[2];
+        vd sq = KSQRT(beta * beta + 4.0 * a1 * w[2]);
+        vi pos = VGE(beta, VS(0.0));
+        vd root = VSEL(pos, 0.5 * (beta + sq), 0.5 * (sq - beta));
+        vd mu_pos = VSEL(VLT(root, a1), root, a1);
+        vd ratio = VSEL(pos, mu_pos / w[2], a1 / root);
+        vd tmin = VSEL(pos, mu_pos / lz, lz / root);
+        tan_major = VSEL(circle, KSQRT(ratio), tan_major);
+        tan_minor = VSEL(circle, tmin, tan_minor);
+        if (vectors) {
+            vd cd[3] = {x, y, z * (1.0 + ratio)}, cm[3] = {-y, x, VS(0.0)};
+            for (int q = 0; q < 3; ++q) {
+                dl[q] = VSEL(circle, cd[q], dl[q]);
+                ml[q] = VSEL(circle, cm[q], ml[q]);
+            }
+        }
+    }
+    if (VANY(far)) {
+        /* solve_far_field (src/secular.c, S-11) */
+        vd rho = l2 / l1, r2 = rho * rho;
+        vd s = y * y + z * z;
+        vd d2 = x * x + s, dd = KSQRT(d2);
+        vd n11 = r2 * (z * z) * (d2 / s);
+        vd n12 = r2 * (x * y) * (z * dd / s);
+        vd n22 = s + r2 * (x * y) * (x * y / s);
+        vd h = 0.5 * (n11 - n22), hyp;
+        for (int l = 0; l < LANES; ++l)
+            hyp[l] = far[l] ? hypot(h[l], n12[l]) : 1.0; /* libm's, per lane */
+        vd lambda1 = 0.5 * (n11 + n22) + hyp;
+        vd root = KSQRT(lambda1);
+        tan_major = VSEL(far, l1 * root / d2, tan_major);
+        tan_minor = VSEL(far, (l2 * (az / dd)) / root, tan_minor);
+        if (vectors) {
+            /* sym2_top_eigenvector (src/vec3.h) */
+            vi hpos = VGE(h, VS(0.0));
+            vd v0 = VSEL(hpos, h + hyp, n12), v1 = VSEL(hpos, n12, hyp - h);
+            v0 = VSEL(VEQ(v0, VS(0.0)) & VEQ(v1, VS(0.0)), VS(1.0), v0);
+            vd rs = KSQRT(s), pa = v0 / rs, qa = v1 / (dd * rs);
+            vd fm[3] = {-s * qa, z * pa + x * y * qa, -y * pa + x * z * qa};
+            vd fd[3] = {x, y, z};
+            for (int q = 0; q < 3; ++q) {
+                dl[q] = VSEL(far, fd[q], dl[q]);
+                ml[q] = VSEL(far, fm[q], ml[q]);
+            }
+        }
+    }
     /* finish_cone */
     tan_minor = VSEL(VGT(tan_minor, tan_major), tan_major, tan_minor);
     vi circular = VEQ(tan_major, tan_minor);
     vd d[3] = {VS(0.0), VS(0.0), VS(0.0)}, mj[3] = {VS(0.0), VS(0.0), VS(0.0)};
-    if (want & FFE_WANT_VECTORS) {
-        /* -mu3 (S-3) and the eigenvectors (S-4), as in ffe_solve_local */
-        vd m3 = (a1 / mu1) * (a2 / mu2) * w[2];
-        vd inv_m3 = 1.0 / m3;
-        vd dl[3] = {x / (1.0 + a1 * inv_m3), y / (1.0 + a2 * inv_m3), z};
-        vd near = -i1.tau;
-        vd ml[3] = {VSEL(i1.org_lo, x * (near / (i1.pole[0] - i1.tau)), x), /* origin 0 or 1 */
-                    VSEL(i1.org_lo, y, y * (near / (i1.pole[1] - i1.tau))),
-                    z * (near / (i1.pole[2] - i1.tau))};
+    if (vectors) {
         ok &= VIN_RANGE(VDOT(dl, dl)); /* finish_cone's vec3_norm2_in_range(dir) */
         ml[0] = VSEL(circular, VS(1.0), ml[0]); /* the canonical major */
         ml[1] = VSEL(circular, VS(0.0), ml[1]);
@@ -362,10 +440,7 @@ static KTARGET int KN(group_)(const ffe_batch_job *job, const size_t *idx, int k
     for (int l = 0; l < k; ++l) {
         size_t i = idx[l];
         if (!ok[l]) {
-            const double *ci = job->centers + 3 * i, *vx = job->axes_x + 3 * i,
-                         *vy = job->axes_y + 3 * i;
-            job->item_status[i] = ffe_front_facing_want(ci, vx, vy, job->len_x[i], job->len_y[i],
-                                                        want, &job->out[i]);
+            KN(single_)(job, i);
             ++left;
             continue;
         }

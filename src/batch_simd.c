@@ -2,7 +2,7 @@
  * The lane kernels of the batch entry and their dispatch (src/batch.c calls
  * ffe_batch_range). The kernel source is src/batch_lanes.h, compiled here
  * once per ISA with GNU C vector extensions: AVX-512 (8 lanes), AVX2 + FMA
- * (4 lanes) and portable code (2 lanes, the compiler's baseline ISA); the
+ * (4 lanes) and portable code (4 lanes, the compiler's baseline ISA); the
  * ISA is chosen at run time (__builtin_cpu_supports). Every one of them
  * gives results identical bit for bit to ffe_front_facing_want (see
  * src/batch_lanes.h; tested by tests/test_batch_simd.c on each ISA this
@@ -48,10 +48,18 @@ static void range_scalar(const ffe_batch_job *job, size_t begin, size_t end)
 #if defined(__GNUC__)
 #define FFE_BATCH_LANES_AVAILABLE 1
 
-/* portable: the baseline ISA, libm's sqrt and fma (correctly rounded) */
+/* portable: the baseline ISA, libm's sqrt and fma (correctly rounded). 4
+ * lanes: the compiler splits them into what the baseline has (GCC 12 fails
+ * with an internal error on 2-lane 64-bit masks for SSE2). The functions
+ * are static and inlined: the ABI note on vector arguments does not apply. */
+#if defined(__clang__)
+#pragma clang diagnostic ignored "-Wpsabi"
+#else
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
 static inline double lane_sqrt(double x) { return sqrt(x); }
 static inline double lane_fma(double a, double b, double c) { return fma(a, b, c); }
-#define LANES 2
+#define LANES 4
 #define KSUFFIX _portable
 #define KTARGET
 #define KSQRT(v) KCAT(vsqrt_, KSUFFIX)(v)
