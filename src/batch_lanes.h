@@ -223,6 +223,52 @@ static inline KTARGET void KN(vstep_)(vroot *it, const vd w[3], int lo, int hi, 
     it->upper = upper;
 }
 
+/* ffe_kind_solid_angle for the finite kinds (src/solid_angle.c):
+ * clamp_two_pi(cone_omega_unclamped(A, B)) on the branches of the small cone
+ * (W-6) and of the AGM (omega_agm, W-7); the lanes of the other branches
+ * (B == 0, the wedge, Carlson's R_J, an AGM not converged within its loop's
+ * bound) are set in *scalar, for the scalar function itself. */
+static inline KTARGET vd KN(vomega_)(vd A, vd B, vi lanes, vi *scalar)
+{
+    vi nz = lanes & VNE(B, VS(0.0)) & ~VGT(A, VS(0x1p+64)); /* wedge_threshold */
+    vi small = nz & VLT(A, VS(0x1p-26));                     /* small_cone_threshold */
+    vd omega = FFE_PI * A * B * (1.0 - 0.375 * (A * A + B * B));
+    vi region = nz & ~small & VLE((1.0 + A * A) * (1.0 + B * B), VS(9.0)); /* agm_region */
+    vi agm_ok = (vi)VS(0.0);
+    if (VANY(region)) {
+        vd a = KSQRT(1.0 + A * A), g = KSQRT(1.0 + B * B), pp = VS(1.0), p = VS(1.0);
+        vd q = VS(1.0), sum = VS(1.0), ag = a * g;
+        vi run = region;
+        for (int n = 0; n < 12 && VANY(run); ++n) {
+            vd eps = (pp - ag) / (pp + ag);
+            vd pn = (pp + ag) / (2.0 * p);
+            vd ppn = pn * pn;
+            vd qn = q * (0.5 * eps);
+            vd sumn = sum + qn;
+            vd an = 0.5 * (a + g);
+            vd gn = KSQRT(ag);
+            vd agn = an * gn;
+            vi term_small = VLE(VABS(qn), 0x1p-20 * sumn);                             /* agm_term_bound */
+            vi tail_small = VLE(VABS(qn) * VABS(ppn - agn), 0x1p-57 * sumn * (ppn + agn)); /* agm_tail_bound */
+            vi gap_small = VLE(an - gn, 0x1p-27 * an);                                 /* agm_gap_bound */
+            p = VSEL(run, pn, p);
+            pp = VSEL(run, ppn, pp);
+            q = VSEL(run, qn, q);
+            sum = VSEL(run, sumn, sum);
+            a = VSEL(run, an, a);
+            g = VSEL(run, gn, g);
+            ag = VSEL(run, agn, ag);
+            vi stop = run & term_small & tail_small & gap_small;
+            agm_ok |= stop;
+            run &= ~stop;
+        }
+        vd m = 0.5 * (a + g);
+        omega = VSEL(agm_ok, FFE_PI * A * B * sum / m, omega);
+    }
+    *scalar = lanes & ~(small | agm_ok);
+    return VSEL(VGT(omega, VS(FFE_TWO_PI)), VS(FFE_TWO_PI), omega); /* clamp_two_pi */
+}
+
 /* One element by the single call (a lane that left). */
 static void KN(single_)(const ffe_batch_job *job, size_t i)
 {
@@ -436,6 +482,10 @@ static KTARGET int KN(group_)(const ffe_batch_job *job, const size_t *idx, int k
                 e3[q] = ml[q]; /* e3 no longer needed: holds minor */
         }
     }
+    vd omega = VS(0.0);
+    vi omega_scalar = ok;
+    if (want & FFE_WANT_SOLID_ANGLE)
+        omega = KN(vomega_)(tan_major, tan_minor, ok, &omega_scalar);
     int left = 0;
     for (int l = 0; l < k; ++l) {
         size_t i = idx[l];
@@ -450,8 +500,9 @@ static KTARGET int KN(group_)(const ffe_batch_job *job, const size_t *idx, int k
             o->tan_major = tan_major[l];
             o->tan_minor = tan_minor[l];
         }
-        if (want & FFE_WANT_SOLID_ANGLE) /* the scalar kernel itself, per lane */
-            o->solid_angle = ffe_kind_solid_angle(o->kind, tan_major[l], tan_minor[l], NULL);
+        if (want & FFE_WANT_SOLID_ANGLE) /* the scalar function itself on its other branches */
+            o->solid_angle = omega_scalar[l] ? ffe_kind_solid_angle(o->kind, tan_major[l], tan_minor[l], NULL)
+                                             : omega[l];
         if (want & FFE_WANT_DIR)
             for (int q = 0; q < 3; ++q)
                 o->dir[q] = d[q][l];
