@@ -241,9 +241,9 @@ int main(int argc, char **argv)
             isas[nisa++] = i;
     int best = (int)ffe_batch_best_isa();
     const unsigned wants[2] = {FFE_WANT_ALL, FFE_WANT_TANGENTS | FFE_WANT_DIR};
-    const char *want_names[2] = {"ALL", "TANGENTS|DIR"};
-    printf("bench_batch: n = %zu per scene, %d rounds; ratios are medians (min-max) of per-round ratios\n",
-           n, rounds);
+    const char *want_names[2] = {"ALL", "TANGENTS+DIR"};
+    printf("bench_batch: n = %zu per scene, %d rounds; ratios are medians (min-max) of per-round ratios,\n"
+           "[ratio of the fastest rounds]; single ns is the median\n", n, rounds);
     printf("| scene | want | single ns | lanes leaving |");
     for (int k = 0; k < nisa; ++k)
         printf(" %s / single |", isa_names[isas[k]]);
@@ -265,6 +265,9 @@ int main(int argc, char **argv)
         ffe_batch_range((ffe_batch_isa)best, &job, 0, n, &left, &total);
         for (int w = 0; w < 2; ++w) {
             double single[MAXR], ratio[FFE_BATCH_NUM_ISAS][MAXR], thr[MAXR], ctl[MAXR];
+            double min_single = 1e300, min_batch[FFE_BATCH_NUM_ISAS];
+            for (int k = 0; k < FFE_BATCH_NUM_ISAS; ++k)
+                min_batch[k] = 1e300;
             time_single(&a, wants[w]); /* warm-up */
             for (int r = 0; r < rounds; ++r) {
                 double t1 = 0, t2 = 0, ts = 0, tb[FFE_BATCH_NUM_ISAS] = {0};
@@ -277,8 +280,13 @@ int main(int argc, char **argv)
                 }
                 t1 = tb[nisa - 1]; /* the best ISA is the last available one */
                 single[r] = ts;
-                for (int k = 0; k < nisa; ++k)
+                for (int k = 0; k < nisa; ++k) {
                     ratio[k][r] = tb[k] / ts;
+                    if (tb[k] < min_batch[k])
+                        min_batch[k] = tb[k];
+                }
+                if (ts < min_single)
+                    min_single = ts;
                 thr[r] = t2 / t1;
                 if (w == 0 && s == 0) {
                     double c1 = time_control(1), c2 = time_control(2);
@@ -291,7 +299,7 @@ int main(int argc, char **argv)
                    100.0 * (double)left / (double)(total ? total : 1));
             for (int k = 0; k < nisa; ++k) {
                 stats(ratio[k], rounds, st);
-                printf(" %.3f (%.3f-%.3f) |", st[0], st[1], st[2]);
+                printf(" %.3f (%.3f-%.3f) [%.3f] |", st[0], st[1], st[2], min_batch[k] / min_single);
             }
             stats(thr, rounds, st);
             printf(" %.3f (%.3f-%.3f) |", st[0], st[1], st[2]);

@@ -30,9 +30,9 @@
 /* Largest number of threads a call starts (the rest is ignored). */
 enum { BATCH_MAX_THREADS = 64 };
 
-/* Elements claimed at a time (a multiple of every lane count): about 10-50 us
+/* Elements claimed at a time (a multiple of every lane count): about 20-100 us
  * of work, so that claiming costs nothing and the tail is short. */
-enum { BATCH_CHUNK = 256 };
+enum { BATCH_CHUNK = 512 };
 
 /* Fewest elements per started thread: starting and joining a thread costs
  * about as much as this many elements in the kernel (measured by

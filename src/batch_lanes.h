@@ -6,7 +6,8 @@
  *     LANES    the number of lanes (elements per vector),
  *     KSUFFIX  the suffix of the names defined here,
  *     KTARGET  the function attribute selecting the ISA (may be empty),
- *     KSQRT(v), KFMA(a, b, c)  correctly rounded lane-wise sqrt and fma.
+ *     KSQRT(v), KFMA(a, b, c)  correctly rounded lane-wise sqrt and fma,
+ *     KSEL(m, a, b), KANY(m)  optional: the ISA's blend and any-lane test.
  *
  * Bit-identity with the single call: every lane performs exactly the
  * operations of the scalar code, in the same order, with the same constants
@@ -49,10 +50,14 @@ static inline KTARGET vd KN(vsplat_)(double x)
 }
 #define VS(x) KN(vsplat_)(x)
 
-/* m ? a : b, lane-wise (bits, exact) */
+/* m ? a : b, lane-wise (bits, exact); KSEL is the ISA's blend if it has one */
 static inline KTARGET vd KN(vsel_)(vi m, vd a, vd b)
 {
+#ifdef KSEL
+    return KSEL(m, a, b);
+#else
     return (vd)((m & (vi)a) | (~m & (vi)b));
+#endif
 }
 #define VSEL(m, a, b) KN(vsel_)(m, a, b)
 
@@ -68,6 +73,9 @@ static inline KTARGET vd KN(vabs_)(vd a)
 
 static inline KTARGET int KN(vany_)(vi m)
 {
+#ifdef KANY
+    return KANY(m);
+#endif
     long long r = 0;
     for (int l = 0; l < LANES; ++l)
         r |= m[l];
@@ -142,7 +150,10 @@ static inline KTARGET vd KN(vmodel_root_)(vd c, vd w_near, vd w_other, vd gap)
     vd b = c * gap - w_near - w_other;
     vd disc = b * b + 4.0 * c * w_near * gap;
     vd sq = VSEL(VGT(disc, VS(0.0)), KSQRT(disc), VS(0.0));
-    vd s = VSEL(VGT(b, VS(0.0)), (b + sq) / (2.0 * c), (2.0 * w_near * gap) / (sq - b));
+    /* b > 0 ? (b + sq) / (2 c) : (2 w_near gap) / (sq - b): the operands are
+     * selected, then one division (the same operation on each lane) */
+    vi bpos = VGT(b, VS(0.0));
+    vd s = VSEL(bpos, b + sq, 2.0 * w_near * gap) / VSEL(bpos, 2.0 * c, sq - b);
     s = VSEL(VGT(s, VS(0.0)), s, 0x1p-1000 * gap);
     s = VSEL(VLT(s, gap), s, gap * (1.0 - 0x1p-53));
     return s;
@@ -362,9 +373,14 @@ static KTARGET int KN(group_)(const ffe_batch_job *job, const size_t *idx, int k
         KN(vstart_)(&i2, w, 2, 1, 0, a2, a1, col2, col1);
         i1.done = ~generic;
         i2.done = ~generic;
-        while (VANY(~i1.done | ~i2.done)) {
-            KN(vstep_)(&i1, w, 1, 0, 2, 1);
-            KN(vstep_)(&i2, w, 2, 1, 0, 0);
+        for (;;) { /* the scalar loop steps each root until it is done */
+            int more1 = VANY(~i1.done), more2 = VANY(~i2.done);
+            if (!more1 && !more2)
+                break;
+            if (more1)
+                KN(vstep_)(&i1, w, 1, 0, 2, 1);
+            if (more2)
+                KN(vstep_)(&i2, w, 2, 1, 0, 0);
         }
         vd mu1 = VSEL(i1.org_lo, a2, a1) + i1.tau; /* pole_value[origin] + tau */
         vd mu2 = VSEL(i2.org_lo, VS(0.0), a2) + i2.tau;
@@ -393,8 +409,8 @@ static KTARGET int KN(group_)(const ffe_batch_job *job, const size_t *idx, int k
         vi pos = VGE(beta, VS(0.0));
         vd root = VSEL(pos, 0.5 * (beta + sq), 0.5 * (sq - beta));
         vd mu_pos = VSEL(VLT(root, a1), root, a1);
-        vd ratio = VSEL(pos, mu_pos / w[2], a1 / root);
-        vd tmin = VSEL(pos, mu_pos / lz, lz / root);
+        vd ratio = VSEL(pos, mu_pos, a1) / VSEL(pos, w[2], root); /* operands selected */
+        vd tmin = VSEL(pos, mu_pos, lz) / VSEL(pos, lz, root);
         tan_major = VSEL(circle, KSQRT(ratio), tan_major);
         tan_minor = VSEL(circle, tmin, tan_minor);
         if (vectors) {
@@ -517,27 +533,32 @@ static KTARGET int KN(group_)(const ffe_batch_job *job, const size_t *idx, int k
 }
 
 /* ffe_batch_range for this ISA: culling per element (as the scalar loop),
- * then groups of LANES elements through the kernel. */
+ * then groups of LANES elements through the kernel, grouped by the path
+ * batch_path_hint predicts (a group pays for the paths of all its lanes:
+ * the far field and circles are much cheaper than the iteration). The
+ * grouping is scheduling only: each lane's result depends on its own inputs. */
 static KTARGET void KN(range_)(const ffe_batch_job *job, size_t begin, size_t end,
                                size_t *lanes_left, size_t *lanes_total)
 {
-    size_t idx[LANES];
-    int k = 0;
+    size_t idx[BATCH_PATHS][LANES];
+    int k[BATCH_PATHS] = {0};
     size_t left = 0, total = 0;
     for (size_t i = begin; i < end; ++i) {
         if (batch_culled(job, i))
             continue;
-        idx[k++] = i;
-        if (k == LANES) {
-            left += (size_t)KN(group_)(job, idx, k);
-            total += (size_t)k;
-            k = 0;
+        int h = batch_path_hint(job, i);
+        idx[h][k[h]++] = i;
+        if (k[h] == LANES) {
+            left += (size_t)KN(group_)(job, idx[h], LANES);
+            total += LANES;
+            k[h] = 0;
         }
     }
-    if (k > 0) {
-        left += (size_t)KN(group_)(job, idx, k);
-        total += (size_t)k;
-    }
+    for (int h = 0; h < BATCH_PATHS; ++h)
+        if (k[h] > 0) {
+            left += (size_t)KN(group_)(job, idx[h], k[h]);
+            total += (size_t)k[h];
+        }
     if (lanes_left)
         *lanes_left += left;
     if (lanes_total)

@@ -1,7 +1,7 @@
 /*
  * The lane kernels of the batch entry and their dispatch (src/batch.c calls
  * ffe_batch_range). The kernel source is src/batch_lanes.h, compiled here
- * once per ISA with GNU C vector extensions: AVX-512 (8 lanes), AVX2 + FMA
+ * once per ISA with GNU C vector extensions: AVX-512 F+DQ (8 lanes), AVX2 + FMA
  * (4 lanes) and portable code (4 lanes, the compiler's baseline ISA); the
  * ISA is chosen at run time (__builtin_cpu_supports). Every one of them
  * gives results identical bit for bit to ffe_front_facing_want (see
@@ -31,6 +31,24 @@ static int batch_culled(const ffe_batch_job *job, size_t i)
         return 1;
     }
     return 0;
+}
+
+/* The path an element will probably take in the kernel, from a few
+ * operations on its inputs: 0 the secular iteration, 1 a circle (merged
+ * poles), 2 the far field (its larger half-length below about 2^-30 of the
+ * scene's scale, as in ffe_solve_local). Only used to group lanes; a wrong
+ * guess costs time, never a bit of the result. */
+enum { BATCH_PATHS = 3 };
+static int batch_path_hint(const ffe_batch_job *job, size_t i)
+{
+    const double *c = job->centers + 3 * i;
+    double lx = job->len_x[i], ly = job->len_y[i];
+    double l1 = lx > ly ? lx : ly;
+    double m = fabs(c[0]) > fabs(c[1]) ? fabs(c[0]) : fabs(c[1]);
+    m = m > fabs(c[2]) ? m : fabs(c[2]);
+    if (l1 <= 0x1p-31 * m)
+        return 2;
+    return lx == ly ? 1 : 0;
 }
 
 /* The reference: one single call per element. */
@@ -95,20 +113,29 @@ static inline vd_lanes_portable vfma__portable(vd_lanes_portable a, vd_lanes_por
 #define KTARGET __attribute__((target("avx2,fma")))
 #define KSQRT(v) ((vd)_mm256_sqrt_pd((__m256d)(v)))
 #define KFMA(a, b, c) ((vd)_mm256_fmadd_pd((__m256d)(a), (__m256d)(b), (__m256d)(c)))
+#define KSEL(m, a, b) ((vd)_mm256_blendv_pd((__m256d)(b), (__m256d)(a), (__m256d)(m)))
+#define KANY(m) (_mm256_movemask_pd((__m256d)(m)) != 0)
 #include "batch_lanes.h"
+#undef KSEL
+#undef KANY
 #undef LANES
 #undef KSUFFIX
 #undef KTARGET
 #undef KSQRT
 #undef KFMA
 
-/* AVX-512F: 8 lanes in zmm registers */
+/* AVX-512F + DQ: 8 lanes in zmm registers */
 #define LANES 8
 #define KSUFFIX _avx512
-#define KTARGET __attribute__((target("avx512f,avx2,fma")))
+#define KTARGET __attribute__((target("avx512f,avx512dq,avx2,fma")))
 #define KSQRT(v) ((vd)_mm512_sqrt_pd((__m512d)(v)))
 #define KFMA(a, b, c) ((vd)_mm512_fmadd_pd((__m512d)(a), (__m512d)(b), (__m512d)(c)))
+#define KSEL(m, a, b) \
+    ((vd)_mm512_mask_blend_pd(_mm512_movepi64_mask((__m512i)(m)), (__m512d)(b), (__m512d)(a)))
+#define KANY(m) (_mm512_movepi64_mask((__m512i)(m)) != 0)
 #include "batch_lanes.h"
+#undef KSEL
+#undef KANY
 #undef LANES
 #undef KSUFFIX
 #undef KTARGET
@@ -131,7 +158,8 @@ int ffe_batch_isa_available(ffe_batch_isa isa)
 #endif
     case FFE_BATCH_ISA_AVX512:
 #ifdef FFE_BATCH_X86
-        return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx2")
+        return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq")
+               && __builtin_cpu_supports("avx2")
                && __builtin_cpu_supports("fma");
 #else
         return 0;
