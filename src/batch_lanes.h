@@ -6,8 +6,13 @@
  *     LANES    the number of lanes (elements per vector),
  *     KSUFFIX  the suffix of the names defined here,
  *     KTARGET  the function attribute selecting the ISA (may be empty),
- *     KSQRT(v), KFMA(a, b, c)  correctly rounded lane-wise sqrt and fma,
- *     KSEL(m, a, b), KANY(m)  optional: the ISA's blend and any-lane test.
+ *     KHW      optional: the ISA's vector of doubles, KHW_LANES lanes; a lane
+ *              vector is then KPARTS = LANES / KHW_LANES of them (independent
+ *              dependency chains for the out-of-order core), with
+ *              KHW_SQRT(h), KHW_FMA(a, b, c)  correctly rounded sqrt and fma,
+ *              KHW_SEL(m, a, b)  the blend m ? a : b (m all ones or zeros),
+ *              KHW_ANY(m)  whether any lane of the mask m is set.
+ *     Without KHW: libm's sqrt and fma per lane, bitwise selects.
  *
  * Bit-identity with the single call: every lane performs exactly the
  * operations of the scalar code, in the same order, with the same constants
@@ -50,16 +55,86 @@ static inline KTARGET vd KN(vsplat_)(double x)
 }
 #define VS(x) KN(vsplat_)(x)
 
-/* m ? a : b, lane-wise (bits, exact); KSEL is the ISA's blend if it has one */
+#ifdef KHW
+#define KPARTS (LANES / KHW_LANES)
+typedef union KN(vparts_) {
+    vd v;
+    vi m;
+    KHW h[KPARTS];
+} KN(vparts_);
+#define vparts KN(vparts_)
+
+static inline KTARGET vd KN(vsqrt_)(vd a)
+{
+    vparts u;
+    u.v = a;
+    for (int i = 0; i < KPARTS; ++i)
+        u.h[i] = KHW_SQRT(u.h[i]);
+    return u.v;
+}
+
+static inline KTARGET vd KN(vfma_)(vd a, vd b, vd c)
+{
+    vparts ua, ub, uc;
+    ua.v = a; ub.v = b; uc.v = c;
+    for (int i = 0; i < KPARTS; ++i)
+        ua.h[i] = KHW_FMA(ua.h[i], ub.h[i], uc.h[i]);
+    return ua.v;
+}
+
+/* m ? a : b, lane-wise (bits, exact) */
 static inline KTARGET vd KN(vsel_)(vi m, vd a, vd b)
 {
-#ifdef KSEL
-    return KSEL(m, a, b);
-#else
-    return (vd)((m & (vi)a) | (~m & (vi)b));
-#endif
+    vparts um, ua, ub;
+    um.m = m; ua.v = a; ub.v = b;
+    for (int i = 0; i < KPARTS; ++i)
+        ua.h[i] = KHW_SEL(um.h[i], ua.h[i], ub.h[i]);
+    return ua.v;
 }
+
+static inline KTARGET int KN(vany_)(vi m)
+{
+    vparts um;
+    um.m = m;
+    int r = 0;
+    for (int i = 0; i < KPARTS; ++i)
+        r |= KHW_ANY(um.h[i]);
+    return r;
+}
+#else
+/* libm's sqrt and fma are correctly rounded */
+static inline KTARGET vd KN(vsqrt_)(vd a)
+{
+    for (int l = 0; l < LANES; ++l)
+        a[l] = sqrt(a[l]);
+    return a;
+}
+
+static inline KTARGET vd KN(vfma_)(vd a, vd b, vd c)
+{
+    for (int l = 0; l < LANES; ++l)
+        a[l] = fma(a[l], b[l], c[l]);
+    return a;
+}
+
+/* m ? a : b, lane-wise (bits, exact) */
+static inline KTARGET vd KN(vsel_)(vi m, vd a, vd b)
+{
+    return (vd)((m & (vi)a) | (~m & (vi)b));
+}
+
+static inline KTARGET int KN(vany_)(vi m)
+{
+    long long r = 0;
+    for (int l = 0; l < LANES; ++l)
+        r |= m[l];
+    return r != 0;
+}
+#endif
+#define KSQRT(v) KN(vsqrt_)(v)
+#define KFMA(a, b, c) KN(vfma_)(a, b, c)
 #define VSEL(m, a, b) KN(vsel_)(m, a, b)
+#define VANY(m) KN(vany_)(m)
 
 /* fabs */
 static inline KTARGET vd KN(vabs_)(vd a)
@@ -70,18 +145,6 @@ static inline KTARGET vd KN(vabs_)(vd a)
 
 /* vec3_max2 (src/vec3.h): a > b ? a : b */
 #define VMAX2(a, b) VSEL(VGT(a, b), a, b)
-
-static inline KTARGET int KN(vany_)(vi m)
-{
-#ifdef KANY
-    return KANY(m);
-#endif
-    long long r = 0;
-    for (int l = 0; l < LANES; ++l)
-        r |= m[l];
-    return r != 0;
-}
-#define VANY(m) KN(vany_)(m)
 
 /* eft_two_sum (src/eft.h, EFT-1) */
 static inline KTARGET vd KN(vtwo_sum_)(vd a, vd b, vd *e)
@@ -211,6 +274,8 @@ static inline KTARGET void KN(vstep_)(vroot *it, const vd w[3], int lo, int hi, 
     vi capped = go & (vi)(it->steps >= 80); /* SECULAR_MAX_ITERATIONS */
     go &= ~capped;
     it->done |= active & (converged | capped);
+    if (!VANY(go))
+        return; /* every lane converged or stopped: no model step */
     vi fpos = VGT(f, VS(0.0));
     vd lower = VSEL(go & fpos, tau, it->lower);
     vd upper = VSEL(go & ~fpos, tau, it->upper);
@@ -568,6 +633,10 @@ static KTARGET void KN(range_)(const ffe_batch_job *job, size_t begin, size_t en
 #undef vd
 #undef vi
 #undef vroot
+#undef vparts
+#undef KPARTS
+#undef KSQRT
+#undef KFMA
 #undef VS
 #undef VSEL
 #undef VABS

@@ -75,72 +75,68 @@ static void range_scalar(const ffe_batch_job *job, size_t begin, size_t end)
 #else
 #pragma GCC diagnostic ignored "-Wpsabi"
 #endif
-static inline double lane_sqrt(double x) { return sqrt(x); }
-static inline double lane_fma(double a, double b, double c) { return fma(a, b, c); }
 #define LANES 4
 #define KSUFFIX _portable
 #define KTARGET
-#define KSQRT(v) KCAT(vsqrt_, KSUFFIX)(v)
-#define KFMA(a, b, c) KCAT(vfma_, KSUFFIX)(a, b, c)
-typedef double vd_lanes_portable __attribute__((vector_size(8 * LANES)));
-static inline vd_lanes_portable vsqrt__portable(vd_lanes_portable v)
-{
-    for (int l = 0; l < LANES; ++l)
-        v[l] = lane_sqrt(v[l]);
-    return v;
-}
-static inline vd_lanes_portable vfma__portable(vd_lanes_portable a, vd_lanes_portable b,
-                                               vd_lanes_portable c)
-{
-    for (int l = 0; l < LANES; ++l)
-        a[l] = lane_fma(a[l], b[l], c[l]);
-    return a;
-}
 #include "batch_lanes.h"
 #undef LANES
 #undef KSUFFIX
 #undef KTARGET
-#undef KSQRT
-#undef KFMA
 
 #if defined(__x86_64__) || defined(__i386__)
 #define FFE_BATCH_X86 1
 #include <immintrin.h>
 
-/* AVX2 + FMA: 4 lanes in ymm registers */
-#define LANES 4
+/* Hardware vectors per lane vector. 2 would give the out-of-order core two
+ * independent chains, but GCC 12 lowers the 128-byte generic vectors through
+ * memory: 2.9x slower than 1 (bench/bench_batch.c). The kernel is bound by
+ * the throughput of division and square root (about 70 and 22 per element on
+ * the generic scene), which wider vectors do not change. */
+#ifndef KPARTS_X86
+#define KPARTS_X86 1
+#endif
+
+/* AVX2 + FMA: ymm registers, 4 lanes each */
+#define KHW __m256d
+#define KHW_LANES 4
+#define LANES (4 * KPARTS_X86)
 #define KSUFFIX _avx2
 #define KTARGET __attribute__((target("avx2,fma")))
-#define KSQRT(v) ((vd)_mm256_sqrt_pd((__m256d)(v)))
-#define KFMA(a, b, c) ((vd)_mm256_fmadd_pd((__m256d)(a), (__m256d)(b), (__m256d)(c)))
-#define KSEL(m, a, b) ((vd)_mm256_blendv_pd((__m256d)(b), (__m256d)(a), (__m256d)(m)))
-#define KANY(m) (_mm256_movemask_pd((__m256d)(m)) != 0)
+#define KHW_SQRT(h) _mm256_sqrt_pd(h)
+#define KHW_FMA(a, b, c) _mm256_fmadd_pd(a, b, c)
+#define KHW_SEL(m, a, b) _mm256_blendv_pd(b, a, m)
+#define KHW_ANY(m) (_mm256_movemask_pd(m) != 0)
 #include "batch_lanes.h"
-#undef KSEL
-#undef KANY
+#undef KHW
+#undef KHW_LANES
 #undef LANES
 #undef KSUFFIX
 #undef KTARGET
-#undef KSQRT
-#undef KFMA
+#undef KHW_SQRT
+#undef KHW_FMA
+#undef KHW_SEL
+#undef KHW_ANY
 
-/* AVX-512F + DQ: 8 lanes in zmm registers */
-#define LANES 8
+/* AVX-512 F + DQ: zmm registers, 8 lanes each */
+#define KHW __m512d
+#define KHW_LANES 8
+#define LANES (8 * KPARTS_X86)
 #define KSUFFIX _avx512
 #define KTARGET __attribute__((target("avx512f,avx512dq,avx2,fma")))
-#define KSQRT(v) ((vd)_mm512_sqrt_pd((__m512d)(v)))
-#define KFMA(a, b, c) ((vd)_mm512_fmadd_pd((__m512d)(a), (__m512d)(b), (__m512d)(c)))
-#define KSEL(m, a, b) \
-    ((vd)_mm512_mask_blend_pd(_mm512_movepi64_mask((__m512i)(m)), (__m512d)(b), (__m512d)(a)))
-#define KANY(m) (_mm512_movepi64_mask((__m512i)(m)) != 0)
+#define KHW_SQRT(h) _mm512_sqrt_pd(h)
+#define KHW_FMA(a, b, c) _mm512_fmadd_pd(a, b, c)
+#define KHW_SEL(m, a, b) _mm512_mask_blend_pd(_mm512_movepi64_mask((__m512i)(m)), b, a)
+#define KHW_ANY(m) (_mm512_movepi64_mask((__m512i)(m)) != 0)
 #include "batch_lanes.h"
-#undef KSEL
-#undef KANY
+#undef KHW
+#undef KHW_LANES
 #undef LANES
 #undef KSUFFIX
 #undef KTARGET
-#undef KSQRT
-#undef KFMA
+#undef KHW_SQRT
+#undef KHW_FMA
+#undef KHW_SEL
+#undef KHW_ANY
 #endif
 #endif
 
