@@ -163,8 +163,39 @@ static inline KTARGET vd KN(vtwo_prod_)(vd a, vd b, vd *e)
     return p;
 }
 
-/* accurate_dot3 (src/ffe.c), stage 1 (EFT-5); the lanes whose filter fails
- * (the exact stage) are cleared from *ok. */
+/* eft_accurate_sum (src/eft.h, EFT-4) of t[0..n-1] on the lanes of `lanes`
+ * (t is overwritten). A lane stops where the scalar loop breaks, or when a
+ * pass leaves its terms unchanged bit for bit: the pass is a function of the
+ * terms alone, so every later pass would leave them so too and the scalar
+ * loop ends (at its pass cap) with the same terms. */
+static KTARGET vd KN(vaccurate_sum_)(vd *t, int n, vi lanes)
+{
+    vi run = lanes;
+    for (int pass = 0; pass < 40 && VANY(run); ++pass) {
+        vd rest = VS(0.0);
+        vi same = run;
+        vd prev = t[0];
+        for (int i = 1; i < n; ++i) {
+            vd e;
+            vd ti = KN(vtwo_sum_)(prev, t[i], &e);
+            same &= VEQ((vi)e, (vi)t[i - 1]) & VEQ((vi)ti, (vi)t[i]);
+            t[i - 1] = VSEL(run, e, t[i - 1]);
+            prev = ti;
+            t[i] = VSEL(run, ti, t[i]);
+        }
+        for (int i = 0; i < n - 1; ++i)
+            rest += VABS(t[i]);
+        vi stop = VLE(rest, 0x1p-55 * VABS(t[n - 1])) | VEQ(rest, VS(0.0));
+        run &= ~(stop | same);
+    }
+    vd s = VS(0.0);
+    for (int i = 0; i < n - 1; ++i)
+        s += t[i];
+    return t[n - 1] + s;
+}
+
+/* accurate_dot3 (src/ffe.c): stage 1 (EFT-5), and the exact sum (EFT-2,
+ * EFT-4) on the lanes whose filter fails. */
 static inline KTARGET vd KN(vdot3_)(const vd a[3], const vd b[3], vi *ok)
 {
     vd e0, e1, e2, q1, q2;
@@ -175,11 +206,16 @@ static inline KTARGET vd KN(vdot3_)(const vd a[3], const vd b[3], vi *ok)
     s = KN(vtwo_sum_)(s, p2, &q2);
     vd res = s + (((e0 + e1) + e2) + (q1 + q2));
     vd mag = (VABS(p0) + VABS(p1)) + VABS(p2);
-    *ok &= VLE(0x1p-98 * mag, 0x1p-56 * VABS(res)); /* dot_filter, accept_ratio */
+    vi exact = *ok & ~VLE(0x1p-98 * mag, 0x1p-56 * VABS(res)); /* dot_filter, accept_ratio */
+    if (VANY(exact)) {
+        vd t[6] = {p0, e0, p1, e1, p2, e2};
+        res = VSEL(exact, KN(vaccurate_sum_)(t, 6, exact), res);
+    }
     return res;
 }
 
-/* ffe_accurate_det3 (src/ffe.c), stage 1 (EFT-5); lanes needing stage 2 leave. */
+/* ffe_accurate_det3 (src/ffe.c): stage 1 (EFT-5), and stage 2 (24 exact
+ * terms, EFT-3, EFT-4) on the lanes whose filter fails. */
 static inline KTARGET vd KN(vdet3_)(const vd c[3], const vd u[3], const vd v[3], vi *ok)
 {
     vd res_hi = VS(0.0), res_err = VS(0.0), small = VS(0.0), mag = VS(0.0);
@@ -197,7 +233,24 @@ static inline KTARGET vd KN(vdet3_)(const vd c[3], const vd u[3], const vd v[3],
         mag += VABS(c[i]) * (VABS(ph) + VABS(qh));
     }
     vd res = res_hi + (res_err + small);
-    *ok &= VLE(0x1p-97 * mag, 0x1p-56 * VABS(res)); /* det_filter, accept_ratio */
+    vi exact = *ok & ~VLE(0x1p-97 * mag, 0x1p-56 * VABS(res)); /* det_filter, accept_ratio */
+    if (VANY(exact)) {
+        vd t[24];
+        int n = 0;
+        for (int i = 0; i < 3; ++i) {
+            int j = (i + 1) % 3, k = (i + 2) % 3;
+            vd q4[4]; /* eft_det2(u[j], v[k], u[k], v[j], q4) */
+            q4[0] = KN(vtwo_prod_)(u[j], v[k], &q4[1]);
+            q4[2] = KN(vtwo_prod_)(u[k], v[j], &q4[3]);
+            q4[2] = -q4[2];
+            q4[3] = -q4[3];
+            for (int m = 0; m < 4; ++m) {
+                t[n] = KN(vtwo_prod_)(c[i], q4[m], &t[n + 1]);
+                n += 2;
+            }
+        }
+        res = VSEL(exact, KN(vaccurate_sum_)(t, 24, exact), res);
+    }
     return res;
 }
 
