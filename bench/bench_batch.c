@@ -159,6 +159,11 @@ static double time_control(int threads)
     return now() - t0;
 }
 
+static void *nothing(void *arg)
+{
+    return arg;
+}
+
 static int cmp(const void *x, const void *y)
 {
     double a = *(const double *)x, b = *(const double *)y;
@@ -338,6 +343,19 @@ int main(int argc, char **argv)
         }
         stats(rr, reps, st);
         printf("  n = %5zu: %.3f (%.3f-%.3f)\n", sizes[z], st[0], st[1], st[2]);
+    }
+    /* what a thread costs: create + join of a thread that does nothing */
+    {
+        double tt[MAXR], st[3];
+        for (int r = 0; r < MAXR; ++r) {
+            pthread_t id;
+            double t0 = now();
+            pthread_create(&id, NULL, nothing, NULL);
+            pthread_join(id, NULL);
+            tt[r] = 1e6 * (now() - t0);
+        }
+        stats(tt, MAXR, st);
+        printf("thread create + join: %.1f us median (%.1f-%.1f)\n", st[0], st[1], st[2]);
     }
     printf("(checksum %g)\n", sink);
     return 0;

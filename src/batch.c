@@ -34,10 +34,11 @@ enum { BATCH_MAX_THREADS = 64 };
  * of work, so that claiming costs nothing and the tail is short. */
 enum { BATCH_CHUNK = 512 };
 
-/* Fewest elements per started thread: starting and joining a thread costs
- * about as much as this many elements in the kernel (measured by
- * bench/bench_batch.c, README "Batch"). */
-enum { BATCH_MIN_PER_THREAD = 2048 };
+/* Fewest elements per started thread. Creating and joining a thread was
+ * measured at 9 us (median; bench/bench_batch.c), about 100 elements of the
+ * kernel (about 0.1 us each on the generic scene): with 1024 per thread the
+ * start-up stays under about 10% and each thread claims at least two chunks. */
+enum { BATCH_MIN_PER_THREAD = 1024 };
 
 typedef struct batch_shared {
     const ffe_batch_job *job;
@@ -115,6 +116,6 @@ ffe_status ffe_front_facing_batch(size_t n, const double *centers, const double 
                                   const double *len_y, const ffe_batch_options *options,
                                   ffe_cone *out, ffe_status *item_status)
 {
-    return ffe_batch_with_isa(ffe_batch_best_isa(), BATCH_MIN_PER_THREAD, n, centers, axes_x, axes_y, len_x, len_y,
-                              options, out, item_status);
+    return ffe_batch_with_isa(ffe_batch_best_isa(), BATCH_MIN_PER_THREAD, n, centers, axes_x,
+                              axes_y, len_x, len_y, options, out, item_status);
 }
