@@ -29,6 +29,9 @@
  * of every lane with the single call, on every available ISA).
  */
 
+/* every helper taking or returning vectors is inlined (no vector ABI) */
+#define KINLINE static inline __attribute__((always_inline)) KTARGET
+
 #define KCAT2(a, b) a##b
 #define KCAT(a, b) KCAT2(a, b)
 #define KN(name) KCAT(name, KSUFFIX)
@@ -46,7 +49,7 @@ typedef long long KN(vi_) __attribute__((vector_size(8 * LANES)));
 #define VEQ(a, b) ((vi)((a) == (b)))
 #define VNE(a, b) ((vi)((a) != (b)))
 
-static inline KTARGET vd KN(vsplat_)(double x)
+KINLINE vd KN(vsplat_)(double x)
 {
     vd v;
     for (int l = 0; l < LANES; ++l)
@@ -64,7 +67,7 @@ typedef union KN(vparts_) {
 } KN(vparts_);
 #define vparts KN(vparts_)
 
-static inline KTARGET vd KN(vsqrt_)(vd a)
+KINLINE vd KN(vsqrt_)(vd a)
 {
     vparts u;
     u.v = a;
@@ -73,7 +76,7 @@ static inline KTARGET vd KN(vsqrt_)(vd a)
     return u.v;
 }
 
-static inline KTARGET vd KN(vfma_)(vd a, vd b, vd c)
+KINLINE vd KN(vfma_)(vd a, vd b, vd c)
 {
     vparts ua, ub, uc;
     ua.v = a; ub.v = b; uc.v = c;
@@ -83,7 +86,7 @@ static inline KTARGET vd KN(vfma_)(vd a, vd b, vd c)
 }
 
 /* m ? a : b, lane-wise (bits, exact) */
-static inline KTARGET vd KN(vsel_)(vi m, vd a, vd b)
+KINLINE vd KN(vsel_)(vi m, vd a, vd b)
 {
     vparts um, ua, ub;
     um.m = m; ua.v = a; ub.v = b;
@@ -92,7 +95,7 @@ static inline KTARGET vd KN(vsel_)(vi m, vd a, vd b)
     return ua.v;
 }
 
-static inline KTARGET int KN(vany_)(vi m)
+KINLINE int KN(vany_)(vi m)
 {
     vparts um;
     um.m = m;
@@ -103,14 +106,14 @@ static inline KTARGET int KN(vany_)(vi m)
 }
 #else
 /* libm's sqrt and fma are correctly rounded */
-static inline KTARGET vd KN(vsqrt_)(vd a)
+KINLINE vd KN(vsqrt_)(vd a)
 {
     for (int l = 0; l < LANES; ++l)
         a[l] = sqrt(a[l]);
     return a;
 }
 
-static inline KTARGET vd KN(vfma_)(vd a, vd b, vd c)
+KINLINE vd KN(vfma_)(vd a, vd b, vd c)
 {
     for (int l = 0; l < LANES; ++l)
         a[l] = fma(a[l], b[l], c[l]);
@@ -118,12 +121,12 @@ static inline KTARGET vd KN(vfma_)(vd a, vd b, vd c)
 }
 
 /* m ? a : b, lane-wise (bits, exact) */
-static inline KTARGET vd KN(vsel_)(vi m, vd a, vd b)
+KINLINE vd KN(vsel_)(vi m, vd a, vd b)
 {
     return (vd)((m & (vi)a) | (~m & (vi)b));
 }
 
-static inline KTARGET int KN(vany_)(vi m)
+KINLINE int KN(vany_)(vi m)
 {
     long long r = 0;
     for (int l = 0; l < LANES; ++l)
@@ -137,7 +140,7 @@ static inline KTARGET int KN(vany_)(vi m)
 #define VANY(m) KN(vany_)(m)
 
 /* fabs */
-static inline KTARGET vd KN(vabs_)(vd a)
+KINLINE vd KN(vabs_)(vd a)
 {
     return (vd)((vi)a & 0x7fffffffffffffffLL); /* clears the sign bit only */
 }
@@ -147,7 +150,7 @@ static inline KTARGET vd KN(vabs_)(vd a)
 #define VMAX2(a, b) VSEL(VGT(a, b), a, b)
 
 /* eft_two_sum (src/eft.h, EFT-1) */
-static inline KTARGET vd KN(vtwo_sum_)(vd a, vd b, vd *e)
+KINLINE vd KN(vtwo_sum_)(vd a, vd b, vd *e)
 {
     vd s = a + b;
     vd bb = s - a;
@@ -156,11 +159,19 @@ static inline KTARGET vd KN(vtwo_sum_)(vd a, vd b, vd *e)
 }
 
 /* eft_two_prod (src/eft.h, EFT-2) */
-static inline KTARGET vd KN(vtwo_prod_)(vd a, vd b, vd *e)
+KINLINE vd KN(vtwo_prod_)(vd a, vd b, vd *e)
 {
     vd p = a * b;
     *e = KFMA(a, b, -p);
     return p;
+}
+
+/* a and b have the same bits (with double compares only: the xor of their
+ * bits is +0 exactly when it compares equal to 0 and its sign bit is clear) */
+KINLINE vi KN(vsame_)(vd a, vd b)
+{
+    vd x = (vd)((vi)a ^ (vi)b);
+    return VEQ(x, VS(0.0)) & VEQ((vd)((vi)x | (vi)VS(1.0)), VS(1.0));
 }
 
 /* eft_accurate_sum (src/eft.h, EFT-4) of t[0..n-1] on the lanes of `lanes`
@@ -168,7 +179,7 @@ static inline KTARGET vd KN(vtwo_prod_)(vd a, vd b, vd *e)
  * pass leaves its terms unchanged bit for bit: the pass is a function of the
  * terms alone, so every later pass would leave them so too and the scalar
  * loop ends (at its pass cap) with the same terms. */
-static KTARGET vd KN(vaccurate_sum_)(vd *t, int n, vi lanes)
+KINLINE vd KN(vaccurate_sum_)(vd *t, int n, vi lanes)
 {
     vi run = lanes;
     for (int pass = 0; pass < 40 && VANY(run); ++pass) {
@@ -178,7 +189,7 @@ static KTARGET vd KN(vaccurate_sum_)(vd *t, int n, vi lanes)
         for (int i = 1; i < n; ++i) {
             vd e;
             vd ti = KN(vtwo_sum_)(prev, t[i], &e);
-            same &= VEQ((vi)e, (vi)t[i - 1]) & VEQ((vi)ti, (vi)t[i]);
+            same &= KN(vsame_)(e, t[i - 1]) & KN(vsame_)(ti, t[i]);
             t[i - 1] = VSEL(run, e, t[i - 1]);
             prev = ti;
             t[i] = VSEL(run, ti, t[i]);
@@ -196,7 +207,7 @@ static KTARGET vd KN(vaccurate_sum_)(vd *t, int n, vi lanes)
 
 /* accurate_dot3 (src/ffe.c): stage 1 (EFT-5), and the exact sum (EFT-2,
  * EFT-4) on the lanes whose filter fails. */
-static inline KTARGET vd KN(vdot3_)(const vd a[3], const vd b[3], vi *ok)
+KINLINE vd KN(vdot3_)(const vd a[3], const vd b[3], vi *ok)
 {
     vd e0, e1, e2, q1, q2;
     vd p0 = KN(vtwo_prod_)(a[0], b[0], &e0);
@@ -216,7 +227,7 @@ static inline KTARGET vd KN(vdot3_)(const vd a[3], const vd b[3], vi *ok)
 
 /* ffe_accurate_det3 (src/ffe.c): stage 1 (EFT-5), and stage 2 (24 exact
  * terms, EFT-3, EFT-4) on the lanes whose filter fails. */
-static inline KTARGET vd KN(vdet3_)(const vd c[3], const vd u[3], const vd v[3], vi *ok)
+KINLINE vd KN(vdet3_)(const vd c[3], const vd u[3], const vd v[3], vi *ok)
 {
     vd res_hi = VS(0.0), res_err = VS(0.0), small = VS(0.0), mag = VS(0.0);
     for (int i = 0; i < 3; ++i) {
@@ -261,7 +272,7 @@ static inline KTARGET vd KN(vdet3_)(const vd c[3], const vd u[3], const vd v[3],
 #define VIN_RANGE(s) (VGE(s, VS(0x1p-1000)) & VLE(s, VS(0x1p+1000)))
 
 /* two_pole_model_root (src/secular.c, S-5), both branches and selects */
-static inline KTARGET vd KN(vmodel_root_)(vd c, vd w_near, vd w_other, vd gap)
+KINLINE vd KN(vmodel_root_)(vd c, vd w_near, vd w_other, vd gap)
 {
     vd b = c * gap - w_near - w_other;
     vd disc = b * b + 4.0 * c * w_near * gap;
@@ -279,14 +290,14 @@ static inline KTARGET vd KN(vmodel_root_)(vd c, vd w_near, vd w_other, vd gap)
  * far_with_lo are the same for every lane (constants of the root), origin is
  * per lane: org_lo = (origin == lo). */
 typedef struct KN(vroot_) {
-    vd pole[3], tau, lower, upper, gap;
-    vi org_lo, done, steps;
+    vd pole[3], tau, lower, upper, gap, steps;
+    vi org_lo, done;
 } KN(vroot_);
 #define vroot KN(vroot_)
 
 /* secular_start (src/secular.c): diff_far_lo = pt.diff[far][lo], pole_if_lo
  * and pole_if_hi the columns diff[.][lo] and diff[.][hi] of the pole table. */
-static inline KTARGET void KN(vstart_)(vroot *it, const vd w[3], int lo, int hi, int far, vd gap,
+KINLINE void KN(vstart_)(vroot *it, const vd w[3], int lo, int hi, int far, vd gap,
                                       vd diff_far_lo, const vd pole_if_lo[3],
                                       const vd pole_if_hi[3])
 {
@@ -305,11 +316,11 @@ static inline KTARGET void KN(vstart_)(vroot *it, const vd w[3], int lo, int hi,
     it->lower = VSEL(org_lo, VS(0.0), -gap);
     it->upper = VSEL(org_lo, gap, VS(0.0));
     it->org_lo = org_lo;
-    it->steps = (vi)VS(0.0);
+    it->steps = VS(0.0);
 }
 
 /* secular_step (src/secular.c) on the lanes not done */
-static inline KTARGET void KN(vstep_)(vroot *it, const vd w[3], int lo, int hi, int far,
+KINLINE void KN(vstep_)(vroot *it, const vd w[3], int lo, int hi, int far,
                                      int far_with_lo)
 {
     vd tau = it->tau, u[3], r[3], t[3];
@@ -323,8 +334,8 @@ static inline KTARGET void KN(vstep_)(vroot *it, const vd w[3], int lo, int hi, 
     vi active = ~it->done;
     vi converged = VLE(VABS(f), 0x1.4p-51 * (1.0 + abs_sum)); /* secular_residual_bound */
     vi go = active & ~converged;
-    it->steps -= go; /* ++steps on the lanes that did not converge */
-    vi capped = go & (vi)(it->steps >= 80); /* SECULAR_MAX_ITERATIONS */
+    it->steps += VSEL(go, VS(1.0), VS(0.0)); /* ++steps on the lanes that did not converge */
+    vi capped = go & VGE(it->steps, VS(80.0)); /* SECULAR_MAX_ITERATIONS */
     go &= ~capped;
     it->done |= active & (converged | capped);
     if (!VANY(go))
@@ -357,7 +368,7 @@ static inline KTARGET void KN(vstep_)(vroot *it, const vd w[3], int lo, int hi, 
  * (W-6) and of the AGM (omega_agm, W-7); the lanes of the other branches
  * (B == 0, the wedge, Carlson's R_J, an AGM not converged within its loop's
  * bound) are set in *scalar, for the scalar function itself. */
-static inline KTARGET vd KN(vomega_)(vd A, vd B, vi lanes, vi *scalar)
+KINLINE vd KN(vomega_)(vd A, vd B, vi lanes, vi *scalar)
 {
     vi nz = lanes & VNE(B, VS(0.0)) & ~VGT(A, VS(0x1p+64)); /* wedge_threshold */
     vi small = nz & VLT(A, VS(0x1p-26));                     /* small_cone_threshold */
@@ -438,7 +449,10 @@ static KTARGET int KN(group_)(const ffe_batch_job *job, const size_t *idx, int k
     /* scale_exponent (src/vec3.h) for normal m, scale3/scale1 in their fast range */
     vi biased = ((vi)m >> 52) & 0x7ff;
     vi e = 1022 - biased;
-    ok &= (vi)(biased != 0) & (vi)(e > -1000) & (vi)(e < 1000);
+    /* biased != 0 and -1000 < e < 1000, i.e. 23 <= biased <= 2021: as a
+     * range of m (double compares only: no 64-bit integer compares, which
+     * SSE2 lacks) */
+    ok &= VGE(m, VS(0x1p-1000)) & VLT(m, VS(0x1p+999));
     vd f2 = (vd)((e + 1023) << 52); /* vec3_pow2 */
     vd cs[3] = {c[0] * f2, c[1] * f2, c[2] * f2};
     vd lxs = lx * f2, lys = ly * f2;
@@ -703,6 +717,7 @@ static KTARGET void KN(range_)(const ffe_batch_job *job, size_t begin, size_t en
 #undef VGE
 #undef VEQ
 #undef VNE
+#undef KINLINE
 #undef KN
 #undef KCAT
 #undef KCAT2

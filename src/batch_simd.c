@@ -66,10 +66,11 @@ static void range_scalar(const ffe_batch_job *job, size_t begin, size_t end)
 #if defined(__GNUC__)
 #define FFE_BATCH_LANES_AVAILABLE 1
 
-/* portable: the baseline ISA, libm's sqrt and fma (correctly rounded). 4
- * lanes: the compiler splits them into what the baseline has (GCC 12 fails
- * with an internal error on 2-lane 64-bit masks for SSE2). The functions
- * are static and inlined: the ABI note on vector arguments does not apply. */
+/* portable: the baseline ISA, libm's sqrt and fma (correctly rounded) per
+ * lane. 4 lanes, which the compiler splits into what the baseline has (with 2,
+ * GCC 12 stops with an internal error in gimple_expand_vec_cond_expr for
+ * SSE2). Every helper is inlined: GCC's note on the ABI of 32-byte vector
+ * arguments without AVX (-Wpsabi; a note, printed once) does not apply. */
 #if defined(__clang__)
 #pragma clang diagnostic ignored "-Wpsabi"
 #else
