@@ -1,32 +1,39 @@
 /*
- * The lane kernel of the batch entry: the common path of the robust solver
- * (ffe_front_facing_want on an element of the generic case) for LANES
- * elements at once, in GNU C vector extensions. Included by src/batch_simd.c
- * once per ISA, with
+ * The lane kernel of the batch entry: the common paths of the robust solver
+ * (ffe_front_facing_want) for LANES elements at once, in GNU C vector
+ * extensions. Included by src/batch_simd.c once per ISA, with
  *     LANES    the number of lanes (elements per vector),
  *     KSUFFIX  the suffix of the names defined here,
  *     KTARGET  the function attribute selecting the ISA (may be empty),
  *     KHW      optional: the ISA's vector of doubles, KHW_LANES lanes; a lane
- *              vector is then KPARTS = LANES / KHW_LANES of them (independent
- *              dependency chains for the out-of-order core), with
+ *              vector is then KPARTS = LANES / KHW_LANES of them, with
  *              KHW_SQRT(h), KHW_FMA(a, b, c)  correctly rounded sqrt and fma,
  *              KHW_SEL(m, a, b)  the blend m ? a : b (m all ones or zeros),
  *              KHW_ANY(m)  whether any lane of the mask m is set.
  *     Without KHW: libm's sqrt and fma per lane, bitwise selects.
  *
+ * In lanes: the input check's fast path, the scaling, the local coordinates
+ * (both stages of the EFT filters, EFT-4/EFT-5), the generic secular
+ * iteration (S-5, S-6: both roots, per-lane stop masks, bisection and the
+ * iteration cap included), circles (merged poles, S-7, S-7a), the far field
+ * (S-11), the eigenvectors (S-3, S-4), finish_cone, to_world's first attempt,
+ * and the solid angle's small-cone series (W-6) and AGM (W-7).
+ *
  * Bit-identity with the single call: every lane performs exactly the
  * operations of the scalar code, in the same order, with the same constants
  * (IEEE +, -, *, /, sqrt and fma are correctly rounded in vector registers
  * too, and the Makefile's -ffp-contract=off applies to vector code). Branches
- * of the scalar code become selects, both sides being computed; a lane whose
- * input takes any other path than the one transcribed here (checks that fail,
- * scaling out of the fast range, the exact stage of the EFT filters,
- * in-plane, deflation, circles, far field, segments, points, a squared norm
- * outside vec3_norm2_in_range's range, to_world's fallbacks) is marked as
- * leaving (mask ok = 0) and is solved again, from scratch, by the single call.
+ * of the scalar code become selects, both sides being computed (or their
+ * operands selected before one operation). A lane whose input takes any
+ * other path (checks that fail, scaling out of the fast range, in-plane,
+ * deflation, the frontal circle, segments, points, a squared norm outside
+ * vec3_norm2_in_range's range, to_world's fallbacks) is marked as leaving
+ * (mask ok = 0) and is solved again, from scratch, by the single call; so
+ * are the solid angle's other branches (ffe_kind_solid_angle per lane).
  * Each block names the scalar function it transcribes; a change to one of
  * those must be made here too (tests/test_batch_simd.c compares every field
- * of every lane with the single call, on every available ISA).
+ * of every lane with the single call, on every available ISA, and fails on
+ * a changed operation).
  */
 
 /* every helper taking or returning vectors is inlined (no vector ABI) */
