@@ -10,7 +10,8 @@
  * Each round runs every method once, in an order rotated from round to round;
  * the figures are the medians of the per-round ratios with their min and max
  * (a shared, noisy machine: only same-round ratios are compared). Also
- * printed: the fraction of lanes that leave the common path per scene, and
+ * printed: the fraction of lanes that leave the common path per scene (and
+ * every ISA's results are checked bit for bit against the single call), and
  * the 2-thread / 1-thread ratio for small n (the break-even of
  * BATCH_MIN_PER_THREAD in src/batch.c).
  */
@@ -268,6 +269,24 @@ int main(int argc, char **argv)
         size_t left = 0, total = 0;
         ffe_batch_job job = {a.c, a.vx, a.vy, a.lx, a.ly, FFE_WANT_ALL, 0.0, a.out, a.st};
         ffe_batch_range((ffe_batch_isa)best, &job, 0, n, &left, &total);
+        /* every ISA's batch against the single calls, bit for bit (want ALL) */
+        for (int k = 0; k < nisa; ++k) {
+            ffe_cone *ref = malloc(n * sizeof *ref);
+            memset(ref, 0, n * sizeof *ref);
+            memset(a.out, 0, n * sizeof *a.out);
+            for (size_t i = 0; i < n; ++i)
+                ffe_front_facing_want(in[i].c, in[i].vx, in[i].vy, in[i].lx, in[i].ly, FFE_WANT_ALL, &ref[i]);
+            time_batch(&a, FFE_WANT_ALL, isas[k], 1, 1);
+            size_t diff = 0;
+            for (size_t i = 0; i < n; ++i)
+                diff += memcmp(&ref[i], &a.out[i], sizeof ref[i]) != 0;
+            if (diff) {
+                printf("%s, %s: %zu of %zu results differ from the single call\n", scenes[s],
+                       isa_names[isas[k]], diff, n);
+                return 1;
+            }
+            free(ref);
+        }
         for (int w = 0; w < 2; ++w) {
             double single[MAXR], ratio[FFE_BATCH_NUM_ISAS][MAXR], thr[MAXR], ctl[MAXR];
             double min_single = 1e300, min_batch[FFE_BATCH_NUM_ISAS];
