@@ -38,6 +38,7 @@ static int batch_culled(const ffe_batch_job *job, size_t i)
  * poles), 2 the far field (its larger half-length below about 2^-30 of the
  * scene's scale, as in ffe_solve_local). Only used to group lanes; a wrong
  * guess costs time, never a bit of the result. */
+#if defined(__GNUC__)
 enum { BATCH_PATHS = 3 };
 static int batch_path_hint(const ffe_batch_job *job, size_t i)
 {
@@ -50,6 +51,7 @@ static int batch_path_hint(const ffe_batch_job *job, size_t i)
         return 2;
     return lx == ly ? 1 : 0;
 }
+#endif
 
 /* The reference: one single call per element. */
 static void range_scalar(const ffe_batch_job *job, size_t begin, size_t end)
@@ -191,7 +193,9 @@ void ffe_batch_range(ffe_batch_isa isa, const ffe_batch_job *job, size_t begin, 
         range__portable(job, begin, end, lanes_left, lanes_total);
         return;
 #endif
-    default:
+    default: /* the scalar loop: no lanes to count */
+        (void)lanes_left;
+        (void)lanes_total;
         range_scalar(job, begin, end);
         return;
     }
