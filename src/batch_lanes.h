@@ -491,6 +491,11 @@ static KTARGET int KN(group_)(const ffe_batch_job *job, const size_t *idx, int k
     vi circle = ok & ~far & VEQ(gap, VS(0.0));
     circle &= VNE(wxy, VS(0.0)); /* the frontal circle leaves */
     vi generic = ok & ~far & VNE(gap, VS(0.0)) & ~small0 & ~small1; /* deflation leaves */
+    /* the thin-ellipse closed form of mu2 (S-12a) leaves, and so do brackets
+     * below two_pole_model_root's rescaling threshold (S-7b): with alpha2 and
+     * gap at least 2^-450 neither root's model data is rescaled */
+    vi thin = VLE(a2 * (gap + w[0]), 0x1p-110 * (gap * (w[1] + w[2])));
+    generic &= ~thin & VGE(a2, VS(0x1p-450)) & VGE(gap, VS(0x1p-450));
     ok = far | circle | generic;
     if (!VANY(ok)) {
         for (int l = 0; l < k; ++l)
@@ -650,7 +655,8 @@ static KTARGET int KN(group_)(const ffe_batch_job *job, const size_t *idx, int k
             continue;
         }
         ffe_cone *o = &job->out[i];
-        o->kind = circular[l] ? FFE_KIND_CIRCULAR_CONE : FFE_KIND_GENERIC;
+        /* finish_cone: equal tangents that are not both 0 */
+        o->kind = circular[l] && tan_major[l] > 0.0 ? FFE_KIND_CIRCULAR_CONE : FFE_KIND_GENERIC;
         if (want & FFE_WANT_TANGENTS) {
             o->tan_major = tan_major[l];
             o->tan_minor = tan_minor[l];

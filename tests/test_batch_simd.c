@@ -55,6 +55,15 @@ static void draw(input *in)
         lx = ly = 0.0;
     if (uniform() < 0.01)
         local[(int)(3 * uniform())] = 0.0; /* a principal plane: deflation */
+    if (uniform() < 0.03) {
+        /* extreme ratios: thin ellipses down to ly/lx = 2^-1000 (the closed
+         * form of S-12a, the rescaled model roots of S-7b) and coordinates
+         * far below the scene's scale, each with its own exponent */
+        ly = lx * ldexp(1.0, -(int)(1000 * uniform()));
+        for (int k = 0; k < 3; ++k)
+            if (uniform() < 0.4)
+                local[k] *= ldexp(1.0, -(int)(700 * uniform()));
+    }
     if (f == 7) {
         memset(in->vx, 0, sizeof in->vx); memset(in->vy, 0, sizeof in->vy);
         in->vx[0] = 1.0; in->vy[1] = 1.0;
