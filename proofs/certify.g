@@ -1,13 +1,15 @@
 # Gappa proofs for src/certify.c (lemma C-3 of proofs/certify.md). Run by proofs/check.py.
 # Binary64, round to nearest even; u = 2^-53.
+# A template: proofs/check.py fills each ${FFE_...} field with the value src/ffe_constants.h ships
+# (`python proofs/check.py --emit DIR` writes the filled-in files).
 @rnd = float<ieee_64, ne>;
 
 # C-3, outward rounding: x = fl(r) for a real r > 0 in the normal range; down(x) and up(x)
 # as the code evaluates them (each operation rounded) satisfy down(x) <= r <= up(x), and are
 # within 2^-40 of r (the written argument of C-3 covers subnormal r and r < 0 by symmetry).
 x = rnd(r);
-d1 rnd= x * 0x1p-51;
-D = d1 + 0x1p-1073;
+d1 rnd= x * ${FFE_OUTWARD_REL};
+D = d1 + ${FFE_OUTWARD_ABS};
 d = rnd(D);
 lo rnd= x - d;
 hi rnd= x + d;
@@ -33,7 +35,7 @@ T = w / den;
 
 d / x -> (d / D) * (D / x);
 d / D -> 1 + (d - D) / D;
-D / x -> d1 / x + 0x1p-1073 * (1 / x);
+D / x -> d1 / x + ${FFE_OUTWARD_ABS} * (1 / x);
 X / r -> (x / r) * (1 - d / x);
 X -> x * (1 - d / x);
 Y / r -> (x / r) * (1 + d / x);

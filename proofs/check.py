@@ -5,14 +5,60 @@ transformations with Flocq). Run by `make proofs` and `make test`; exits
 non-zero on failure.
 
 Each check names its lemma. `python proofs/check.py --self-test` also shows
-that a deliberately wrong statement fails (the checker can fail).
+that a deliberately wrong statement fails (the checker can fail), and that a
+changed *shipped* constant fails them: the constants are read from
+src/ffe_constants.h (proofs/constants.py), the one home of every proved number
+of src/, and the self-test writes a copy of that header with one value changed
+and reruns the checks that read it against the copy.
 """
 import math
+import os
 import sys
 from fractions import Fraction
 
 import mpmath as mp
 import sympy as sp
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import constants  # noqa: E402
+
+
+def p2(q):
+    """A rational for printing: 2^k if it is a power of two, else its value."""
+    q = sp.Rational(q)
+    if q > 0 and q.p & (q.p - 1) == 0 and q.q & (q.q - 1) == 0:
+        return "2^%d" % (q.p.bit_length() - q.q.bit_length())
+    return "%.6g" % float(q)
+
+
+class ShippedConstants:
+    """The values of src/ffe_constants.h (exact: Fraction or int), recording
+    which check function read which name (so that the self-test reruns only
+    the checks a mutated constant reaches, and the tests can see that every
+    proved constant is read by a check)."""
+
+    def __init__(self, table):
+        self.table = table
+        self.reader = None
+        self.readers = {}
+
+    def __getitem__(self, name):
+        if self.reader:
+            self.readers.setdefault(name, set()).add(self.reader)
+        return self.table[name].value
+
+    def q(self, name):
+        """as a sympy Rational"""
+        v = self[name]
+        return sp.Rational(v.numerator, v.denominator) if isinstance(v, Fraction) else sp.Integer(v)
+
+    def mp(self, name):
+        """as an mpmath number (exact: a binary64 value)"""
+        v = self[name]
+        return mp.mpf(v.numerator) / v.denominator if isinstance(v, Fraction) else mp.mpf(v)
+
+
+K = ShippedConstants(constants.load())
 
 x, y, z, mu = sp.symbols("x y z mu", real=True)
 lx, ly = sp.symbols("l_x l_y", positive=True)
@@ -279,23 +325,23 @@ def numeric_checks(formula=None):
         # W-4: the wedge limit bound at the threshold A = 2^64
         worst = mp.mpf(0)
         for e in (-300, -20, -1, 0, 1, 20, 63):
-            A = mp.mpf(2) ** 64
+            A = K.mp("FFE_WEDGE_THRESHOLD")
             Bv = mp.mpf(2) ** e
             rel = (4 * mp.atan(Bv) - formula(A, Bv)) / formula(A, Bv)
             bound = (4 + 2 * mp.log(2 * A)) / (mp.pi * A)
             if not (0 <= rel <= bound):
                 worst = mp.inf
             worst = max(worst, rel)
-        check("W-4", "0 <= 4 atan(B)/Omega - 1 <= (4 + 2 ln 2A)/(pi A) < 2^-58 at A = 2^64: max %s"
-              % mp.nstr(worst, 3), worst < mp.mpf(2) ** -58, tool="mpmath")
+        check("W-4", "0 <= 4 atan(B)/Omega - 1 <= (4 + 2 ln 2A)/(pi A) < 2^-58 at A = FFE_WEDGE_THRESHOLD = %s: "
+              "max %s" % (mp.nstr(K.mp("FFE_WEDGE_THRESHOLD"), 3), mp.nstr(worst, 3)), worst < mp.mpf(2) ** -58, tool="mpmath")
         # W-6: the small-cone series at the threshold A <= 2^-26
         worst = mp.mpf(0)
         for e in (0, -1, -10, -40, -200):
-            A = mp.mpf(2) ** -26
+            A = K.mp("FFE_SMALL_CONE_THRESHOLD")
             Bv = A * mp.mpf(2) ** e
             series = mp.pi * A * Bv * (1 - mp.mpf(3) / 8 * (A ** 2 + Bv ** 2))
             worst = max(worst, abs(series / formula(A, Bv) - 1))
-        check("W-6", "small cones: |pi A B (1 - 3(A^2+B^2)/8) / Omega - 1| < 2^-100 for A <= 2^-26: %s"
+        check("W-6", "small cones: |pi A B (1 - 3(A^2+B^2)/8) / Omega - 1| < 2^-100 for A <= FFE_SMALL_CONE_THRESHOLD: %s"
               % mp.nstr(worst, 3), worst < mp.mpf(2) ** -100, tool="mpmath")
         # W-7: the AGM form on the region (1+A^2)(1+B^2) <= 9, with the sequences scaled by
         # sqrt(1 + A^2) as in the code, and the stopping rule: at the first step n whose
@@ -308,7 +354,7 @@ def numeric_checks(formula=None):
         for A in (mp.mpf("0.001"), mp.mpf("0.3"), mp.mpf(1), mp.mpf("1.5"), mp.mpf("2.8")):
             for r in (mp.mpf(1), mp.mpf("0.5"), mp.mpf("0.01"), mp.mpf(0)):
                 Bv = A * r
-                if (1 + A * A) * (1 + Bv * Bv) > 9 or Bv == 0:
+                if (1 + A * A) * (1 + Bv * Bv) > K.mp("FFE_AGM_REGION") or Bv == 0:
                     continue
                 a, g = mp.sqrt(1 + A * A), mp.sqrt(1 + Bv * Bv)
                 pp = p = q = s = mp.mpf(1)
@@ -323,8 +369,9 @@ def numeric_checks(formula=None):
                     terms.append(q)
                     a, g = (a + g) / 2, mp.sqrt(ag)
                     next_eps = (pp - a * g) / (pp + a * g)
-                    if stop is None and abs(q) <= mp.mpf(2) ** -20 * s and \
-                            abs(q * next_eps) <= mp.mpf(2) ** -57 * s and a - g <= mp.mpf(2) ** -27 * a:
+                    if stop is None and abs(q) <= K.mp("FFE_AGM_TERM_BOUND") * s and \
+                            abs(q * next_eps) <= K.mp("FFE_AGM_TAIL_BOUND") * s and \
+                            a - g <= K.mp("FFE_AGM_GAP_BOUND") * a:
                         stop = (n, s, abs(q * next_eps))
                 n, s_stop, tail_bound = stop
                 max_steps = max(max_steps, n + 1)
@@ -340,7 +387,9 @@ def numeric_checks(formula=None):
         check("W-7", "AGM stopping rule: tail <= |Q_{n+1} eps_{n+1}| and < 2^-56 sum: max %s (%d steps at most)"
               % (mp.nstr(worst_tail, 3), max_steps), worst_tail < mp.mpf(2) ** -56, tool="mpmath")
         # W-5: R_C series truncation for |t| < 2^-10: remainder |t|^5/11 < 2^-53
-        check("W-5", "R_C(1,1+t) series: (2^-10)^5/11 < 2^-53", mp.mpf(2) ** -50 / 11 < mp.mpf(2) ** -53)
+        t_max = K.q("FFE_RC_SERIES_THRESHOLD")
+        check("W-5", "R_C(1,1+t) series: |t|^5/11 < 2^-53 for |t| < FFE_RC_SERIES_THRESHOLD = %s" % t_max,
+              bool(t_max ** 5 / 11 < sp.Rational(1, 2 ** 53)))
 
 
 def far_field_checks(det_scale=1):
@@ -391,15 +440,10 @@ def bounds_checks(cap=None):
     the cap's cancellation-free form, the rounding margins."""
     cap = cap or (lambda s_: 2 * sp.pi * s_ ** 2 / (1 + sp.sqrt(1 - s_ ** 2)))
     s_ = sp.symbols("s", positive=True)
-    # B-4: the rounded constants of src/internal.h and src/bounds.c, read from the
-    # sources and compared with pi exactly (a binary64 value is a rational)
-    import os
-    import re
-    src = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "src")
-    text = open(os.path.join(src, "internal.h")).read() + open(os.path.join(src, "bounds.c")).read()
-    value = lambda pattern: sp.Rational(*float.fromhex(re.search(pattern, text).group(1)).as_integer_ratio())
-    fl_pi, fl_2pi = value(r"define FFE_PI (0x[0-9a-fp.+-]+)"), value(r"define FFE_TWO_PI (0x[0-9a-fp.+-]+)")
-    pi_up, two_pi_up = value(r"pi_up = (0x[0-9a-fp.+-]+);"), value(r"two_pi_up = (0x[0-9a-fp.+-]+);")
+    # B-4: the rounded constants as src/ffe_constants.h ships them, compared with pi
+    # exactly (a binary64 value is a rational)
+    fl_pi, fl_2pi = K.q("FFE_PI"), K.q("FFE_TWO_PI")
+    pi_up, two_pi_up = K.q("FFE_PI_UP"), K.q("FFE_TWO_PI_UP")
     check("B-4", "FFE_PI < pi < pi_up, FFE_TWO_PI < 2 pi < two_pi_up, each pair one ulp apart "
           "(the constants as the sources spell them)",
           bool(fl_pi < sp.pi < pi_up) and bool(fl_2pi < 2 * sp.pi < two_pi_up)
@@ -415,11 +459,17 @@ def bounds_checks(cap=None):
     check("B-2", "R^2 <= m^2 (1 + 2 delta) on the rim (max of the excess: %s) and "
           "sqrt(1 + 2e-6) <= 1 + 1e-6 < 1 + 2^-19" % worst,
           bool(worst <= 0) and bool(sp.sqrt(1 + sp.Rational(2, 10 ** 6)) <= 1 + sp.Rational(1, 10 ** 6))
-          and bool(sp.Rational(1, 10 ** 6) * (1 + sp.Rational(1, 10 ** 6)) < sp.Rational(1, 2 ** 19)))
+          and bool(sp.Rational(1, 10 ** 6) * (1 + sp.Rational(1, 10 ** 6)) < K.q("FFE_RADIUS_WIDENING")))
     u = sp.Rational(1, 2 ** 53)
-    check("B-4", "(1 + u)^16 - 1 < 2^-48 < 2^-40", bool((1 + u) ** 16 - 1 < sp.Rational(1, 2 ** 48)))
-    check("B-4", "gamma_5 = 5u/(1 - 5u) < 2^-50 (1 - 5u) (the determinant's error factor)",
-          bool(5 * u / (1 - 5 * u) < sp.Rational(1, 2 ** 50) * (1 - 5 * u)))
+    check("B-4", "(1 + u)^16 - 1 < 2^-48 < FFE_BOUNDS_REL_MARGIN = %s" % K.q("FFE_BOUNDS_REL_MARGIN"),
+          bool((1 + u) ** 16 - 1 < sp.Rational(1, 2 ** 48) < K.q("FFE_BOUNDS_REL_MARGIN")))
+    check("B-4", "gamma_5 = 5u/(1 - 5u) < FFE_DET_ERROR_FACTOR (1 - 5u) (the determinant's error factor)",
+          bool(5 * u / (1 - 5 * u) < K.q("FFE_DET_ERROR_FACTOR") * (1 - 5 * u)))
+    # B-4: the absolute margin covers underflow: at most 2^-1070 per product (bounds.md),
+    # carried through a chain of at most 8 products of operands <= 4
+    check("B-4", "underflow in a chain of 8 products of operands <= 4: 8 * 4^8 * 2^-1070 < "
+          "FFE_BOUNDS_ABS_MARGIN = %s" % p2(K.q("FFE_BOUNDS_ABS_MARGIN")),
+          bool(8 * 4 ** 8 * sp.Rational(1, 2 ** 1070) < K.q("FFE_BOUNDS_ABS_MARGIN")))
     # B-1: the area integral equals the cone formula (W-3) on a few ellipses
     worst = mp.mpf(0)
     with mp.workdps(25):
@@ -482,6 +532,7 @@ def eft5_model_checks(dot_claim=sp.Rational(701, 100), det_claim=sp.Rational(220
     (1 - u)^3 (dot: each |p_i| one rounding, two sums) or (1 - u)^5 (det: the
     same five roundings as B-4's magnitude) of A, so the filters 2^-98 and
     2^-97 cover K. The self-test claims 6.9 and the earlier hand count 21.1."""
+    FILTER = globals()["K"]  # the shipped constants (K is this function's bound below)
     u = sp.Rational(1, 2 ** 53)
     # Dot2 for three products P_i = a_i b_i
     rnd, deltas = rounding_model()
@@ -497,7 +548,7 @@ def eft5_model_checks(dot_claim=sp.Rational(701, 100), det_claim=sp.Rational(220
     check("EFT-5", "accurate_dot3 stage 1 in the rounding model: lowest order %d, |r - a.b| <= u |r|/(1 - u) + %.4g u^2 A "
           "<= %s u^2 A <= 2^-98 (1 - u)^3 A" % (lowest, float(K / u ** 2), float(dot_claim)),
           lowest == 2 and bool(K <= dot_claim * u ** 2)
-          and bool(dot_claim * u ** 2 <= sp.Rational(1, 2 ** 98) * (1 - u) ** 3))
+          and bool(dot_claim * u ** 2 <= FILTER.q("FFE_DOT_FILTER") * (1 - u) ** 3))
     # the det stage: per term i, P = u_j v_k and Q = u_k v_j as double-doubles, c_i times
     rnd, deltas = rounding_model()
     c_ = sp.symbols("c0:3", real=True)
@@ -524,7 +575,7 @@ def eft5_model_checks(dot_claim=sp.Rational(701, 100), det_claim=sp.Rational(220
     check("EFT-5", "accurate_det3 stage 1 in the rounding model: lowest order %d, |r - z| <= u |r|/(1 - u) + %.4g u^2 A "
           "<= %s u^2 A <= 2^-97 (1 - u)^5 A" % (lowest, float(K / u ** 2), float(det_claim)),
           lowest == 2 and bool(K <= det_claim * u ** 2)
-          and bool(det_claim * u ** 2 <= sp.Rational(1, 2 ** 97) * (1 - u) ** 5))
+          and bool(det_claim * u ** 2 <= FILTER.q("FFE_DET_FILTER") * (1 - u) ** 5))
 
 
 def rounding_count_checks(claimed=5):
@@ -582,7 +633,7 @@ def rounding_count_checks(claimed=5):
     u = sp.Rational(1, 2 ** 53)
     check("B-4", "gamma_%d = %du/(1 - %du) <= 2^-50 (1 - u)^%d (det_error_factor = 2^-50 times the computed "
           "magnitude bounds the error)" % (claimed, claimed, claimed, claimed),
-          bool(claimed * u / (1 - claimed * u) <= sp.Rational(1, 2 ** 50) * (1 - u) ** claimed))
+          bool(claimed * u / (1 - claimed * u) <= K.q("FFE_DET_ERROR_FACTOR") * (1 - u) ** claimed))
 
 
 def agm_rounding_checks(claim=None):
@@ -615,9 +666,11 @@ def agm_rounding_checks(claim=None):
     check("W-8", "R-sqrt: sqrt(1 - r) >= 1 - r on [0, 1], so |sqrt(1 + t) - 1| <= r/(2 - r) for |t| <= r",
           sp.simplify(sp.expand((1 - rr) - (1 - rr) ** 2 - rr * (1 - rr))) == 0)
     u, mul, quo, root, add = U, err_mul, err_quo, err_root, err_add
-    claim = claim or (lambda n: (6 * n * n + 50 * n + 60) * u + F(1, 2 ** 56))
+    claim = claim or (lambda n: (K["FFE_AGM_ERROR_QUADRATIC"] * n * n + K["FFE_AGM_ERROR_LINEAR"] * n
+                                 + K["FFE_AGM_ERROR_BASE"]) * u + K["FFE_AGM_ERROR_TAIL"])
+    n_max = K["FFE_AGM_MAX_STEPS"]
     worst, margins, bounds = F(0), [], []
-    for steps in range(1, 13):
+    for steps in range(1, n_max + 1):
         ra = rg = root(add(u, F(0)))     # a0 = fl(sqrt(fl(1 + fl(A A)))), g0 alike
         rp, eq, es = F(0), F(0), F(0)    # p0 = 1, Q0 = 1, sum = 1: exact
         for j in range(steps):
@@ -634,28 +687,30 @@ def agm_rounding_checks(claim=None):
         # and |q| <= 2^-20 sum on the computed values; the tail is at most |Q eps| (W-7)
         rG, rP = mul(ra, rg), mul(rp, rp)
         e0 = (rP + rG) / (2 * (1 - max(rP, rG)))
-        test = F(1, 2 ** 57) * (1 + u) ** 2 / (1 - u) ** 2
+        test = K["FFE_AGM_TAIL_BOUND"] * (1 + u) ** 2 / (1 - u) ** 2
         # the exact sum is at least 1 + eps_0 >= 1/2 (W-7) for (1 + A^2)(1 + B^2) <= 9; the
         # region test is itself rounded (three roundings), which moves eps_0 by at most 4u
         inv_sum = 1 / (F(1, 2) - 4 * u)
         s_hi = 1 + inv_sum * es + F(1, 2 ** 50)               # computed sum / exact sum (tail included)
-        tail = (test + F(1, 2 ** 20) * (1 + u) * e0) * s_hi + inv_sum * eq * (1 + e0)
+        tail = (test + K["FFE_AGM_TERM_BOUND"] * (1 + u) * e0) * s_hi + inv_sum * eq * (1 + e0)
         rel_sum = inv_sum * es + tail
         # M: the computed a, g within ra, rg of the exact AGM iterates (homogeneity and
         # monotonicity carry that to M = M(a_n, g_n)). The test fl(a - g) <= 2^-27 a gives
         # d = (a - g)/a <= 2^-27 (1 + ra)/(1 - u) + ra + rg for the exact iterates, and then
         # (a + g)/2 - M <= a' - g' = (a - g)^2 / (2 (sqrt a + sqrt g)^2) <= (a - g)^2 / (8 g) with
         # M >= g: relatively at most (d / (1 - d))^2 / 8; m = fl(a + g)/2
-        d = F(1, 2 ** 27) * (1 + ra) / (1 - u) + ra + rg
+        d = K["FFE_AGM_GAP_BOUND"] * (1 + ra) / (1 - u) + ra + rg
         rm = (1 + add(ra, rg)) * (1 + (d / (1 - d)) ** 2 / 8) - 1
         # Omega = fl(fl(fl(fl(pi) A) B) sum) / m: fl(pi) within u of pi, four roundings
         total = (1 + u) ** 5 * (1 + rel_sum) / (1 - rm) - 1
         worst = max(worst, total / claim(steps))
         margins.append(total / claim(steps))
         bounds.append(total)
-    check("W-8", "(d) AGM: the propagated bound for n = 1..12 steps lies below (6 n^2 + 50 n + 60) u + 2^-56 "
-          "(n = 1: %.1f u, 4: %.1f u, 12: %.1f u; at most %.3f of the code's)"
-          % (float(bounds[0] / u), float(bounds[3] / u), float(bounds[11] / u), float(worst)),
+    check("W-8", "(d) AGM: the propagated bound for n = 1..%d steps (FFE_AGM_MAX_STEPS) lies below agm_error(n) "
+          "= (%d n^2 + %d n + %d) u + %s (n = 1: %.1f u, 4: %.1f u, %d: %.1f u; at most %.3f of the code's)"
+          % (n_max, K["FFE_AGM_ERROR_QUADRATIC"], K["FFE_AGM_ERROR_LINEAR"], K["FFE_AGM_ERROR_BASE"],
+             p2(K["FFE_AGM_ERROR_TAIL"]), float(bounds[0] / u), float(bounds[min(3, n_max - 1)] / u), n_max,
+             float(bounds[-1] / u), float(worst)),
           worst <= 1)
 
 
@@ -685,7 +740,7 @@ def carlson_rounding_checks(claim=None):
     rng = __import__("random").Random(5)
     worst_rem = mp.mpf(0)
     with mp.workdps(50):
-        r0 = mp.mpf(2) ** -10
+        r0 = K.mp("FFE_RJ_DEVIATION_BOUND")
         for _ in range(300):
             v = [mp.mpf(rng.uniform(-1, 1)) for _ in range(3)]
             scale = r0 / max(abs(v[0]), abs(v[1]), abs(v[2]), abs(-(v[0] + v[1] + v[2]) / 2))
@@ -702,14 +757,16 @@ def carlson_rounding_checks(claim=None):
           "< 2^-58 (300 random deviation vectors, mpmath)" % (mp.nstr(worst_rem, 3), mp.nstr(carlson_bound, 3)),
           worst_rem <= carlson_bound < mp.mpf(2) ** -58, tool="mpmath")
     u, mul, quo, root, add = U, err_mul, err_quo, err_root, err_add
-    claim = claim or (lambda m: (40 * m + 130) * u + F(1, 2 ** 58))
+    claim = claim or (lambda m: (K["FFE_CARLSON_ERROR_PER_STEP"] * m + K["FFE_CARLSON_ERROR_BASE"]) * u
+                      + K["FFE_CARLSON_ERROR_TAIL"])
+    m_max = K["FFE_CARLSON_MAX_STEPS"]
     rc_eval = (1 + u / (1 - u)) * (1 + 2 * u) * (1 + u) - 1        # atan branch; the series' 3u + 2^-53.4 is less
     worst, bounds = F(0), []
     r_arg = {"x": F(0), "y": add(u, F(0)), "z": add(u, F(0)), "p": F(0)}
     r_delta = mul(u, u)
     r_a0 = quo(add(add(r_arg["y"], r_arg["z"]), F(0)), F(0))   # fl(fl(fl(y + z) + 2p)/5)
     r_a, r_sum = r_a0, F(0)
-    for steps in range(0, 201):
+    for steps in range(0, m_max + 1):
         if steps > 0:  # one more duplication step
             rs = {k: root(v) for k, v in r_arg.items()}
             r_lambda = add(add(mul(rs["x"], rs["y"]), mul(rs["x"], rs["z"])), mul(rs["y"], rs["z"]))
@@ -724,7 +781,7 @@ def carlson_rounding_checks(claim=None):
         # (the series and the final products, for a loop that stops after this step:)
         # the stopping test 4^-m dev <= 2^-10 a on computed values: the exact normalized
         # deviation is at most r_norm; a0 <= dev (x = 0) and y0, z0, p0 <= 2 dev
-        r_norm = F(1, 2 ** 10) * (1 + r_a) / (1 - 2 * (r_a0 + r_arg["y"]) - u)
+        r_norm = K["FFE_RJ_DEVIATION_BOUND"] * (1 + r_a) / (1 - 2 * (r_a0 + r_arg["y"]) - u)
         dX = r_norm * ((r_a0 + 2 * add(u, F(0))) * (1 + u) * (1 + r_inv) + u * (1 + r_inv) + r_inv) * 2
         # the series: six additions near 1, its terms below 2^-15 in sum, its gradient below 8 r_norm
         d_series = 6 * u * (1 + F(1, 2 ** 15)) + 20 * u * F(1, 2 ** 15) + 8 * r_norm * dX
@@ -736,9 +793,12 @@ def carlson_rounding_checks(claim=None):
         total = (1 + u) ** 4 * (1 + r_rj) * (1 + trunc) - 1  # fl(fl(fl(4/3) A) B) rj
         bounds.append(total)
         worst = max(worst, total / claim(steps))
-    check("W-8", "(c) Carlson: the propagated bound for m = 0..200 steps lies below (40 m + 130) u + 2^-58 "
-          "(m = 0: %.1f u, 10: %.1f u, 50: %.1f u, 200: %.1f u; at most %.3f of the code's)"
-          % tuple([float(bounds[k] / u) for k in (0, 10, 50, 200)] + [float(worst)]), worst <= 1)
+    check("W-8", "(c) Carlson: the propagated bound for m = 0..%d steps (FFE_CARLSON_MAX_STEPS) lies below "
+          "carlson_error(m) = (%d m + %d) u + %s (m = 0: %.1f u, 10: %.1f u, 50: %.1f u, %d: %.1f u; at most %.3f "
+          "of the code's)" % tuple([m_max, K["FFE_CARLSON_ERROR_PER_STEP"], K["FFE_CARLSON_ERROR_BASE"],
+                                   p2(K["FFE_CARLSON_ERROR_TAIL"])]
+                                  + [float(bounds[min(k, m_max)] / u) for k in (0, 10, 50)]
+                                  + [m_max, float(bounds[-1] / u), float(worst)]), worst <= 1)
 
 
 U = Fraction(1, 2 ** 53)
@@ -777,12 +837,14 @@ def err_add(*rs):
     return _up((1 + max(rs)) * (1 + U) - 1)
 
 
-def certify_checks(rule_shift=0, widen=2.0 ** -51, power=2):
+def certify_checks(rule_shift=0, widen=None, power=2):
     """C-1, C-3, C-5 (proofs/certify.md). rule_shift, widen and power make the
     statements wrong for the self-test: the counting rule shifted by one, the
     outward step 2^-53 instead of 2^-51, the scaling exponent 1 instead of 2."""
     import random
     rng = random.Random(1)
+    widen = float(K["FFE_OUTWARD_REL"]) if widen is None else widen
+    step = float(K["FFE_OUTWARD_ABS"])
     # C-1: N(mu) = n_D(mu) + [f(mu) < 0] on exact rational data (eigenvalues by
     # sympy's exact real-root isolation), zero weights and equal poles included
     bad = 0
@@ -812,9 +874,9 @@ def certify_checks(rule_shift=0, widen=2.0 ** -51, power=2):
     # C-3: down(fl(r)) <= r <= up(fl(r)) for exact rationals r near and across
     # doubles, subnormals included (Fraction: exact)
     def down(v):
-        return v - (abs(v) * widen + 2.0 ** -1073)
+        return v - (abs(v) * widen + step)
     def up(v):
-        return v + (abs(v) * widen + 2.0 ** -1073)
+        return v + (abs(v) * widen + step)
     bad = 0
     for k in range(20000):
         e = rng.choice([0, -3, 40, -1000, -1022, -1060, -1074, 1000])
@@ -840,6 +902,61 @@ def certify_checks(rule_shift=0, widen=2.0 ** -51, power=2):
           worst <= 0, tool="mpmath")
 
 
+def shipped_constant_checks():
+    """The remaining constants of src/ffe_constants.h against the statements of
+    their lemmas, in exact rationals (each value as the header ships it; the
+    Gappa templates read theirs directly)."""
+    u = sp.Rational(1, 2 ** 53)
+    check("C-3", "FFE_UNIT_ROUNDOFF = u = 2^-53, binary64's unit roundoff (round to nearest)",
+          K.q("FFE_UNIT_ROUNDOFF") == u)
+    # S-6: three roundings per term (gamma_3 per term: proofs/secular.g) and two in the sum
+    check("S-6", "FFE_SECULAR_RESIDUAL_BOUND = (3 + 2) u, the first-order count of S-6: %s u"
+          % (K.q("FFE_SECULAR_RESIDUAL_BOUND") / u), K.q("FFE_SECULAR_RESIDUAL_BOUND") == 5 * u)
+    check("S-5", "FFE_SECULAR_MAX_ITERATIONS = %d > 64 bisection steps (enough to exhaust a binary64 bracket)"
+          % K["FFE_SECULAR_MAX_ITERATIONS"], K["FFE_SECULAR_MAX_ITERATIONS"] > 64)
+    # S-11: at the threshold, with the distance d >= 1/2 after scaling
+    t = K.q("FFE_FAR_FIELD_THRESHOLD")
+    eta = t ** 2 / (sp.Rational(1, 4) - t ** 2)
+    check("S-11", "eta = l1^2/(d^2 - l1^2) < 2^-57.9 for l1 <= FFE_FAR_FIELD_THRESHOLD = %s, d >= 1/2" % t,
+          bool(eta ** 10 < sp.Rational(1, 2 ** 579)))
+    # EFT-4: each pass that does not stop moves the rest below the last term by at least
+    # 53 bits (written argument of EFT-4): the passes must span the exponent range
+    check("EFT-4", "FFE_SUM_MAX_PASSES = %d passes x 53 bits >= 2098, binary64's exponent range"
+          % K["FFE_SUM_MAX_PASSES"], K["FFE_SUM_MAX_PASSES"] * 53 >= 1024 + 1074)
+    # W-8 (a): Gappa's 3.89e-16 for the series' roundings, fl(pi) within u/8 of pi, truncation 2^-100
+    total = (1 + sp.Rational("3.89e-16")) * (1 + u / 8) * (1 + sp.Rational(1, 2 ** 100)) - 1
+    check("W-8", "(a) closed forms: (1 + 3.89e-16)(1 + u/8)(1 + 2^-100) - 1 = %.3g u <= FFE_CLOSED_FORM_ERROR = %s"
+          % (float(total / u), p2(K.q("FFE_CLOSED_FORM_ERROR"))), bool(total <= K.q("FFE_CLOSED_FORM_ERROR")))
+    # C-3: the coordinates' radius and the certificate's secular sum
+    check("C-3", "coordinates: (u + 2^-56)/(1 - u) < 1.2u <= FFE_COORDINATE_REL_ERROR = %s u; underflow "
+          "24 * 2^-1075 < 2^-1060 <= FFE_COORDINATE_ABS_ERROR" % (K.q("FFE_COORDINATE_REL_ERROR") / u),
+          bool((u + sp.Rational(1, 2 ** 56)) / (1 - u) < sp.Rational(6, 5) * u <= K.q("FFE_COORDINATE_REL_ERROR"))
+          and bool(24 * sp.Rational(1, 2 ** 1075) < sp.Rational(1, 2 ** 1060) <= K.q("FFE_COORDINATE_ABS_ERROR")))
+    per_term = sp.Rational("2.2205e-16") / u  # proofs/certify.g: fl(w fl(1/den)) within 2.2205e-16
+    check("C-3", "secular sum: the terms' %.5f u (Gappa) + 3 u (1 + u)^3 <= FFE_CERTIFY_TERM_ROUNDINGS u = %.4g u, "
+          "and 3 (1 + u)^3 <= FFE_CERTIFY_SUM_ROUNDINGS = %.4g" % (float(per_term), float(K.q("FFE_CERTIFY_TERM_ROUNDINGS")),
+                                                                  float(K.q("FFE_CERTIFY_SUM_ROUNDINGS"))),
+          bool(per_term + 3 * (1 + u) ** 3 <= K.q("FFE_CERTIFY_TERM_ROUNDINGS"))
+          and bool(3 * (1 + u) ** 3 <= K.q("FFE_CERTIFY_SUM_ROUNDINGS")))
+    check("C-3", "radius inflation: (1 + u)^k <= FFE_RADIUS_INFLATION = 1 + %s for every chain of k <= 2^30 roundings"
+          % p2(K.q("FFE_RADIUS_INFLATION") - 1), bool(1 + 2 * 2 ** 30 * u <= K.q("FFE_RADIUS_INFLATION")))
+    # C-5: the solid angle's bound (K + 2 eps + eps^2)/(1 - eps)^2 stays below 2^-8 for eps < the cap
+    e = K.q("FFE_CERTIFY_MAX_EPS")
+    check("C-5", "for eps < FFE_CERTIFY_MAX_EPS = %s: (2 eps + eps^2)/(1 - eps)^2 < 2^-8 (a meaningful bound) and "
+          "FFE_CERTIFIED_MAX_TOLERANCE <= FFE_CERTIFY_MAX_EPS" % e,
+          bool((2 * e + e ** 2) / (1 - e) ** 2 < sp.Rational(1, 2 ** 8))
+          and bool(K.q("FFE_CERTIFIED_MAX_TOLERANCE") <= e))
+    check("C-6", "FFE_CERTIFIED_MIN_TOLERANCE = %s >= u: a correctly rounded value (the exact fallback) meets it"
+          % p2(K.q("FFE_CERTIFIED_MIN_TOLERANCE")), bool(K.q("FFE_CERTIFIED_MIN_TOLERANCE") >= u))
+    # X-4: the products the exact path forms from float64 inputs stay below the size limit
+    check("X-4", "FFE_EXACT_MAX_RATIONAL_BITS = %d > 2 (2 * 1074 + 53) * 4 = %d bits (the largest products of "
+          "float64 inputs the exact path forms)" % (K["FFE_EXACT_MAX_RATIONAL_BITS"], 2 * (2 * 1074 + 53) * 4),
+          K["FFE_EXACT_MAX_RATIONAL_BITS"] > 2 * (2 * 1074 + 53) * 4)
+    check("X-2", "FFE_EXACT_MIN_BITS = %d > 2 * 53 + 1 (Ziv's first step can decide a binary64 rounding) and "
+          "FFE_EXACT_MAX_BITS_LIMIT = 2^%d" % (K["FFE_EXACT_MIN_BITS"], K["FFE_EXACT_MAX_BITS_LIMIT"].bit_length() - 1),
+          K["FFE_EXACT_MIN_BITS"] > 2 * 53 + 1 and K["FFE_EXACT_MAX_BITS_LIMIT"] == 2 ** 20)
+
+
 GAPPA_FILES = ("secular.g", "bounds.g", "certify.g", "solid_angle.g", "eft.g", "ffe.g")
 
 # For the self-test: in each file, a replacement that makes a proved statement false
@@ -860,14 +977,17 @@ def external_checks(tool, program, files, tighten_map, tighten, argv, success, i
     """Run an external prover on each of proofs/FILES, copied into a scratch
     directory (with its tighten_map replacement, a false statement, when
     tighten is set); argv(name) is the command line, success the message."""
-    import os
+    import re
     import shutil
     import subprocess
     import tempfile
     here = os.path.dirname(os.path.abspath(__file__))
     exe = shutil.which(program)
     for name in files:
-        original = open(os.path.join(here, name)).read()
+        # the Gappa inputs are templates: their ${FFE_...} fields take the shipped values
+        original = constants.substitute(open(os.path.join(here, name)).read(), K.table)
+        for field in re.findall(r"\$\{(FFE_\w+)\}", open(os.path.join(here, name)).read()):
+            K[field]  # recorded as read by this check
         variants = [None]
         if tighten:
             variants = tighten_map[name] if isinstance(tighten_map[name], list) else [tighten_map[name]]
@@ -912,8 +1032,84 @@ def coq_checks(tighten=False):
                     "all theorems proved", "make setup installs coq and libcoq-flocq")
 
 
+CHECKS = (symbolic_checks, derivation_checks, circle_checks, deflation_scale_checks, thin_checks,
+          same_cone_checks, numeric_checks, bounds_checks,
+          far_field_checks, certify_checks, shipped_constant_checks, agm_rounding_checks,
+          carlson_rounding_checks, rounding_count_checks, eft5_model_checks, gappa_checks, coq_checks)
+
+# For the self-test: changes of *shipped* values, each written into a copy of
+# src/ffe_constants.h; the checks that read the constant run against the copy and at
+# least one must fail (a proof that checked a copy of the number would not notice).
+SHIPPED_MUTATIONS = (
+    ("FFE_DOT_FILTER", "0x1p-104"),             # below the Dot2 stage's 7.01 u^2 (EFT-5)
+    ("FFE_CARLSON_ERROR_PER_STEP", "10"),       # below the propagated duplication bound (W-8)
+    ("FFE_SMALL_CONE_THRESHOLD", "0x1p-20"),    # the series no longer within 2^-100 (W-6)
+    ("FFE_OUTWARD_REL", "0x1p-60"),             # outward rounding too small (C-3)
+    ("FFE_NEGLIGIBLE_SQUARE", "0x1p-1100"),     # weights into the subnormal range (S-6, Gappa)
+    ("FFE_EXACT_MAX_RATIONAL_BITS", "4000"),    # below the exact path's products (X-4)
+)
+
+
+def run_checks(functions):
+    """Run the check functions, recording which constants each reads."""
+    for fn in functions:
+        K.reader = fn.__name__
+        fn()
+    K.reader = None
+
+
+def mutated_header(name, literal, directory):
+    """A copy of src/ffe_constants.h with NAME's value replaced; its path."""
+    import re
+    path = os.path.join(constants.ROOT, constants.HEADERS[0])
+    text = open(path).read()
+    new, n = re.subn(r"^(#define %s )\S+$" % name, r"\g<1>%s" % literal, text, flags=re.M)
+    assert n == 1, name
+    out = os.path.join(directory, "ffe_constants.h")
+    with open(out, "w") as f:
+        f.write(new)
+    return out
+
+
+def shipped_mutation_self_test():
+    """Each SHIPPED_MUTATIONS entry against the checks that read it; returns
+    the lines to print and whether every mutation was caught."""
+    global K
+    import tempfile
+    shipped = K
+    run_checks(CHECKS)  # the normal run, to learn which check reads which constant
+    results.clear()
+    lines, caught = [], True
+    for name, literal in SHIPPED_MUTATIONS:
+        readers = [fn for fn in CHECKS if fn.__name__ in shipped.readers.get(name, ())]
+        with tempfile.TemporaryDirectory() as d:
+            K = ShippedConstants(constants.load({constants.HEADERS[0]: mutated_header(name, literal, d)}))
+            run_checks(readers)
+        failed = [r for r in results if not r[2]]
+        caught = caught and bool(failed)
+        lines.append("  %s %s -> %s: %d of %d checks fail (%s)" % (
+            name, shipped.table[name].text, literal, len(failed), len(results),
+            ", ".join(sorted(set("%s %s" % (r[3], r[1].split(":")[0] if r[3] in ("gappa", "coq") else r[0])
+                                 for r in failed))) or "NOT CAUGHT"))
+        results.clear()
+    K = shipped
+    return lines, caught
+
+
 def main():
+    if "--emit" in sys.argv:
+        # the Gappa inputs with the shipped values filled in, to run gappa by hand
+        d = sys.argv[sys.argv.index("--emit") + 1]
+        os.makedirs(d, exist_ok=True)
+        here = os.path.dirname(os.path.abspath(__file__))
+        for name in GAPPA_FILES:
+            with open(os.path.join(d, name), "w") as f:
+                f.write(constants.substitute(open(os.path.join(here, name)).read(), K.table))
+        print("wrote %s to %s" % (", ".join(GAPPA_FILES), d))
+        return 0
     if "--self-test" in sys.argv:
+        # A changed shipped constant must fail the checks that read it.
+        mutation_lines, caught = shipped_mutation_self_test()
         # A wrong statement must fail: a sign flipped in Q's (3,3) entry, a
         # wrong solid-angle formula (2/3 instead of 4/3), a wrong cap form, a
         # wrong determinant (S-11) and rounding bounds below gamma_3 (gappa).
@@ -941,26 +1137,17 @@ def main():
         print("self-test: %d of %d checks fail on the wrong statements (%s)" % (
             len(failed), len(results),
             ", ".join("%s %d of %d" % (t, f, n) for t, (f, n) in sorted(per_tool.items()))))
-        # every tool must reject at least one of its wrong statements
-        return 0 if all(f > 0 for f, _ in per_tool.values()) else 1
-    symbolic_checks()
-    derivation_checks()
-    circle_checks()
-    deflation_scale_checks()
-    thin_checks()
-    same_cone_checks()
-    numeric_checks()
-    bounds_checks()
-    far_field_checks()
-    certify_checks()
-    agm_rounding_checks()
-    carlson_rounding_checks()
-    rounding_count_checks()
-    eft5_model_checks()
-    gappa_checks()
-    coq_checks()
+        print("self-test: changed shipped constants (a copy of src/ffe_constants.h each):")
+        print("\n".join(mutation_lines))
+        # every tool must reject at least one of its wrong statements, and every
+        # changed shipped constant at least one check
+        return 0 if all(f > 0 for f, _ in per_tool.values()) and caught else 1
+    run_checks(CHECKS)
     for label, statement, ok, tool in results:
         print("%-5s %-6s %-5s %s" % (label, tool, "ok" if ok else "FAIL", statement))
+    unread = sorted(set(K.table) - set(K.readers))
+    print("shipped constants read by the checks: %d of %d (not read: %s)"
+          % (len(K.table) - len(unread), len(K.table), ", ".join(unread) or "none"))
     nfail = sum(1 for r in results if not r[2])
     print("%d passed, %d failed" % (len(results) - nfail, nfail))
     return 1 if nfail else 0

@@ -1,5 +1,7 @@
 # Gappa proofs for src/secular.c (lemmas in proofs/secular.md). Run by proofs/check.py.
 # Binary64, round to nearest even; u = 2^-53, 3u = 3.33067e-16.
+# A template: proofs/check.py fills each ${FFE_...} field with the value src/ffe_constants.h ships
+# (`python proofs/check.py --emit DIR` writes the filled-in files).
 @rnd = float<ieee_64, ne>;
 
 # S-6: one term of the secular residual, t = fl(w * fl(1 / fl(p - tau))), against
@@ -30,8 +32,8 @@ q4 rnd= q1 * q3;
 tmaj rnd= q4 / az;
 TMAJ = ((mu1 / l1) * (sqrt(mu2) / l2)) / az;
 
-{ |U| in [1b-1000, 4] /\ w in [1b-600, 1]
-  /\ mu1 in [1b-600, 1] /\ mu2 in [1b-600, 1] /\ l1 in [1b-300, 1] /\ l2 in [1b-300, 1]
+{ |U| in [1b-1000, 4] /\ w in [${FFE_NEGLIGIBLE_SQUARE}, 1]
+  /\ mu1 in [${FFE_NEGLIGIBLE_SQUARE}, 1] /\ mu2 in [${FFE_NEGLIGIBLE_SQUARE}, 1] /\ l1 in [1b-300, 1] /\ l2 in [1b-300, 1]
   /\ az in [1b-300, 1]
   -> (t - T) / T in [-3.3307e-16, 3.3307e-16]
   /\ (tmaj - TMAJ) / TMAJ in [-5.56e-16, 5.56e-16] }

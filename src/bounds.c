@@ -22,35 +22,35 @@
 /* Relative widening of a chain of at most 16 correctly rounded operations on
  * positive operands: (1 + u)^16 - 1 < 2^-48 < 2^-40 (B-4; the chains of the area
  * and cap bounds are proved below 2^-48 by Gappa in proofs/bounds.g). */
-static const double rel_margin = 0x1p-40;
+static const double rel_margin = FFE_BOUNDS_REL_MARGIN;
 
 /* Absolute widening covering underflow in the products below (each operand is
  * at most 4 after scaling, so the absolute error of a chain of at most 8
  * products is below 2^-1060 < 2^-1000) (proofs/bounds.md, B-4). */
-static const double abs_margin = 0x1p-1000;
+static const double abs_margin = FFE_BOUNDS_ABS_MARGIN;
 
 /* The a-priori error factor of the plain 3x3 determinant: gamma_5 = 5u/(1 - 5u)
  * < 2^-50 (1 - u)^5, the computed magnitude being at least (1 - u)^5 times the
  * exact one (B-4; the count of five roundings per term is machine-checked in
  * proofs/check.py, rounding_count_checks). */
-static const double det_error_factor = 0x1p-50;
+static const double det_error_factor = FFE_DET_ERROR_FACTOR;
 
 /* R <= max(lx, ly) sqrt(1 + 2 delta) <= max(lx, ly) (1 + delta) for axes within
  * delta = FFE_AXIS_TOLERANCE of orthonormal; 2^-19 > 1.9e-6 covers it with the
  * rounding of the product (proofs/bounds.md, B-2; the rim maximum is
  * checked by sympy in proofs/check.py). */
-static const double radius_widening = 0x1p-19;
+static const double radius_widening = FFE_RADIUS_WIDENING;
 
 /* Distances below this are not cubed (the cube could be subnormal,
  * proofs/bounds.md, B-4): the area bound is then not used; proofs/bounds.g
  * proves the area chain on distances from this threshold up. */
-static const double min_cubed_distance = 0x1p-300;
+static const double min_cubed_distance = FFE_MIN_CUBED_DISTANCE;
 
 /* fl(pi) is below pi, its successor above; fl(2 pi) is below 2 pi, its
  * successor above (proofs/bounds.md, B-4; checked in exact arithmetic in
  * proofs/check.py). */
-static const double pi_up = 0x1.921fb54442d19p+1;
-static const double two_pi_up = 0x1.921fb54442d19p+2;
+static const double pi_up = FFE_PI_UP;
+static const double two_pi_up = FFE_TWO_PI_UP;
 
 ffe_status ffe_solid_angle_bounds(const double center[3], const double axis_x[3],
                                   const double axis_y[3], double len_x, double len_y,

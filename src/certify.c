@@ -18,8 +18,8 @@
 
 /* Outward rounding without changing the rounding mode (C-3, Gappa in
  * proofs/certify.g): for x = fl(r), round to nearest, down(x) <= r <= up(x). */
-static double down(double x) { return x - (fabs(x) * 0x1p-51 + 0x1p-1073); }
-static double up(double x) { return x + (fabs(x) * 0x1p-51 + 0x1p-1073); }
+static double down(double x) { return x - (fabs(x) * FFE_OUTWARD_REL + FFE_OUTWARD_ABS); }
+static double up(double x) { return x + (fabs(x) * FFE_OUTWARD_REL + FFE_OUTWARD_ABS); }
 
 typedef struct interval { double lo, hi; } interval;
 
@@ -27,8 +27,8 @@ typedef struct interval { double lo, hi; } interval;
  * EFT-4 give |computed - exact| <= 1.2 u |computed| barring underflow, and
  * underflow adds at most 2^-1060 (proofs/certify.md, C-3; proofs/eft.md); 2 u
  * and 2^-1000 are used. */
-static const double coordinate_rel_error = 0x1p-52;
-static const double coordinate_abs_error = 0x1p-1000;
+static const double coordinate_rel_error = FFE_COORDINATE_REL_ERROR;
+static const double coordinate_abs_error = FFE_COORDINATE_ABS_ERROR;
 
 static interval coordinate(double v)
 {
@@ -73,7 +73,7 @@ typedef struct secular_data {
 
 /* Inflation of a radius for the roundings in its own evaluation (a few
  * operations, each within u; proofs/certify.md, C-3). */
-static const double radius_inflation = 1.0 + 0x1p-20;
+static const double radius_inflation = FFE_RADIUS_INFLATION;
 
 /*
  * Is N(mu), the number of exact eigenvalues of P below mu, <= bound (at_most
@@ -88,7 +88,7 @@ static int count_test(const secular_data *s, double mu, int bound, int at_most)
     int poles = 0;
     for (int i = 0; i < 2; ++i) {
         den[i] = s->d[i] - mu;
-        den_rad[i] = (s->d_rad[i] + 0x1p-53 * fabs(den[i])) * radius_inflation;
+        den_rad[i] = (s->d_rad[i] + FFE_UNIT_ROUNDOFF * fabs(den[i])) * radius_inflation;
         if (!(den_rad[i] < fabs(den[i])))
             return 0; /* a pole may coincide with mu */
         poles += den[i] < 0.0;
@@ -115,10 +115,11 @@ static int count_test(const secular_data *s, double mu, int bound, int at_most)
         double inv = 1.0 / den[i];
         double t = s->w[i] * inv;
         double ainv = fabs(inv);
-        double rel_den = den_rad[i] * ainv * (1.0 + 0x1p-52);
+        double rel_den = den_rad[i] * ainv * (1.0 + 0x1p-52); /* (1 + 2u): proofs/certify.md, C-3 */
         if (!(rel_den < 0.5))
             return 0;
-        /* the exact term minus w/den is at most (w_rad + w rel_den) / (|den| (1 - rel_den)) */
+        /* the exact term minus w/den is at most (w_rad + w rel_den) / (|den| (1 - rel_den)),
+         * with (1 + 2u) for the roundings of the bound (proofs/certify.md, C-3) */
         rad += (s->w_rad[i] + s->w[i] * rel_den) * ainv * (1.0 + 0x1p-52) / (1.0 - rel_den);
         sum += t;
         abs_sum += fabs(t);
@@ -126,7 +127,8 @@ static int count_test(const secular_data *s, double mu, int bound, int at_most)
     double f = 1.0 - sum;
     /* the two roundings of t_i (2.01 u |t_i|), the summation and the final
      * subtraction (3 u (1 + sum |t_i|)) */
-    rad = (rad + 0x1p-53 * (5.02 * abs_sum + 3.01)) * radius_inflation;
+    rad = (rad + FFE_UNIT_ROUNDOFF * (FFE_CERTIFY_TERM_ROUNDINGS * abs_sum + FFE_CERTIFY_SUM_ROUNDINGS))
+          * radius_inflation;
     if (!(rad < INFINITY) || !(f == f))
         return 0;
     if (at_most)
@@ -193,17 +195,18 @@ void ffe_certify_tangents(const ffe_local_problem *p, double t1, double t2,
     secular_data s;
     const double coord[3] = {p->x, p->y, p->z};
     for (int i = 0; i < 3; ++i) {
-        /* |x* - x| <= e (C-3); |x*^2 - fl(x^2)| <= e (2|x| + e) + u x^2 */
+        /* |x* - x| <= e; |x*^2 - fl(x^2)| <= e (2|x| + e) + u x^2 + 2^-1074 (proofs/certify.md, C-3) */
         double ax = fabs(coord[i]);
         double e = (coordinate_rel_error * ax + coordinate_abs_error) * radius_inflation;
         s.w[i] = coord[i] * coord[i];
-        s.w_rad[i] = (e * (2.0 * ax + e) + 0x1p-53 * s.w[i] + 0x1p-1074) * radius_inflation;
+        s.w_rad[i] = (e * (2.0 * ax + e) + FFE_UNIT_ROUNDOFF * s.w[i] + 0x1p-1074) * radius_inflation;
     }
-    /* l1, l2 exact unless subnormal (error < 2^-1075): |l*^2 - fl(l^2)| <= u l^2 + 2^-1070 */
+    /* l1, l2 exact unless subnormal (error < 2^-1075): |l*^2 - fl(l^2)| <= u l^2 + 2^-1070
+     * (proofs/certify.md, C-3) */
     s.d[0] = p->alpha1;
     s.d[1] = p->alpha2;
     for (int i = 0; i < 2; ++i)
-        s.d_rad[i] = (0x1p-53 * s.d[i] + 0x1p-1070) * radius_inflation;
+        s.d_rad[i] = (FFE_UNIT_ROUNDOFF * s.d[i] + 0x1p-1070) * radius_inflation;
 
     /* C-2: the test points are centred on the solver's roots when the generic
      * iteration ran (any double is a valid test point), else on the
@@ -239,7 +242,7 @@ void ffe_certify_tangents(const ffe_local_problem *p, double t1, double t2,
     double e_major = relative_bound(t1, tan_major);
     double e_minor = relative_bound(t2, tan_minor);
     double eps = fmax(e_major, e_minor);
-    if (!(eps < 0x1p-10))
+    if (!(eps < FFE_CERTIFY_MAX_EPS))
         return;
     /* C-5: |Omega_computed - Omega| <= (K + 2 eps + eps^2) / (1 - eps)^2 Omega */
     double one_minus = down(1.0 - eps);

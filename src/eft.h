@@ -7,6 +7,7 @@
 #ifndef FFE_EFT_H
 #define FFE_EFT_H
 #include <math.h>
+#include "ffe_constants.h"
 
 /* EFT-1 (Knuth TwoSum): s + e == a + b exactly, s = fl(a + b). No precondition. */
 static inline double eft_two_sum(double a, double b, double *e)
@@ -46,7 +47,7 @@ static inline void eft_det2(double a, double d, double b, double c, double t[4])
  */
 static inline double eft_accurate_sum(double *t, int n)
 {
-    for (int pass = 0; pass < 40; ++pass) {
+    for (int pass = 0; pass < FFE_SUM_MAX_PASSES; ++pass) {
         double rest = 0.0;
         int changed = 0;
         for (int i = 1; i < n; ++i) {
@@ -60,7 +61,7 @@ static inline double eft_accurate_sum(double *t, int n)
             rest += fabs(t[i]);
         /* |sum(t[0..n-2]) - fl-sum| <= (n-1) u rest; rest itself is a bound on
          * the exact remainder. Stop when rest < 2^-54 |t[n-1]| / 2 (EFT-4). */
-        if (rest <= 0x1p-55 * fabs(t[n - 1]))
+        if (rest <= FFE_SUM_REST_RATIO * fabs(t[n - 1]))
             break;
         /* A pass that changed no value (up to the sign of a zero, which no
          * later pass or the final sum can turn into a nonzero difference)

@@ -30,9 +30,9 @@ static int all_finite(const double *v, int n)
  * by Gappa, independently of the model: 16 u^2 A for the dot product and
  * 2^-98 A for the determinant (proofs/ffe.g).
  */
-static const double dot_filter = 0x1p-98;
-static const double det_filter = 0x1p-97;
-static const double accept_ratio = 0x1p-56;
+static const double dot_filter = FFE_DOT_FILTER;
+static const double det_filter = FFE_DET_FILTER;
+static const double accept_ratio = FFE_ACCEPT_RATIO;
 
 /* a.b to within 1 ulp: Dot2 (EFT-5), else the exact sum (EFT-2, EFT-4). */
 static double accurate_dot3(const double a[3], const double b[3])
@@ -213,7 +213,7 @@ static void to_world(const ffe_local_cone *lc, const double e1[3], const double 
                 m[i] -= k * d[i];
             sm = vec3_dot(m, m);
         }
-        if (sm >= 0x1p-52 * sm0)
+        if (sm >= FFE_MAJOR_RESIDUAL_SQ * sm0)
             break;
         sm = 0.0;
     }
@@ -482,7 +482,9 @@ ffe_status ffe_front_facing_conjugate(const double center[3], const double a[3],
         p.gap = scale1(2.0 * hyp, 2 * back);
         double g0, g1;
         sym2_top_eigenvector(half_diff, ab, hyp, &g0, &g1);
-        if (vec3_max2(fabs(g0), fabs(g1)) < 0x1p-900) { /* subnormal: scale up exactly */
+        /* an eigenvector is defined up to scale (proofs/secular.md, S-9): a subnormal
+         * one is scaled up exactly */
+        if (vec3_max2(fabs(g0), fabs(g1)) < 0x1p-900) {
             g0 *= 0x1p+1000;
             g1 *= 0x1p+1000;
         }

@@ -9,12 +9,9 @@
 #define FFE_HIDDEN
 #endif
 
-#define FFE_TWO_PI 0x1.921fb54442d18p+2 /* fl(2 pi) */
-#define FFE_PI 0x1.921fb54442d18p+1     /* fl(pi) */
-
-/* Squares of scaled coordinates below this are treated as zero (deflation,
- * or the observer in the plane): see ffe_solve_local. */
-#define FFE_NEGLIGIBLE_SQUARE 0x1p-600
+/* The proved constants (FFE_PI, FFE_NEGLIGIBLE_SQUARE, the filters, bounds and
+ * caps), each with its lemma: src/ffe_constants.h. */
+#include "ffe_constants.h"
 
 /*
  * The problem in the principal frame of the ellipse (proofs/secular.md, S-1):

@@ -28,21 +28,21 @@
  * equation whose weights are perturbed by at most 10u relatively, and no
  * further step can be trusted to improve it.
  */
-static const double secular_residual_bound = 0x1.4p-51; /* 5u, u = 2^-53; the per-term
+static const double secular_residual_bound = FFE_SECULAR_RESIDUAL_BOUND; /* 5u; the per-term
                                                            rounding bound is proved by Gappa
                                                            in proofs/secular.g */
 
 /* Iteration cap: the rational model converges quadratically from the start of
  * S-5; the cap is only reached through bisection steps (each halves the
  * bracket, 64 of them exhaust binary64). */
-enum { SECULAR_MAX_ITERATIONS = 80 };
+enum { SECULAR_MAX_ITERATIONS = FFE_SECULAR_MAX_ITERATIONS };
 
 /* major := component of m orthogonal to the unit vector dir, normalized.
  * Returns 0 if nothing is left. */
 static int orthogonal_part(double m[3], const double dir[3])
 {
     double before = vec3_dot(m, m);
-    if (!(before >= 0x1p-900 && before <= 0x1p+900)) { /* scale first (rare) */
+    if (!(before >= FFE_NORM2_SAFE_MIN && before <= FFE_NORM2_SAFE_MAX)) { /* scale first (rare) */
         if (!vec3_normalize(m))
             return 0;
         before = vec3_dot(m, m);
@@ -51,7 +51,7 @@ static int orthogonal_part(double m[3], const double dir[3])
     m[0] -= d * dir[0];
     m[1] -= d * dir[1];
     m[2] -= d * dir[2];
-    if (vec3_dot(m, m) < 0x1p-52 * before) /* |m_perp| < 2^-26 |m| */
+    if (vec3_dot(m, m) < FFE_MAJOR_RESIDUAL_SQ * before) /* |m_perp| < 2^-26 |m| */
         return 0;
     return vec3_normalize(m);
 }
@@ -164,10 +164,12 @@ static double two_pole_model_root(double c, double w_near, double w_other, doubl
         s = (b + sq) / (2.0 * c); /* b > 0 implies c > 0 here (S-5) */
     else
         s = (2.0 * w_near * gap) / (sq - b);
+    /* unreachable for weights >= FFE_NEGLIGIBLE_SQUARE: any point inside the bracket
+     * (proofs/secular.md, S-5) */
     if (!(s > 0.0))
-        s = 0x1p-1000 * gap; /* unreachable for weights >= FFE_NEGLIGIBLE_SQUARE */
+        s = 0x1p-1000 * gap;
     if (!(s < gap))
-        s = gap * (1.0 - 0x1p-53);
+        s = gap * (1.0 - 0x1p-53); /* the bracket is open (proofs/secular.md, S-5) */
     return s;
 }
 
@@ -414,7 +416,7 @@ static const double thin_ratio_bound = 0x1p-110;
  * to the center (proofs/secular.md, S-11): the model error is below 1.51 eta,
  * eta = l1^2 / (d^2 - l1^2) < 2^-57.9, under 0.04 ulp of the tangents.
  */
-static const double far_field_threshold = 0x1p-30;
+static const double far_field_threshold = FFE_FAR_FIELD_THRESHOLD;
 
 /* The far field (S-11): tangents from the 2x2 matrix N of the projected axes
  * in the basis p = (0, z, -y)/sqrt(s), q = w x p; dir = c/|c|; major from the

@@ -20,7 +20,7 @@
  * t^4/9: |t|^5/11 < 2^-53, proofs/solid_angle.md, W-5). */
 static double carlson_rc1(double t)
 {
-    if (fabs(t) < 0x1p-10)
+    if (fabs(t) < FFE_RC_SERIES_THRESHOLD)
         return 1.0 + t * (-1.0 / 3 + t * (1.0 / 5 + t * (-1.0 / 7 + t * (1.0 / 9))));
     if (t > 0.0) {
         double s = sqrt(t);
@@ -36,7 +36,7 @@ static double carlson_rc1(double t)
  * leaves a truncation error below 2^-58.4 relative by Carlson's bound, 2^-62 as
  * measured (proofs/solid_angle.md, W-5).
  */
-static const double rj_deviation_bound = 0x1p-10;
+static const double rj_deviation_bound = FFE_RJ_DEVIATION_BOUND;
 
 double ffe_carlson_rj0(double y, double z, double p, double delta, int *steps)
 {
@@ -47,7 +47,7 @@ double ffe_carlson_rj0(double y, double z, double p, double delta, int *steps)
     double x0 = x, y0 = y, z0 = z;
     double sum = 0.0, scale = 1.0; /* scale = 4^-m */
     int m = 0;
-    for (; m < 200; ++m) {
+    for (; m < FFE_CARLSON_MAX_STEPS; ++m) {
         if (scale * dev <= rj_deviation_bound * fabs(a))
             break;
         double sx = sqrt(x), sy = sqrt(y), sz = sqrt(z), sp = sqrt(p);
@@ -82,7 +82,7 @@ double ffe_carlson_rj0(double y, double z, double p, double delta, int *steps)
  * 0 <= 4 atan(B) - Omega(A, B) <= (4 + 2 ln 2A) / (pi A) * Omega(A, B) < 2^-58 Omega
  * for A > 2^64 (and A^2, B^2, A^2 B^2 below cannot overflow).
  */
-static const double wedge_threshold = 0x1p+64;
+static const double wedge_threshold = FFE_WEDGE_THRESHOLD;
 
 /*
  * Below this tangent the series Omega = pi A B (1 - 3 (A^2 + B^2)/8) is exact
@@ -90,7 +90,7 @@ static const double wedge_threshold = 0x1p+64;
  * proofs/check.py: the next terms are O(A^4) with coefficients
  * below 1), so tiny cones (far away) skip the duplication.
  */
-static const double small_cone_threshold = 0x1p-26;
+static const double small_cone_threshold = FFE_SMALL_CONE_THRESHOLD;
 
 /*
  * Moderate cones, (1 + A^2)(1 + B^2) <= 9: the complete integral by the
@@ -102,7 +102,7 @@ static const double small_cone_threshold = 0x1p-26;
  * Under the condition eps_0 >= -1/2, so the sum is at least 1/2 (at most one
  * bit of cancellation), and everything converges quadratically.
  */
-static const double agm_region = 9.0;
+static const double agm_region = FFE_AGM_REGION;
 
 /*
  * The stopping rule (proofs/solid_angle.md, W-7; the tail bound is checked by
@@ -114,9 +114,9 @@ static const double agm_region = 9.0;
  * three tests are combined without short-circuit branches (measured faster:
  * the loop exit is the only branch).
  */
-static const double agm_term_bound = 0x1p-20;
-static const double agm_tail_bound = 0x1p-57;
-static const double agm_gap_bound = 0x1p-27;
+static const double agm_term_bound = FFE_AGM_TERM_BOUND;
+static const double agm_tail_bound = FFE_AGM_TAIL_BOUND;
+static const double agm_gap_bound = FFE_AGM_GAP_BOUND;
 
 /* *steps: the number of AGM steps taken, or -1 if the stopping test was not
  * met within the loop's bound (not observed: at most 4 steps on the grid of
@@ -126,7 +126,7 @@ static double omega_agm(double A, double B, int *steps)
     double a = sqrt(1.0 + A * A), g = sqrt(1.0 + B * B), pp = 1.0, p = 1.0;
     double q = 1.0, sum = 1.0, ag = a * g; /* a g of the current a, g, carried over */
     *steps = -1;
-    for (int n = 0; n < 12; ++n) {
+    for (int n = 0; n < FFE_AGM_MAX_STEPS; ++n) {
         double eps = (pp - ag) / (pp + ag);
         p = (pp + ag) / (2.0 * p);
         pp = p * p;
@@ -165,16 +165,18 @@ static double clamp_two_pi(double omega)
  * for m <= 200, agm_rounding_checks for n <= 12: the loops' bounds) with
  * factors 2.2 and 3.8 to spare.
  */
-static const double closed_form_error = 0x1p-50;
+static const double closed_form_error = FFE_CLOSED_FORM_ERROR;
 
 static double carlson_error(int steps)
 {
-    return (40.0 * steps + 130.0) * 0x1p-53 + 0x1p-58;
+    return (FFE_CARLSON_ERROR_PER_STEP * (double)steps + FFE_CARLSON_ERROR_BASE) * FFE_UNIT_ROUNDOFF
+           + FFE_CARLSON_ERROR_TAIL;
 }
 
 static double agm_error(int steps)
 {
-    return (6.0 * steps * steps + 50.0 * steps + 60.0) * 0x1p-53 + 0x1p-56;
+    return (FFE_AGM_ERROR_QUADRATIC * (double)steps * steps + FFE_AGM_ERROR_LINEAR * (double)steps
+            + FFE_AGM_ERROR_BASE) * FFE_UNIT_ROUNDOFF + FFE_AGM_ERROR_TAIL;
 }
 
 /* rel_error (may be NULL): the branch's bound on |returned - Omega| / Omega */

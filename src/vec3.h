@@ -2,6 +2,7 @@
 #ifndef FFE_VEC3_H
 #define FFE_VEC3_H
 #include <math.h>
+#include "ffe_constants.h"
 
 static inline double vec3_max2(double a, double b)
 {
@@ -32,7 +33,7 @@ static inline int vec3_normalize(double v[3])
 {
     /* common case: the squared norm is a normal number, no scaling needed */
     double s = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-    if (s >= 0x1p-1000 && s <= 0x1p+1000) {
+    if (s >= FFE_NORM2_SAFE_MIN && s <= FFE_NORM2_SAFE_MAX) {
         double in = 1.0 / sqrt(s);
         v[0] *= in;
         v[1] *= in;
@@ -45,7 +46,8 @@ static inline int vec3_normalize(double v[3])
     double m = vec3_max_abs(v);
     if (!(m > 0.0))
         return 0;
-    /* 1/m overflows for m below 2^-1024: scale v up by 2^1000 (exactly) first */
+    /* 1/m overflows for m below 2^-1024: scale v up by 2^1000 (exactly) first
+     * (the safe range of FFE_NORM2_SAFE_MIN; proofs/secular.md, S-4) */
     double up = m >= 0x1p-1000 ? 1.0 : 0x1p+1000;
     double im = 1.0 / (m * up);
     double a = (v[0] * up) * im, b = (v[1] * up) * im, c = (v[2] * up) * im;
@@ -62,7 +64,7 @@ static inline int vec3_normalize(double v[3])
 static inline double vec3_norm2_in_range(double v[3])
 {
     double s = vec3_dot(v, v);
-    if (s >= 0x1p-1000 && s <= 0x1p+1000)
+    if (s >= FFE_NORM2_SAFE_MIN && s <= FFE_NORM2_SAFE_MAX)
         return s;
     if (!vec3_normalize(v))
         return 0.0;

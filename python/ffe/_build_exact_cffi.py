@@ -6,6 +6,7 @@ an rpath to this checkout's build/ directory. Declarations come from
 include/ffe_exact.h and include/ffe.h.
 """
 import os
+import re
 import sys
 
 from cffi import FFI
@@ -19,9 +20,16 @@ from _build_cffi import cdef_from_header  # noqa: E402
 def main():
     ffi = FFI()
     ffi.cdef(cdef_from_header(os.path.join(ROOT, "include", "ffe.h")))
-    text = cdef_from_header(os.path.join(ROOT, "include", "ffe_exact.h"))
-    text = "\n".join(ln for ln in text.splitlines() if "FFE_EXACT_DEFAULT_MAX_BITS" not in ln)
-    ffi.cdef(text + "\n#define FFE_EXACT_DEFAULT_MAX_BITS ...\n")
+    header = os.path.join(ROOT, "include", "ffe_exact.h")
+    text = cdef_from_header(header)
+    # the header's constants, read by ffe.exact rather than typed again there: the
+    # integer ones as cffi integer constants, the hex-float ones as doubles
+    source = open(header).read()
+    ints = re.findall(r"^#define (FFE_\w+) \d+\s*$", source, flags=re.M)
+    doubles = re.findall(r"^#define (FFE_\w+) 0x[0-9a-fA-F.]+p[+-]?\d+\s*$", source, flags=re.M)
+    text += "".join("\n#define %s ..." % n for n in ints)
+    text += "".join("\nstatic const double %s;" % n for n in doubles)
+    ffi.cdef(text + "\n")
     build = os.path.join(ROOT, "build")
     ffi.set_source(
         "ffe._ffe_exact_cffi",

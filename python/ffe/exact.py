@@ -26,7 +26,10 @@ from ._ffe_exact_cffi import ffi, lib
 __all__ = ["classify", "front_facing", "certified", "ExactCone", "ExactLimit", "STAGES",
            "DEFAULT_TOLERANCE"]
 
-DEFAULT_TOLERANCE = 2.0 ** -40  # FFE_CERTIFIED_DEFAULT_TOLERANCE
+# from include/ffe_exact.h (the one home of these numbers), through the extension
+DEFAULT_TOLERANCE = lib.FFE_CERTIFIED_DEFAULT_TOLERANCE
+_MIN_BITS, _MAX_BITS = lib.FFE_EXACT_MIN_BITS, lib.FFE_EXACT_MAX_BITS_LIMIT
+_MIN_TOLERANCE, _MAX_TOLERANCE = lib.FFE_CERTIFIED_MIN_TOLERANCE, lib.FFE_CERTIFIED_MAX_TOLERANCE
 
 STAGES = {1: "interval", 2: "exact"}
 
@@ -80,8 +83,9 @@ def classify(center, axis_x, axis_y, len_x, len_y):
 def front_facing(center, axis_x, axis_y, len_x, len_y, max_bits=None) -> ExactCone:
     args = _ellipse_args(center, axis_x, axis_y, len_x, len_y)
     bits = lib.FFE_EXACT_DEFAULT_MAX_BITS if max_bits is None else int(max_bits)
-    if not 120 <= bits <= 1 << 20:
-        raise ValueError("max_bits: must be in [120, 2^20], got %r" % (max_bits,))
+    if not _MIN_BITS <= bits <= _MAX_BITS:
+        raise ValueError("max_bits: must be in [%d, 2^%d], got %r"
+                         % (_MIN_BITS, _MAX_BITS.bit_length() - 1, max_bits))
     out = ffi.new("ffe_exact_cone *")
     _check(lib.ffe_exact_front_facing(*args, bits, out), args)
     vec = lambda v: tuple(v)  # noqa: E731
@@ -112,8 +116,9 @@ def certified(center, axis_x, axis_y, len_x, len_y, tolerance=None):
     the exact path's on fallback where it has them."""
     args = _ellipse_args(center, axis_x, axis_y, len_x, len_y)
     tol = 0.0 if tolerance is None else _scalar("tolerance", tolerance)
-    if tolerance is not None and not (2.0 ** -52 <= tol <= 2.0 ** -10):
-        raise ValueError("tolerance: must be in [2^-52, 2^-10], got %r" % (tolerance,))
+    if tolerance is not None and not (_MIN_TOLERANCE <= tol <= _MAX_TOLERANCE):
+        raise ValueError("tolerance: must be in [2^%d, 2^%d], got %r"
+                         % (math.frexp(_MIN_TOLERANCE)[1] - 1, math.frexp(_MAX_TOLERANCE)[1] - 1, tolerance))
     out = ffi.new("ffe_cone *")
     info = ffi.new("ffe_certified_info *")
     _check(lib.ffe_front_facing_certified(*args, tol, out, info), args)

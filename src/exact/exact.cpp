@@ -17,6 +17,7 @@
 extern "C" {
 #include "ffe_exact.h"
 }
+#include "ffe_constants.h"  // the proved numbers, each with its lemma (X-2 .. X-5)
 
 namespace {
 
@@ -30,7 +31,7 @@ typedef AK::Bound Bound;
 // Size limit on the exact rationals: the bits of a numerator or a
 // denominator. Products of the inputs stay far below it for any finite
 // input (at most ~2 * (2 * 1074 + 53) * 4 bits); it bounds the work of a call.
-const size_t max_rational_bits = 40000;
+const size_t max_rational_bits = FFE_EXACT_MAX_RATIONAL_BITS;
 
 template <class T>
 struct Local {
@@ -230,9 +231,9 @@ void carlson_rj0(mpfr_t out, const mpfr_t y0, const mpfr_t z0, const mpfr_t p0, 
     }
     mpfr_set_ui(sum.v, 0, MPFR_RNDN);
     mpfr_set_ui(scale.v, 1, MPFR_RNDN);
-    const long stop_exp = -(bits / 6 + 4);  // deviations below 2^stop_exp of A
+    const long stop_exp = -(bits / FFE_EXACT_RJ_STOP_DIVISOR + FFE_EXACT_RJ_STOP_OFFSET);  // deviations below 2^stop_exp of A
     int m = 0;
-    for (; m < 100000; ++m) {
+    for (; m < FFE_EXACT_CARLSON_MAX_STEPS; ++m) {
         mpfr_mul(t.v, scale.v, dev.v, MPFR_RNDN);
         mpfr_div(t.v, t.v, a.v, MPFR_RNDN);
         if (mpfr_cmp_si_2exp(t.v, 1, stop_exp) <= 0)
@@ -351,7 +352,8 @@ void omega_mpfr(mpfr_t out, const mpfr_t A, const mpfr_t B, int bits, double *ra
     // 40 roundings per duplication step and 120 for the rest, each at most
     // 2^-bits relative, on positive terms (the series is 1 + O(2^-4)); the
     // truncation of the series is below 4 eps^6 <= 2^-(bits + 22)
-    *radius = std::ldexp(40.0 * steps + 120.0, -bits) + std::ldexp(1.0, -(bits + 22));
+    *radius = std::ldexp(FFE_EXACT_RJ_ROUNDINGS_PER_STEP * (double)steps + FFE_EXACT_RJ_ROUNDINGS_BASE, -bits)
+              + std::ldexp(1.0, -(bits + FFE_EXACT_RJ_TRUNCATION_BITS));
 }
 
 void set_constant(ffe_exact_cone *o, double tmaj, double tmin, double om)
@@ -360,7 +362,7 @@ void set_constant(ffe_exact_cone *o, double tmaj, double tmin, double om)
     o->tan_minor = o->tan_minor_lo = o->tan_minor_hi = tmin;
     o->solid_angle = o->solid_angle_lo = o->solid_angle_hi = om;
     // pi and 2 pi are not doubles: fl(pi) < pi < next double, likewise 2 pi
-    if (om == 3.141592653589793 || om == 6.283185307179586)
+    if (om == FFE_PI || om == FFE_TWO_PI)
         o->solid_angle_hi = std::nextafter(om, INFINITY);
 }
 
@@ -609,7 +611,7 @@ int exact_directions(const Frame &f, const Root &mu3, const Root &mu1, bool mu1_
 {
     int defl1 = mu1_simple ? deflated_index(f, mu1) : -1;
     for (; bits <= max_bits; bits *= 2) {
-        int prec = bits + 64;
+        int prec = bits + FFE_EXACT_DIRECTION_GUARD_BITS;
         std::pair<Q, Q> a3 = approx(mu3, bits);
         QV v3{QI(prec), QI(prec), QI(prec)}, v1{QI(prec), QI(prec), QI(prec)};
         if (!eigenvector(f, qi2(a3.first, a3.second, prec), -1, v3))
@@ -617,7 +619,7 @@ int exact_directions(const Frame &f, const Root &mu3, const Root &mu1, bool mu1_
         QV w = to_world(f, v3);
         QI ww = dot(w, w);
         double dir[3], major[3], minor[3], lo[3][3], hi[3][3];
-        if (!round_unit(w, ww, bits + 16, dir, lo[0], hi[0]))
+        if (!round_unit(w, ww, bits + FFE_EXACT_TANGENT_GUARD_BITS, dir, lo[0], hi[0]))
             continue;
         if (mu1_simple) {
             // (round_unit succeeded, so ww > 0 and its inverse is defined)
@@ -628,9 +630,9 @@ int exact_directions(const Frame &f, const Root &mu3, const Root &mu1, bool mu1_
             QI k = dot(m, w) * inverse(ww);
             QV mp{m[0] - k * w[0], m[1] - k * w[1], m[2] - k * w[2]};  // m - (m.w / w.w) w
             QI mm = dot(mp, mp);
-            if (!round_unit(mp, mm, bits + 16, major, lo[1], hi[1]))
+            if (!round_unit(mp, mm, bits + FFE_EXACT_TANGENT_GUARD_BITS, major, lo[1], hi[1]))
                 continue;
-            if (!round_unit(cross(w, mp), ww * mm, bits + 16, minor, lo[2], hi[2]))
+            if (!round_unit(cross(w, mp), ww * mm, bits + FFE_EXACT_TANGENT_GUARD_BITS, minor, lo[2], hi[2]))
                 continue;
         }
         for (int j = 0; j < 3; ++j) {
@@ -681,7 +683,7 @@ extern "C" ffe_status ffe_exact_front_facing(const double center[3], const doubl
         return st;
     if (!out)
         return FFE_ERR_NULL_POINTER;
-    if (max_bits < 120 || max_bits > 1 << 20)
+    if (max_bits < FFE_EXACT_MIN_BITS || max_bits > FFE_EXACT_MAX_BITS_LIMIT)
         return FFE_ERR_BAD_OPTION;
     try {
         Classified cl = classify(center, axis_x, axis_y, len_x, len_y);
@@ -695,7 +697,7 @@ extern "C" ffe_status ffe_exact_front_facing(const double center[3], const doubl
         for (int j = 0; j < 3; ++j)
             o.dir[j] = o.major[j] = o.minor[j] = o.dir_lo[j] = o.dir_hi[j] = o.major_lo[j] =
                 o.major_hi[j] = o.minor_lo[j] = o.minor_hi[j] = NAN;
-        const double two_pi = 6.283185307179586, pi = 3.141592653589793;
+        const double two_pi = FFE_TWO_PI, pi = FFE_PI;
         switch (o.kind) {
         case FFE_KIND_POINT: set_constant(&o, 0, 0, 0); *out = o; return FFE_OK;
         case FFE_KIND_OBSERVER_INSIDE: set_constant(&o, INFINITY, INFINITY, two_pi); *out = o; return FFE_OK;
@@ -728,10 +730,10 @@ extern "C" ffe_status ffe_exact_front_facing(const double center[3], const doubl
             }
             auto roots = real_roots(Q(0), lin, cst, 2);
             const Root &pos = roots.back().first;  // the largest root: mu+ > 0
-            for (int bits = 120; bits <= max_bits; bits *= 2) {
+            for (int bits = FFE_EXACT_MIN_BITS; bits <= max_bits; bits *= 2) {
                 std::pair<Q, Q> m = approx(pos, bits);
                 // tan^2 = mu+^2 / norm2
-                Enclosure e = sqrt_ratio(m.first * m.first, m.second * m.second, norm2, norm2, bits + 16);
+                Enclosure e = sqrt_ratio(m.first * m.first, m.second * m.second, norm2, norm2, bits + FFE_EXACT_TANGENT_GUARD_BITS);
                 if (e.decided) {
                     o.tan_major = e.nearest; o.tan_major_lo = e.lo; o.tan_major_hi = e.hi;
                     o.tan_minor = o.tan_minor_lo = o.tan_minor_hi = 0;
@@ -756,15 +758,15 @@ extern "C" ffe_status ffe_exact_front_facing(const double center[3], const doubl
                 mu.push_back(r.first);
         if (mu.size() != 3)
             return FFE_ERR_EXACT_LIMIT;  // unreachable: three real roots (S-2)
-        for (int bits = 120; bits <= max_bits; bits *= 2) {
+        for (int bits = FFE_EXACT_MIN_BITS; bits <= max_bits; bits *= 2) {
             std::pair<Q, Q> m3 = approx(mu[0], bits), m2 = approx(mu[1], bits), m1 = approx(mu[2], bits);
             Q n3lo = -m3.second, n3hi = -m3.first;  // -mu3 in [n3lo, n3hi], > 0
             if (CGAL::sign(n3lo) != CGAL::POSITIVE || CGAL::sign(m2.first) != CGAL::POSITIVE)
                 continue;  // not yet separated from 0 at this precision
-            Enclosure tmaj = sqrt_ratio(m1.first, m1.second, n3lo, n3hi, bits + 16);
-            Enclosure tmin = sqrt_ratio(m2.first, m2.second, n3lo, n3hi, bits + 16);
+            Enclosure tmaj = sqrt_ratio(m1.first, m1.second, n3lo, n3hi, bits + FFE_EXACT_TANGENT_GUARD_BITS);
+            Enclosure tmin = sqrt_ratio(m2.first, m2.second, n3lo, n3hi, bits + FFE_EXACT_TANGENT_GUARD_BITS);
             // the solid angle, increasing in A and B: Omega(lo, lo) .. Omega(hi, hi)
-            int wb = bits + 32;
+            int wb = bits + FFE_EXACT_OMEGA_GUARD_BITS;
             Mp Alo(wb), Ahi(wb), Blo(wb), Bhi(wb), olo(wb), ohi(wb);
             set_q(Alo.v, m1.first / n3hi, MPFR_RNDD); mpfr_sqrt(Alo.v, Alo.v, MPFR_RNDD);
             set_q(Ahi.v, m1.second / n3lo, MPFR_RNDU); mpfr_sqrt(Ahi.v, Ahi.v, MPFR_RNDU);
@@ -815,7 +817,7 @@ extern "C" FFE_API ffe_status ffe_front_facing_certified(const double center[3],
         return st;
     if (tolerance == 0.0)
         tolerance = FFE_CERTIFIED_DEFAULT_TOLERANCE;
-    if (!(tolerance >= 0x1p-52 && tolerance <= 0x1p-10))
+    if (!(tolerance >= FFE_CERTIFIED_MIN_TOLERANCE && tolerance <= FFE_CERTIFIED_MAX_TOLERANCE))
         return FFE_ERR_BAD_OPTION;
     if (b.certified && b.tan_major <= tolerance && b.tan_minor <= tolerance &&
         b.solid_angle <= tolerance) {
@@ -845,7 +847,7 @@ extern "C" FFE_API ffe_status ffe_front_facing_certified(const double center[3],
         // correctly rounded: |fl(t) - t| <= 2^-53 |t| (0 for the exact constants 0 and inf);
         // the solid angle: the rounding of a value in [lo, hi] against any value in it
         auto rounded = [](double lo, double hi) {
-            return (lo == hi) ? 0.0 : 0x1p-53;
+            return (lo == hi) ? 0.0 : FFE_UNIT_ROUNDOFF;
         };
         info->bound.certified = 1;
         info->bound.tan_major = rounded(e.tan_major_lo, e.tan_major_hi);
