@@ -5,7 +5,7 @@
  *  - the published method (explicit Q in the ellipse frame, src/seed.c) with
  *    two other symmetric 3x3 eigensolvers users reach for: cyclic Jacobi, and
  *    LAPACK dsyevr through LAPACKE. Q, the sign checks and the frame are
- *    shared with the library's seed (ffe_seed_with_eigensolver), so only the
+ *    shared with the library's seed (ffei_seed_with_eigensolver), so only the
  *    eigensolver differs;
  *  - the approach of the LTC disk-light shaders (Heitz and Hill 2017, as used
  *    in ltc_code, EEVEE and playcanvas): the quadric normalized to the plane
@@ -111,13 +111,13 @@ static int dsyevr_eigensolver(double q[3][3], double ev[3], double v_mid[3], dou
 ffe_status bench_seed_jacobi(const double c[3], const double vx[3], const double vy[3],
                              double lx, double ly, ffe_cone *out)
 {
-    return ffe_seed_with_eigensolver(c, vx, vy, lx, ly, jacobi_eigensolver, out);
+    return ffei_seed_with_eigensolver(c, vx, vy, lx, ly, jacobi_eigensolver, out);
 }
 
 ffe_status bench_seed_dsyevr(const double c[3], const double vx[3], const double vy[3],
                              double lx, double ly, ffe_cone *out)
 {
-    return ffe_seed_with_eigensolver(c, vx, vy, lx, ly, dsyevr_eigensolver, out);
+    return ffei_seed_with_eigensolver(c, vx, vy, lx, ly, dsyevr_eigensolver, out);
 }
 
 /*

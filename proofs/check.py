@@ -715,7 +715,7 @@ def agm_rounding_checks(claim=None):
 
 
 def carlson_rounding_checks(claim=None):
-    """W-8 (c), Carlson's duplication in solid_angle.c (ffe_carlson_rj0 with
+    """W-8 (c), Carlson's duplication in solid_angle.c (carlson_rj0 with
     x = 0, y = fl(1 + fl(B^2)), z = fl(1 + fl(A^2)), p = 1, delta =
     fl(fl(A^2) fl(B^2))), by the same rigorous propagation as W-8 (d): every
     quantity of the duplication is positive, so each carries a relative error

@@ -12,7 +12,7 @@
 # i.e. within 2^-102 A = 16 u^2 A (Ogita-Rump-Oishi's gamma_3^2 A is 9.01 u^2 A), below
 # dot_filter A = 2^-98 A. With the final rounding, |r - a.b| <= u |r| + 2^-102 A.
 #
-# Second property: the compensated stage of ffe_accurate_det3 (det[c, u, v] = sum_i c_i
+# Second property: the compensated stage of accurate_det3 (det[c, u, v] = sum_i c_i
 # (U_i - V_i) with U_i = u_j v_k, V_i = u_k v_j exact products; EFT-5). Normalization,
 # by homogeneity (the same power-of-two argument): A = sum_i |c_i| (|U_i| + |V_i|) is
 # brought to [1/2, 1] by scaling c; then each term is rescaled on its own, (c_i, U_i, V_i)

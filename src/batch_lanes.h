@@ -29,7 +29,7 @@
  * deflation, the frontal circle, segments, points, a squared norm outside
  * vec3_norm2_in_range's range, to_world's fallbacks) is marked as leaving
  * (mask ok = 0) and is solved again, from scratch, by the single call; so
- * are the solid angle's other branches (ffe_kind_solid_angle per lane).
+ * are the solid angle's other branches (ffei_kind_solid_angle per lane).
  * Each block names the scalar function it transcribes; a change to one of
  * those must be made here too (tests/test_batch_simd.c compares every field
  * of every lane with the single call, on every available ISA, and fails on
@@ -232,7 +232,7 @@ KINLINE vd KN(vdot3_)(const vd a[3], const vd b[3], vi *ok)
     return res;
 }
 
-/* ffe_accurate_det3 (src/ffe.c): stage 1 (EFT-5), and stage 2 (24 exact
+/* accurate_det3 (src/ffe.c): stage 1 (EFT-5), and stage 2 (24 exact
  * terms, EFT-3, EFT-4) on the lanes whose filter fails. */
 KINLINE vd KN(vdet3_)(const vd c[3], const vd u[3], const vd v[3], vi *ok)
 {
@@ -370,7 +370,7 @@ KINLINE void KN(vstep_)(vroot *it, const vd w[3], int lo, int hi, int far,
     it->upper = upper;
 }
 
-/* ffe_kind_solid_angle for the finite kinds (src/solid_angle.c):
+/* ffei_kind_solid_angle for the finite kinds (src/solid_angle.c):
  * clamp_two_pi(cone_omega_unclamped(A, B)) on the branches of the small cone
  * (W-6) and of the AGM (omega_agm, W-7); the lanes of the other branches
  * (B == 0, the wedge, Carlson's R_J, an AGM not converged within its loop's
@@ -449,7 +449,7 @@ static KTARGET int KN(group_)(const ffe_batch_job *job, const size_t *idx, int k
             & VLE(VABS(nx - 1.0), VS(FFE_AXIS_TOLERANCE)) & VLE(VABS(ny - 1.0), VS(FFE_AXIS_TOLERANCE))
             & VLE(VABS(nxy), VS(FFE_AXIS_TOLERANCE));
 
-    /* ffe_robust_local (src/ffe.c) */
+    /* ffei_robust_local (src/ffe.c) */
     vd normal[3] = {ax[1] * ay[2] - ax[2] * ay[1], ax[2] * ay[0] - ax[0] * ay[2],
                     ax[0] * ay[1] - ax[1] * ay[0]}; /* vec3_cross */
     vd m = VMAX2(VMAX2(VABS(c[0]), VMAX2(VABS(c[1]), VABS(c[2]))), VMAX2(lx, ly));
@@ -478,7 +478,7 @@ static KTARGET int KN(group_)(const ffe_batch_job *job, const size_t *idx, int k
     vd a1 = l1 * l1, a2 = l2 * l2, gap = (l1 - l2) * (l1 + l2);
     ok &= ~VLT(z * z, VS(FFE_NEGLIGIBLE_SQUARE)); /* the in-plane cases */
 
-    /* ffe_solve_local (src/secular.c): the generic case, circles (merged
+    /* ffei_solve_local (src/secular.c): the generic case, circles (merged
      * poles) and the far field stay; the other paths leave */
     vd w[3] = {x * x, y * y, z * z};
     vd az = VABS(z);
@@ -504,7 +504,7 @@ static KTARGET int KN(group_)(const ffe_batch_job *job, const size_t *idx, int k
     }
     vd tan_major = VS(0.0), tan_minor = VS(0.0);
     vd dl[3] = {VS(0.0), VS(0.0), VS(0.0)}, ml[3] = {VS(0.0), VS(0.0), VS(0.0)};
-    const int vectors = (want & FFE_WANT_VECTORS) != 0;
+    const int vectors = (want & FFEI_WANT_VECTORS) != 0;
     if (VANY(generic)) {
         /* Generic: pole table (pole_table_init) columns and the two roots */
         vd col0[3] = {VS(0.0), -gap, -a1}; /* diff[.][0] */
@@ -531,7 +531,7 @@ static KTARGET int KN(group_)(const ffe_batch_job *job, const size_t *idx, int k
         tan_major = VSEL(generic, ((mu1 / l1) * (KSQRT(mu2) / l2)) / az, tan_major);
         tan_minor = VSEL(generic, ((mu2 / l2) * (KSQRT(mu1) / l1)) / az, tan_minor);
         if (vectors) {
-            /* -mu3 (S-3) and the eigenvectors (S-4), as in ffe_solve_local */
+            /* -mu3 (S-3) and the eigenvectors (S-4), as in ffei_solve_local */
             vd m3 = (a1 / mu1) * (a2 / mu2) * w[2];
             vd inv_m3 = 1.0 / m3;
             vd near = -i1.tau;
@@ -546,7 +546,7 @@ static KTARGET int KN(group_)(const ffe_batch_job *job, const size_t *idx, int k
         }
     }
     if (VANY(circle)) {
-        /* circle (ffe_solve_local, merged poles, S-7, S-7a): two_pole_stable_root */
+        /* circle (ffei_solve_local, merged poles, S-7, S-7a): two_pole_stable_root */
         vd lz = l1 * az;
         vd beta = (a1 - wxy) - w[2];
         vd sq = KSQRT(beta * beta + 4.0 * a1 * w[2]);
@@ -662,7 +662,7 @@ static KTARGET int KN(group_)(const ffe_batch_job *job, const size_t *idx, int k
             o->tan_minor = tan_minor[l];
         }
         if (want & FFE_WANT_SOLID_ANGLE) /* the scalar function itself on its other branches */
-            o->solid_angle = omega_scalar[l] ? ffe_kind_solid_angle(o->kind, tan_major[l], tan_minor[l], NULL)
+            o->solid_angle = omega_scalar[l] ? ffei_kind_solid_angle(o->kind, tan_major[l], tan_minor[l], NULL)
                                              : omega[l];
         if (want & FFE_WANT_DIR)
             for (int q = 0; q < 3; ++q)

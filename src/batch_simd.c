@@ -36,7 +36,7 @@ static int batch_culled(const ffe_batch_job *job, size_t i)
 /* The path an element will probably take in the kernel, from a few
  * operations on its inputs: 0 the secular iteration, 1 a circle (merged
  * poles), 2 the far field (its larger half-length below about 2^-30 of the
- * scene's scale, as in ffe_solve_local). Only used to group lanes; a wrong
+ * scene's scale, as in ffei_solve_local). Only used to group lanes; a wrong
  * guess costs time, never a bit of the result. */
 #if defined(__GNUC__)
 enum { BATCH_PATHS = 3 };

@@ -179,8 +179,8 @@ static void uncertified(ffe_error_bound *bound)
     bound->solid_angle = INFINITY;
 }
 
-void ffe_certify_tangents(const ffe_local_problem *p, double t1, double t2,
-                          const double roots[2], double omega_error, ffe_error_bound *bound)
+void ffei_certify_tangents(const ffei_local_problem *p, double t1, double t2,
+                           const double roots[2], double omega_error, ffe_error_bound *bound)
 {
     uncertified(bound);
     if (!(t2 > 0.0) || !(t1 >= t2) || !(t1 < INFINITY))
@@ -262,19 +262,19 @@ ffe_status ffe_front_facing_bounded(const double center[3], const double axis_x[
         return st;
     if (!out || !bound)
         return FFE_ERR_NULL_POINTER;
-    ffe_local_problem p;
+    ffei_local_problem p;
     ffe_cone cone;
     double roots[2] = {0.0, 0.0};
-    int has_local = ffe_robust_local(center, axis_x, axis_y, len_x, len_y,
-                                     FFE_WANT_TANGENTS | FFE_WANT_VECTORS, &cone, &p, roots);
+    int has_local = ffei_robust_local(center, axis_x, axis_y, len_x, len_y,
+                                      FFE_WANT_TANGENTS | FFEI_WANT_VECTORS, &cone, &p, roots);
     uncertified(bound);
     double omega_error = INFINITY; /* set for the finite cones */
-    cone.solid_angle = ffe_kind_solid_angle(cone.kind, cone.tan_major, cone.tan_minor, &omega_error);
+    cone.solid_angle = ffei_kind_solid_angle(cone.kind, cone.tan_major, cone.tan_minor, &omega_error);
     *out = cone;
     /* C-5: only the generic kind is certified here (an exactly circular cone,
      * like the flat kinds, is a decision for the exact path); the half-lengths
      * must be nonzero as given. */
     if (cone.kind == FFE_KIND_GENERIC && has_local && len_x > 0.0 && len_y > 0.0)
-        ffe_certify_tangents(&p, cone.tan_major, cone.tan_minor, roots, omega_error, bound);
+        ffei_certify_tangents(&p, cone.tan_major, cone.tan_minor, roots, omega_error, bound);
     return FFE_OK;
 }

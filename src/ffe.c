@@ -64,7 +64,7 @@ static double accurate_cross_component(const double a[3], const double b[3], int
  * component as a double-double, then a compensated dot product with c.
  * Stage 2: the cross product is an exact sum of 4 products per component,
  * times c_i: 24 exact terms summed by EFT-4. */
-double ffe_accurate_det3(const double c[3], const double u[3], const double v[3])
+static double accurate_det3(const double c[3], const double u[3], const double v[3])
 {
     double res_hi = 0.0, res_err = 0.0, small = 0.0, mag = 0.0;
     for (int i = 0; i < 3; ++i) {
@@ -112,7 +112,7 @@ static void square_terms(double h, double l, double *t)
  * (l2 == |y| and x != 0, or l1 == |x| and y != 0: then the exact value is
  * -(x l2)^2 or -(y l1)^2, S-8a) is returned as -2^-1074, its sign, with
  * *root = |x| l2 or |y| l1 formed without squaring. */
-double ffe_rim_measure(double l1, double l2, double x, double y, double *root)
+double ffei_rim_measure(double l1, double l2, double x, double y, double *root)
 {
     double t[18], h, l;
     h = eft_two_prod(l1, l2, &l);
@@ -159,7 +159,7 @@ static void any_orthogonal(const double u[3], double out[3])
 /* Map the local result through the frame (columns e1, e2, e3, world
  * coordinates) and re-orthonormalize: dir, major, minor = dir x major. Only
  * the fields selected by want are written (kind always). */
-static void to_world(const ffe_local_cone *lc, const double e1[3], const double e2[3],
+static void to_world(const ffei_local_cone *lc, const double e1[3], const double e2[3],
                      const double e3[3], unsigned want, ffe_cone *out)
 {
     out->kind = lc->kind;
@@ -168,8 +168,8 @@ static void to_world(const ffe_local_cone *lc, const double e1[3], const double 
         out->tan_minor = lc->tan_minor;
     }
     if (want & FFE_WANT_SOLID_ANGLE)
-        out->solid_angle = ffe_kind_solid_angle(lc->kind, lc->tan_major, lc->tan_minor, NULL);
-    if (!(want & FFE_WANT_VECTORS))
+        out->solid_angle = ffei_kind_solid_angle(lc->kind, lc->tan_major, lc->tan_minor, NULL);
+    if (!(want & FFEI_WANT_VECTORS))
         return;
     /* dir: the mapped local axis, normalized (scaled into the safe range first
      * if needed, vec3_norm2_in_range); d holds the unit vector from here on,
@@ -234,7 +234,7 @@ static void to_world(const ffe_local_cone *lc, const double e1[3], const double 
 static void observer_at_point(const double e1[3], const double e3[3], unsigned want,
                               ffe_cone *out)
 {
-    ffe_local_cone lc = {FFE_KIND_POINT, {0.0, 0.0, 1.0}, {1.0, 0.0, 0.0}, 0.0, 0.0, 0.0, 0.0};
+    ffei_local_cone lc = {FFE_KIND_POINT, {0.0, 0.0, 1.0}, {1.0, 0.0, 0.0}, 0.0, 0.0, 0.0, 0.0};
     double e2[3];
     vec3_cross(e3, e1, e2);
     to_world(&lc, e1, e2, e3, want, out);
@@ -307,14 +307,14 @@ ffe_status ffe_front_facing_want(const double center[3], const double axis_x[3],
         return FFE_ERR_NULL_POINTER;
     if (want & ~FFE_WANT_ALL)
         return FFE_ERR_BAD_OPTION;
-    ffe_local_problem p;
-    ffe_robust_local(center, axis_x, axis_y, len_x, len_y, want, out, &p, NULL);
+    ffei_local_problem p;
+    ffei_robust_local(center, axis_x, axis_y, len_x, len_y, want, out, &p, NULL);
     return FFE_OK;
 }
 
-int ffe_robust_local(const double center[3], const double axis_x_in[3], const double axis_y_in[3],
+int ffei_robust_local(const double center[3], const double axis_x_in[3], const double axis_y_in[3],
                      double len_x, double len_y, unsigned want, ffe_cone *out,
-                     ffe_local_problem *p, double roots[2])
+                     ffei_local_problem *p, double roots[2])
 {
     /* The axes are the frame that to_world maps through after it has begun
      * writing *out: copied first, so that out may overlap any input (the
@@ -334,7 +334,7 @@ int ffe_robust_local(const double center[3], const double axis_x_in[3], const do
     double lx = scale1(len_x, e), ly = scale1(len_y, e);
     double x = accurate_dot3(c, axis_x);
     double y = accurate_dot3(c, axis_y);
-    double z = ffe_accurate_det3(c, axis_x, axis_y);
+    double z = accurate_det3(c, axis_x, axis_y);
 
     const double *e1 = axis_x, *e2 = axis_y;
     double e3[3] = {normal[0], normal[1], normal[2]};
@@ -353,13 +353,13 @@ int ffe_robust_local(const double center[3], const double axis_x_in[3], const do
     p->gap = (p->l1 - p->l2) * (p->l1 + p->l2);
     p->rim = p->rim_root = 0.0;
     if (p->z * p->z < FFE_NEGLIGIBLE_SQUARE)
-        p->rim = ffe_rim_measure(p->l1, p->l2, p->x, p->y, &p->rim_root);
+        p->rim = ffei_rim_measure(p->l1, p->l2, p->x, p->y, &p->rim_root);
     p->minor_positive = (len_x < len_y ? len_x : len_y) > 0.0;
     p->major_positive = vec3_max2(len_x, len_y) > 0.0;
     p->want = want;
 
-    ffe_local_cone lc;
-    ffe_solve_local(p, &lc);
+    ffei_local_cone lc;
+    ffei_solve_local(p, &lc);
     to_world(&lc, e1, e2, e3, want, out);
     if (roots) {
         roots[0] = lc.mu1;
@@ -418,7 +418,7 @@ ffe_status ffe_front_facing_conjugate(const double center[3], const double a[3],
     scale3(a, e, as);
     scale3(b, e, bs);
     double e1[3], e2[3], e3[3];
-    ffe_local_problem p;
+    ffei_local_problem p;
     double na = vec3_max_abs(as), nb = vec3_max_abs(bs);
     int segment = na == 0.0 || nb == 0.0;
     int eab = 0;
@@ -498,16 +498,16 @@ ffe_status ffe_front_facing_conjugate(const double center[3], const double a[3],
         vec3_normalize(e2);
         p.x = accurate_dot3(c, e1);
         p.y = accurate_dot3(c, e2);
-        p.z = ffe_accurate_det3(c, au, bu) / ncr; /* the height: homogeneous of degree 0 in (a, b) */
+        p.z = accurate_det3(c, au, bu) / ncr; /* the height: homogeneous of degree 0 in (a, b) */
         p.rim = p.rim_root = 0.0;
         if (p.z * p.z < FFE_NEGLIGIBLE_SQUARE)
-            p.rim = ffe_rim_measure(p.l1, p.l2, p.x, p.y, &p.rim_root);
+            p.rim = ffei_rim_measure(p.l1, p.l2, p.x, p.y, &p.rim_root);
         p.minor_positive = p.major_positive = 1; /* a x b != 0 exactly (ffe_check_conjugate) */
         p.normal_side = 1.0; /* e3 = a x b / |a x b| */
     }
     p.want = FFE_WANT_ALL;
-    ffe_local_cone lc;
-    ffe_solve_local(&p, &lc);
+    ffei_local_cone lc;
+    ffei_solve_local(&p, &lc);
     to_world(&lc, e1, e2, e3, FFE_WANT_ALL, out);
     return FFE_OK;
 }
@@ -532,7 +532,7 @@ ffe_status ffe_cone_solid_angle(double tan_major, double tan_minor, double *soli
         return FFE_ERR_NULL_POINTER;
     if (isnan(tan_major) || isnan(tan_minor) || tan_minor < 0.0 || tan_minor > tan_major)
         return FFE_ERR_BAD_TANGENT;
-    *solid_angle = ffe_cone_omega(tan_major, tan_minor);
+    *solid_angle = ffei_cone_omega(tan_major, tan_minor);
     return FFE_OK;
 }
 

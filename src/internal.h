@@ -1,12 +1,20 @@
-/* Internal declarations shared by the translation units of libffe (not installed). */
+/*
+ * Internal declarations shared by the translation units of libffe (not
+ * installed). Naming: every function and type declared here is ffei_* and
+ * every macro FFEI_* ("ffe internal"), hidden from the shared library
+ * (FFEI_HIDDEN, -fvisibility=hidden); the public API is ffe_* / FFE_* in
+ * include/. A function used by one file only is static there, not declared
+ * here. The proved constants are FFE_* in src/ffe_constants.h (their one home).
+ * Each declaration says which file defines it.
+ */
 #ifndef FFE_INTERNAL_H
 #define FFE_INTERNAL_H
 #include "ffe.h"
 
 #if defined(__GNUC__)
-#define FFE_HIDDEN __attribute__((visibility("hidden")))
+#define FFEI_HIDDEN __attribute__((visibility("hidden")))
 #else
-#define FFE_HIDDEN
+#define FFEI_HIDDEN
 #endif
 
 /* The proved constants (FFE_PI, FFE_NEGLIGIBLE_SQUARE, the filters, bounds and
@@ -23,7 +31,7 @@
  * underflow threshold, S-8a) and rim_root = sqrt(|rim|); both are ignored
  * otherwise.
  */
-typedef struct ffe_local_problem {
+typedef struct ffei_local_problem {
     double alpha1, alpha2, gap, l1, l2, x, y, z, rim;
     double rim_root;    /* sqrt(|rim|), also where rim's square terms underflowed (S-8a) */
     int minor_positive; /* the smaller half-length is > 0 as given (l2 may still have
@@ -31,69 +39,70 @@ typedef struct ffe_local_problem {
     int major_positive; /* the larger one is > 0 as given: never a point (S-12b) */
     double normal_side; /* +1, or -1 if e3 is minus the given normal (the axes were swapped) */
     unsigned want; /* FFE_WANT_*: dir and major are computed only for DIR or AXES */
-} ffe_local_problem;
+} ffei_local_problem;
 
-#define FFE_WANT_VECTORS (FFE_WANT_DIR | FFE_WANT_AXES)
+/* The want bits for which the solver forms dir and major. */
+#define FFEI_WANT_VECTORS (FFE_WANT_DIR | FFE_WANT_AXES)
 
 /* The result in the same frame: unit vectors (not yet mapped to world;
- * not set unless the problem's want has FFE_WANT_VECTORS). */
-typedef struct ffe_local_cone {
+ * not set unless the problem's want has FFEI_WANT_VECTORS). */
+typedef struct ffei_local_cone {
     ffe_kind kind;
     double dir[3], major[3];
     double tan_major, tan_minor;
     double mu1, mu2; /* the secular roots when the generic iteration ran, else 0 */
-} ffe_local_cone;
+} ffei_local_cone;
 
-FFE_HIDDEN void ffe_solve_local(const ffe_local_problem *p, ffe_local_cone *out);
+/* The robust solver in the principal frame (proofs/secular.md). Defined in src/secular.c. */
+FFEI_HIDDEN void ffei_solve_local(const ffei_local_problem *p, ffei_local_cone *out);
 
 /* (src/ffe.c) The rim measure (l1 l2)^2 - (x l2)^2 - (y l1)^2, sign-exact
- * (S-8, S-8a), with *root = sqrt(|rim|). */
-FFE_HIDDEN double ffe_rim_measure(double l1, double l2, double x, double y, double *root);
+ * (S-8, S-8a), with *root = sqrt(|rim|); also used by secular.c's thin
+ * in-plane decision (S-12b). */
+FFEI_HIDDEN double ffei_rim_measure(double l1, double l2, double x, double y, double *root);
 
-/* det[c, u, v] to within 1 ulp barring underflow (proofs/eft.md, EFT-5). */
-FFE_HIDDEN double ffe_accurate_det3(const double c[3], const double u[3], const double v[3]);
-
-/* Solid angle of the cone with tangents a >= b >= 0 (a may be +inf). */
-FFE_HIDDEN double ffe_cone_omega(double tan_major, double tan_minor);
-
-/* Carlson's R_J(0, y, z, p) for y, z, p > 0, given delta = (p - y)(p - z)
- * (passed in so callers can form it without cancellation). */
-FFE_HIDDEN double ffe_carlson_rj0(double y, double z, double p, double delta, int *steps);
+/* Solid angle of the cone with tangents a >= b >= 0 (a may be +inf), clamped
+ * to fl(2 pi). Defined in src/solid_angle.c (used by ffe_cone_solid_angle). */
+FFEI_HIDDEN double ffei_cone_omega(double tan_major, double tan_minor);
 
 /* The solid angle the robust path reports for a result of the given kind:
- * ffe_cone_omega's value for the finite cones, with the written rounding
+ * ffei_cone_omega's value for the finite cones, with the written rounding
  * bound of its branch (W-8) in *rel_error (rel_error may be NULL; it is set
- * only for them), 2 pi inside, pi on the rim, 0 for the flat kinds. */
-FFE_HIDDEN double ffe_kind_solid_angle(ffe_kind kind, double tan_major, double tan_minor,
-                                       double *rel_error);
+ * only for them), 2 pi inside, pi on the rim, 0 for the flat kinds.
+ * Defined in src/solid_angle.c. */
+FFEI_HIDDEN double ffei_kind_solid_angle(ffe_kind kind, double tan_major, double tan_minor,
+                                         double *rel_error);
 
 /* The robust path after validation (ffe_front_facing_want): solves and writes
  * out; returns 1 with the scaled local problem in *p (and, if roots is not
  * NULL, the secular roots mu1, mu2 of the generic iteration, or 0, 0), or 0 if
- * the observer is at a point-sized ellipse's center (no local problem). */
-FFE_HIDDEN int ffe_robust_local(const double center[3], const double axis_x[3],
-                                const double axis_y[3], double len_x, double len_y,
-                                unsigned want, ffe_cone *out, ffe_local_problem *p,
-                                double roots[2]);
+ * the observer is at a point-sized ellipse's center (no local problem).
+ * Defined in src/ffe.c (used by src/certify.c and tests/test_ffe.c). */
+FFEI_HIDDEN int ffei_robust_local(const double center[3], const double axis_x[3],
+                                  const double axis_y[3], double len_x, double len_y,
+                                  unsigned want, ffe_cone *out, ffei_local_problem *p,
+                                  double roots[2]);
 
 /* The published method with a pluggable symmetric 3x3 eigensolver (the
  * benchmark compares the analytic cubic with Jacobi and LAPACK on the same
  * explicit Q): fills ev in decreasing order and unit eigenvectors of ev[1]
- * and ev[2]; returns 0 if it fails. q may be overwritten. */
-typedef int (*ffe_sym3_eigensolver)(double q[3][3], double ev[3], double v_mid[3], double v_neg[3]);
-FFE_HIDDEN ffe_status ffe_seed_with_eigensolver(const double center[3], const double axis_x[3],
-                                                const double axis_y[3], double len_x, double len_y,
-                                                ffe_sym3_eigensolver eigensolver, ffe_cone *out);
+ * and ev[2]; returns 0 if it fails. q may be overwritten. Defined in
+ * src/seed.c (used by bench/baselines.c). */
+typedef int (*ffei_sym3_eigensolver)(double q[3][3], double ev[3], double v_mid[3], double v_neg[3]);
+FFEI_HIDDEN ffe_status ffei_seed_with_eigensolver(const double center[3], const double axis_x[3],
+                                                  const double axis_y[3], double len_x, double len_y,
+                                                  ffei_sym3_eigensolver eigensolver, ffe_cone *out);
 
 /* The certificate of ffe_front_facing_bounded (proofs/certify.md): given the
  * scaled local problem and the computed tangents t1 >= t2 of a result of the
  * generic kind (and the solver's roots, or NULL: only test points), writes
  * the proved relative bounds (certified = 1), or
  * certified = 0 when they cannot be proved; omega_error is the solid-angle
- * kernel's own rounding bound (W-8). */
-FFE_HIDDEN void ffe_certify_tangents(const ffe_local_problem *p, double t1, double t2,
-                                     const double roots[2], double omega_error,
-                                     ffe_error_bound *bound);
+ * kernel's own rounding bound (W-8). Defined in src/certify.c (its mutation
+ * test calls it: tests/test_ffe.c). */
+FFEI_HIDDEN void ffei_certify_tangents(const ffei_local_problem *p, double t1, double t2,
+                                       const double roots[2], double omega_error,
+                                       ffe_error_bound *bound);
 
 /* The batch entry (src/batch.c, src/batch_simd.c). */
 
@@ -121,10 +130,10 @@ typedef struct ffe_batch_job {
 } ffe_batch_job;
 
 /* 1 if the ISA can run on this machine (src/batch_simd.c). */
-FFE_HIDDEN int ffe_batch_isa_available(ffe_batch_isa isa);
+FFEI_HIDDEN int ffe_batch_isa_available(ffe_batch_isa isa);
 
 /* The fastest available ISA (src/batch_simd.c). */
-FFE_HIDDEN ffe_batch_isa ffe_batch_best_isa(void);
+FFEI_HIDDEN ffe_batch_isa ffe_batch_best_isa(void);
 
 /* Elements [begin, end) of the job with the given ISA, which must be
  * available (src/batch_simd.c): culling, the lane kernel, and the single call
@@ -132,7 +141,7 @@ FFE_HIDDEN ffe_batch_isa ffe_batch_best_isa(void);
  * it is incremented by the number of elements that went through the kernel
  * but were finished by the scalar code, and lanes_total by the number that
  * entered the kernel (for the measurements of bench/bench_batch.c). */
-FFE_HIDDEN void ffe_batch_range(ffe_batch_isa isa, const ffe_batch_job *job, size_t begin,
+FFEI_HIDDEN void ffe_batch_range(ffe_batch_isa isa, const ffe_batch_job *job, size_t begin,
                                 size_t end, size_t *lanes_left, size_t *lanes_total);
 
 /* ffe_front_facing_batch with an explicit ISA and thread threshold
@@ -140,7 +149,7 @@ FFE_HIDDEN void ffe_batch_range(ffe_batch_isa isa, const ffe_batch_job *job, siz
  * measured break-even (BATCH_MIN_PER_THREAD); the tests call it with each
  * available ISA and min_per_thread = 1 (so that small inputs run on every
  * requested thread). FFE_ERR_BAD_OPTION if the ISA is not available. */
-FFE_HIDDEN ffe_status ffe_batch_with_isa(ffe_batch_isa isa, size_t min_per_thread, size_t n,
+FFEI_HIDDEN ffe_status ffe_batch_with_isa(ffe_batch_isa isa, size_t min_per_thread, size_t n,
                                          const double *centers,
                                          const double *axes_x, const double *axes_y,
                                          const double *len_x, const double *len_y,

@@ -179,7 +179,7 @@ typedef struct pole_table {
     double diff[3][3];
 } pole_table;
 
-static void pole_table_init(const ffe_local_problem *p, pole_table *t)
+static void pole_table_init(const ffei_local_problem *p, pole_table *t)
 {
     t->diff[0][0] = 0.0;       t->diff[0][1] = p->gap;     t->diff[0][2] = p->alpha1;
     t->diff[1][0] = -p->gap;   t->diff[1][1] = 0.0;        t->diff[1][2] = p->alpha2;
@@ -290,7 +290,7 @@ static double neg_component(double coord, double alpha, double m)
  * Far outside the documented range (size/distance below ~1e-60) products of
  * the scaled quantities can underflow; dir then falls back to the direction
  * of the center, which is what it tends to. */
-static void finish_cone(ffe_local_cone *out, const ffe_local_problem *p, double tan_major,
+static void finish_cone(ffei_local_cone *out, const ffei_local_problem *p, double tan_major,
                         double tan_minor)
 {
     if (tan_minor > tan_major)
@@ -301,7 +301,7 @@ static void finish_cone(ffe_local_cone *out, const ffe_local_problem *p, double 
      * (a cone below the underflow threshold: generic, S-12b) */
     out->kind = tan_major == tan_minor && tan_major > 0.0 ? FFE_KIND_CIRCULAR_CONE
                                                           : FFE_KIND_GENERIC;
-    if (!(p->want & FFE_WANT_VECTORS))
+    if (!(p->want & FFEI_WANT_VECTORS))
         return;
     /* dir and major are left unnormalized: to_world (ffe.c) normalizes and
      * orthogonalizes once, in world coordinates, and falls back to the
@@ -319,14 +319,14 @@ static void finish_cone(ffe_local_cone *out, const ffe_local_problem *p, double 
  * frame: the documented limit z -> 0+ of the world normal axis_x x axis_y
  * (README, Kinds), which is -e3 in a frame whose principal order swapped the
  * axes (ffe.c); the observer's own side for a nonzero height. */
-static double in_plane_side(const ffe_local_problem *p)
+static double in_plane_side(const ffei_local_problem *p)
 {
     if (p->z != 0.0)
         return p->z < 0.0 ? -1.0 : 1.0;
     return p->normal_side;
 }
 
-static void solve_in_plane(const ffe_local_problem *p, ffe_local_cone *out)
+static void solve_in_plane(const ffei_local_problem *p, ffei_local_cone *out)
 {
     double a1 = p->alpha1, a2 = p->alpha2, x = p->x, y = p->y;
     if (p->rim < 0.0) {
@@ -421,7 +421,7 @@ static const double far_field_threshold = FFE_FAR_FIELD_THRESHOLD;
 /* The far field (S-11): tangents from the 2x2 matrix N of the projected axes
  * in the basis p = (0, z, -y)/sqrt(s), q = w x p; dir = c/|c|; major from the
  * eigenvector of N. No l1^2 is formed: accurate for any size/distance. */
-static void solve_far_field(const ffe_local_problem *p, ffe_local_cone *out)
+static void solve_far_field(const ffei_local_problem *p, ffei_local_cone *out)
 {
     double x = p->x, y = p->y, z = p->z, az = fabs(z);
     double rho = p->l2 / p->l1, r2 = rho * rho;
@@ -435,7 +435,7 @@ static void solve_far_field(const ffe_local_problem *p, ffe_local_cone *out)
     double root = sqrt(lambda1);
     double tan_major = p->l1 * root / d2;
     double tan_minor = (p->l2 * (az / d)) / root;
-    if (p->want & FFE_WANT_VECTORS) {
+    if (p->want & FFEI_WANT_VECTORS) {
         set3(out->dir, x, y, z);
         /* eigenvector (v0, v1) of N for lambda1, in the stable form */
         double v0, v1;
@@ -446,7 +446,7 @@ static void solve_far_field(const ffe_local_problem *p, ffe_local_cone *out)
     finish_cone(out, p, tan_major, tan_minor);
 }
 
-static void solve_segment_values(const ffe_local_problem *p, ffe_local_cone *out)
+static void solve_segment_values(const ffei_local_problem *p, ffei_local_cone *out)
 {
     double a1 = p->alpha1, x = p->x, y = p->y, z = p->z;
     double rho2 = y * y + z * z;
@@ -501,7 +501,7 @@ static void solve_segment_values(const ffe_local_problem *p, ffe_local_cone *out
  * (homogeneous of degree 2 in (l2, y)); y = 0 gives the sign of l1 - |x|, and
  * l2 = 0 with y != 0 is outside (|y| > l2 sqrt(1 - x^2/l1^2)).
  */
-static void solve_segment(const ffe_local_problem *p, ffe_local_cone *out)
+static void solve_segment(const ffei_local_problem *p, ffei_local_cone *out)
 {
     solve_segment_values(p, out);
     if (!p->minor_positive)
@@ -521,14 +521,14 @@ static void solve_segment(const ffe_local_problem *p, ffe_local_cone *out)
         side = -1;
     } else {
         int e = scale_exponent(vec3_max2(p->l2, fabs(y)));
-        double root, r = ffe_rim_measure(l1, scale1(p->l2, e), x, scale1(y, e), &root);
+        double root, r = ffei_rim_measure(l1, scale1(p->l2, e), x, scale1(y, e), &root);
         side = r > 0.0 ? 1 : (r == 0.0 ? 0 : -1);
     }
     if (side < 0) {
         out->kind = FFE_KIND_EDGE_ON;
         return;
     }
-    ffe_local_problem q = *p;
+    ffei_local_problem q = *p;
     q.rim = side > 0 ? 1.0 : 0.0; /* only its sign is read in the plane (S-8) */
     q.rim_root = q.rim;
     if (side == 0 && y == 0.0) {
@@ -558,7 +558,7 @@ static void solve_segment(const ffe_local_problem *p, ffe_local_cone *out)
 /* proofs/secular.md, S-7b: alpha z^2 >= 2^-1000 keeps both roots and their
  * product normal numbers */
 static const double deflation_product_floor = 0x1p-1000;
-static int solve_exact_deflation(const ffe_local_problem *p, ffe_local_cone *out)
+static int solve_exact_deflation(const ffei_local_problem *p, ffei_local_cone *out)
 {
     double x = p->x, y = p->y, z = p->z;
     if (x == 0.0) {
@@ -604,7 +604,7 @@ static int solve_exact_deflation(const ffe_local_problem *p, ffe_local_cone *out
     return 1;
 }
 
-void ffe_solve_local(const ffe_local_problem *p, ffe_local_cone *out)
+void ffei_solve_local(const ffei_local_problem *p, ffei_local_cone *out)
 {
     double a1 = p->alpha1, a2 = p->alpha2, x = p->x, y = p->y, z = p->z;
     double w[3] = {x * x, y * y, z * z};
@@ -766,7 +766,7 @@ void ffe_solve_local(const ffe_local_problem *p, ffe_local_cone *out)
         tan_major = ((mu1 / p->l1) * (sqrt(mu2) / p->l2)) / az;
         tan_minor = ((mu2 / p->l2) * (sqrt(mu1) / p->l1)) / az;
     }
-    if (!(p->want & FFE_WANT_VECTORS)) {
+    if (!(p->want & FFEI_WANT_VECTORS)) {
         finish_cone(out, p, tan_major, tan_minor);
         return;
     }

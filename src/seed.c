@@ -102,12 +102,12 @@ ffe_status ffe_front_facing_seed(const double center[3], const double axis_x[3],
                                  const double axis_y[3], double len_x, double len_y,
                                  ffe_cone *out)
 {
-    return ffe_seed_with_eigensolver(center, axis_x, axis_y, len_x, len_y, analytic_eigensolver, out);
+    return ffei_seed_with_eigensolver(center, axis_x, axis_y, len_x, len_y, analytic_eigensolver, out);
 }
 
-ffe_status ffe_seed_with_eigensolver(const double center[3], const double axis_x[3],
-                                     const double axis_y[3], double len_x, double len_y,
-                                     ffe_sym3_eigensolver eigensolver, ffe_cone *out)
+ffe_status ffei_seed_with_eigensolver(const double center[3], const double axis_x[3],
+                                      const double axis_y[3], double len_x, double len_y,
+                                      ffei_sym3_eigensolver eigensolver, ffe_cone *out)
 {
     ffe_status st = ffe_check_ellipse(center, axis_x, axis_y, len_x, len_y, NULL);
     if (st != FFE_OK)
@@ -174,7 +174,7 @@ ffe_status ffe_seed_with_eigensolver(const double center[3], const double axis_x
     if (!finite3(res.dir) || !finite3(res.major) || !finite3(res.minor)
         || !isfinite(res.tan_major) || !isfinite(res.tan_minor))
         return FFE_ERR_SEED_BREAKDOWN;
-    res.solid_angle = ffe_cone_omega(res.tan_major, res.tan_minor);
+    res.solid_angle = ffei_cone_omega(res.tan_major, res.tan_minor);
     *out = res;
     return FFE_OK;
 }

@@ -38,7 +38,7 @@ static double carlson_rc1(double t)
  */
 static const double rj_deviation_bound = FFE_RJ_DEVIATION_BOUND;
 
-double ffe_carlson_rj0(double y, double z, double p, double delta, int *steps)
+static double carlson_rj0(double y, double z, double p, double delta, int *steps)
 {
     double x = 0.0;
     double a0 = (x + y + z + 2.0 * p) / 5.0;
@@ -182,12 +182,12 @@ static double agm_error(int steps)
 /* rel_error (may be NULL): the branch's bound on |returned - Omega| / Omega */
 static double cone_omega_unclamped(double A, double B, double *rel_error);
 
-double ffe_cone_omega(double A, double B)
+double ffei_cone_omega(double A, double B)
 {
     return clamp_two_pi(cone_omega_unclamped(A, B, NULL));
 }
 
-double ffe_kind_solid_angle(ffe_kind kind, double tan_major, double tan_minor, double *rel_error)
+double ffei_kind_solid_angle(ffe_kind kind, double tan_major, double tan_minor, double *rel_error)
 {
     switch (kind) {
     case FFE_KIND_GENERIC:
@@ -226,7 +226,7 @@ static double cone_omega_unclamped(double A, double B, double *rel_error)
         /* not converged within the loop's bound: no written bound, use Carlson */
     }
     /* delta = (p - y)(p - z) with p = 1: (-B^2)(-A^2), formed without cancellation. */
-    double rj = ffe_carlson_rj0(1.0 + B * B, 1.0 + A * A, 1.0, (A * A) * (B * B), &steps);
+    double rj = carlson_rj0(1.0 + B * B, 1.0 + A * A, 1.0, (A * A) * (B * B), &steps);
     *rel_error = carlson_error(steps);
     return (4.0 / 3.0) * A * B * rj;
 }

@@ -455,19 +455,19 @@ static void test_certify(void)
         if (!same_selected(&a, &b, FFE_WANT_ALL))
             kernel_ok = 0;
         /* mutation: a tangent off by 2^-30 must not be certified within less */
-        ffe_local_problem p;
+        ffei_local_problem p;
         ffe_cone scratch;
         double roots[2];
-        ffe_robust_local(c, vx, vy, lx, ly, FFE_WANT_TANGENTS, &scratch, &p, roots);
+        ffei_robust_local(c, vx, vy, lx, ly, FFE_WANT_TANGENTS, &scratch, &p, roots);
         ffe_error_bound wrong;
         double t1 = a.tan_major * (1.0 + 0x1p-30), t2 = a.tan_minor;
-        ffe_certify_tangents(&p, t1, t2, NULL, 0x1p-50, &wrong);
+        ffei_certify_tangents(&p, t1, t2, NULL, 0x1p-50, &wrong);
         if (!wrong.certified || wrong.tan_major > FFE_TEST_TOLERANCE)
             ++caught; /* the certified path would fall back */
         if (wrong.certified && !(wrong.tan_major >= 0x1p-31))
             honest = 0;
         /* with the solver's roots as test points (the bounded entry's case) */
-        ffe_certify_tangents(&p, a.tan_major, a.tan_minor * (1.0 - 0x1p-30), roots, 0x1p-50, &wrong);
+        ffei_certify_tangents(&p, a.tan_major, a.tan_minor * (1.0 - 0x1p-30), roots, 0x1p-50, &wrong);
         if (wrong.certified && !(wrong.tan_minor >= 0x1p-31 && wrong.solid_angle >= 0x1p-31))
             honest = 0;
     }
