@@ -336,18 +336,19 @@ int ffei_robust_local(const double center[3], const double axis_x_in[3], const d
     double y = accurate_dot3(c, axis_y);
     double z = accurate_det3(c, axis_x, axis_y);
 
-    const double *e1 = axis_x, *e2 = axis_y;
+    /* the principal frame (internal.h: the one reading of the ellipse); x, y, z
+     * are formed in the given order and permuted, so that swapping is exact */
+    ffei_principal_frame f = ffei_principal_frame_of(axis_x, axis_y, lx, ly);
+    const double *e1 = f.e1, *e2 = f.e2;
     double e3[3] = {normal[0], normal[1], normal[2]};
-    if (ly > lx) {
-        /* principal order: (Vy, Vx, -Vz) keeps the frame right-handed */
-        e1 = axis_y; e2 = axis_x;
+    if (f.swapped) {
         e3[0] = -e3[0]; e3[1] = -e3[1]; e3[2] = -e3[2];
-        p->l1 = ly; p->l2 = lx; p->x = y; p->y = x; p->z = -z;
-        p->normal_side = -1.0;
-    } else {
-        p->l1 = lx; p->l2 = ly; p->x = x; p->y = y; p->z = z;
-        p->normal_side = 1.0;
     }
+    p->l1 = f.l1; p->l2 = f.l2;
+    p->x = f.swapped ? y : x;
+    p->y = f.swapped ? x : y;
+    p->z = f.swapped ? -z : z;
+    p->normal_side = f.swapped ? -1.0 : 1.0;
     p->alpha1 = p->l1 * p->l1;
     p->alpha2 = p->l2 * p->l2;
     p->gap = (p->l1 - p->l2) * (p->l1 + p->l2);

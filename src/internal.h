@@ -21,6 +21,50 @@
  * caps), each with its lemma: src/ffe_constants.h. */
 #include "ffe_constants.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/*
+ * The reading of the ellipse: how the inputs become the local problem
+ * (proofs/secular.md, S-1). The principal frame is (E1, E2, E3) = (Vx, Vy,
+ * Vx x Vy) with (l1, l2) = (lx, ly), or (Vy, Vx, -(Vx x Vy)) with (ly, lx)
+ * when ly > lx, so that l1 >= l2 and the frame stays right-handed; the center's
+ * local coordinates are x = C.E1, y = C.E2, z = det[C, E1, E2] (= -det[C, Vx, Vy]
+ * when swapped). The one definition, used by the robust path (ffei_robust_local,
+ * src/ffe.c, on the scaled half-lengths: scaling by 2^e keeps their order
+ * unless both round to one subnormal, and the cone does not depend on the
+ * order, only the frame's labels do) and by the exact path (src/exact/exact.cpp,
+ * which evaluates the coordinates in exact rationals from e1, e2). Python
+ * reads it only through the library; python/ffe/reference.py, the independent
+ * oracle, needs no order (it sorts the eigenvalues of P) and keeps its own
+ * x = C.Vx, y = C.Vy, z = det[C, Vx, Vy] on purpose (tests/python/test_reading.py
+ * checks the two readings agree on the swap and the sign of z).
+ *
+ * The canonical major of a circular cone (README): e1, or e2 when nothing is
+ * left of e1 orthogonal to dir (|m_perp|^2 < FFE_MAJOR_RESIDUAL_SQ |m|^2), one
+ * rule with one safe range (FFE_NORM2_SAFE_MIN/MAX): to_world (src/ffe.c)
+ * applies it in world coordinates, secular.c's canonical_major pre-applies it
+ * in the local frame for points and segments.
+ */
+typedef struct ffei_principal_frame {
+    const double *e1, *e2; /* the axes in principal order (pointers to the inputs) */
+    double l1, l2;         /* their half-lengths, l1 >= l2 */
+    int swapped;           /* 1 if (E1, E2) = (Vy, Vx): E3 = -(Vx x Vy) */
+} ffei_principal_frame;
+
+static inline ffei_principal_frame ffei_principal_frame_of(const double axis_x[3], const double axis_y[3],
+                                                           double len_x, double len_y)
+{
+    ffei_principal_frame f;
+    f.swapped = len_y > len_x;
+    f.e1 = f.swapped ? axis_y : axis_x;
+    f.e2 = f.swapped ? axis_x : axis_y;
+    f.l1 = f.swapped ? len_y : len_x;
+    f.l2 = f.swapped ? len_x : len_y;
+    return f;
+}
+
 /*
  * The problem in the principal frame of the ellipse (proofs/secular.md, S-1):
  * alpha1 = l1^2 >= alpha2 = l2^2 >= 0, gap = alpha1 - alpha2 computed to a
@@ -156,4 +200,7 @@ FFEI_HIDDEN ffe_status ffe_batch_with_isa(ffe_batch_isa isa, size_t min_per_thre
                                          const ffe_batch_options *options, ffe_cone *out,
                                          ffe_status *item_status);
 
+#ifdef __cplusplus
+}
+#endif
 #endif

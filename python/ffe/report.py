@@ -3,7 +3,7 @@
 CASES.json is a JSON list of objects with "center", "axis_x", "axis_y" (3
 numbers each), "len_x", "len_y" and optionally "name"; numbers may be JSON
 numbers or hex-float strings ("0x1.8p+1"). Each case is reported with its
-exact kind (ffe.exact_kind: rational arithmetic, no rounding), the robust and
+exact kind (ffe.exact.classify: the exact path, no rounding), the robust and
 the seed (published) results, the reference (ffe.reference: mpmath with as
 many digits as the case's range needs), the errors in ulp and the condition
 numbers. Invalid cases are reported with the reason and do not stop the
@@ -34,7 +34,6 @@ from ._numbers import number as _number
 class ReportError(Exception):
     """The cases file cannot be read or is not a list, or an output cannot
     be written; the message names the path."""
-from .exact_kind import classify
 
 
 def ulp_error(got, ref):
@@ -67,13 +66,12 @@ def analyze(case):
         return row
     try:
         from . import exact as exact_path
-    except ImportError:  # the exact library is not built: the rational classifier
+    except ImportError:  # the exact library is not built: no exact kind
         exact_path = None
     if exact_path is not None:
         cls = exact_path.classify(*case)
         kind = cls["kind"]
         row["exact_stage"] = cls["stage"]
-        assert kind == classify(*case)  # the CGAL path and the Python rationals agree
         try:
             e = exact_path.front_facing(*case)
             row["exact"] = {"kind": e.kind, "tan_major": e.tan_major, "tan_minor": e.tan_minor,
@@ -88,7 +86,7 @@ def analyze(case):
         except exact_path.ExactLimit as exc:
             row["certified"] = {"kind": "limit: %s" % exc}
     else:
-        kind = classify(*case)
+        kind = "unknown (the exact path is not built)"
     row["exact_kind"] = kind
     row["robust"] = _result(robust)
     try:
@@ -414,7 +412,7 @@ def run_sweeps(outdir=None):
     head.append("")
     head.append("Errors are relative, in ulp of the reference (mpmath, `ffe.reference`, with the digits "
                 "the case needs); the kinds are checked against the certified classification of the "
-                "exact path (`ffe.exact`, CGAL; cross-checked by the rational classifier `ffe.exact_kind`), "
+                "exact path (`ffe.exact`, CGAL; cross-checked in the tests by tests/python/rational_kind.py), "
                 "whose correctly rounded values are in report.json; 'no digit' is 2^52 ulp. The certified "
                 "column says whether the certified path (`method=\"certified\"`, tolerance 2^-40) "
                 "answered with the certified float result or fell back to the exact path, and the "

@@ -18,6 +18,7 @@ extern "C" {
 #include "ffe_exact.h"
 }
 #include "ffe_constants.h"  // the proved numbers, each with its lemma (X-2 .. X-5)
+#include "internal.h"       // the reading of the ellipse (ffei_principal_frame_of), shared with the robust path
 
 namespace {
 
@@ -38,22 +39,23 @@ struct Local {
     T x, y, z, l1, l2;
 };
 
+// The local problem in T (intervals or exact rationals), read as the robust
+// path reads it (src/internal.h: ffei_principal_frame_of gives the principal
+// order E1, E2 of the axes and the half-lengths; x = C.E1, y = C.E2,
+// z = det[C, E1, E2], evaluated in T).
 template <class T>
 Local<T> local_coordinates(const double c[3], const double u[3], const double v[3], double lx, double ly)
 {
-    T C[3] = {T(c[0]), T(c[1]), T(c[2])}, U[3] = {T(u[0]), T(u[1]), T(u[2])},
-      V[3] = {T(v[0]), T(v[1]), T(v[2])};
+    ffei_principal_frame f = ffei_principal_frame_of(u, v, lx, ly);
+    T C[3] = {T(c[0]), T(c[1]), T(c[2])}, U[3] = {T(f.e1[0]), T(f.e1[1]), T(f.e1[2])},
+      V[3] = {T(f.e2[0]), T(f.e2[1]), T(f.e2[2])};
     T n0 = U[1] * V[2] - U[2] * V[1], n1 = U[2] * V[0] - U[0] * V[2], n2 = U[0] * V[1] - U[1] * V[0];
     Local<T> L;
     L.x = C[0] * U[0] + C[1] * U[1] + C[2] * U[2];
     L.y = C[0] * V[0] + C[1] * V[1] + C[2] * V[2];
     L.z = C[0] * n0 + C[1] * n1 + C[2] * n2;
-    L.l1 = T(lx);
-    L.l2 = T(ly);
-    if (ly > lx) {  // the principal order of the robust path: the longer axis first
-        std::swap(L.l1, L.l2);
-        std::swap(L.x, L.y);
-    }
+    L.l1 = T(f.l1);
+    L.l2 = T(f.l2);
     return L;
 }
 
@@ -519,31 +521,30 @@ bool round_unit(const QV &n, const QI &s, int bits, double out[3], double lo_out
 }
 
 // The robust path's frame as exact rationals: E1, E2 the axes in principal
-// order (the longer first) and E3 = E1 x E2, so that the local coordinates
-// are c_i = C . E_i (the Local reading, with z negated for the swapped order).
+// order (ffei_principal_frame_of) and E3 = E1 x E2, with the local
+// coordinates c_i = C . E_i of the same reading (L).
 struct Frame {
     Q e[3][3];  // e[i][j]: component j of E_i
     Q c[3], d[3];
 };
 
-Frame exact_frame(const double center[3], const double u[3], const double v[3], double lx, double ly)
+Frame exact_frame(const double u[3], const double v[3], double lx, double ly, const Local<Q> &L)
 {
     Frame f;
-    const double *a = u, *b = v;
-    double la = lx, lb = ly;
-    if (ly > lx) { a = v; b = u; la = ly; lb = lx; }
+    ffei_principal_frame pf = ffei_principal_frame_of(u, v, lx, ly);
     for (int j = 0; j < 3; ++j) {
-        f.e[0][j] = Q(a[j]);
-        f.e[1][j] = Q(b[j]);
+        f.e[0][j] = Q(pf.e1[j]);
+        f.e[1][j] = Q(pf.e2[j]);
     }
     for (int j = 0; j < 3; ++j) {
         int k = (j + 1) % 3, l = (j + 2) % 3;
         f.e[2][j] = f.e[0][k] * f.e[1][l] - f.e[0][l] * f.e[1][k];
     }
-    for (int i = 0; i < 3; ++i)
-        f.c[i] = Q(center[0]) * f.e[i][0] + Q(center[1]) * f.e[i][1] + Q(center[2]) * f.e[i][2];
-    f.d[0] = Q(la) * Q(la);
-    f.d[1] = Q(lb) * Q(lb);
+    f.c[0] = L.x;
+    f.c[1] = L.y;
+    f.c[2] = L.z;
+    f.d[0] = L.l1 * L.l1;
+    f.d[1] = L.l2 * L.l2;
     f.d[2] = Q(0);
     return f;
 }
@@ -788,7 +789,7 @@ extern "C" ffe_status ffe_exact_front_facing(const double center[3], const doubl
                 o.solid_angle = om.nearest; o.solid_angle_lo = om.lo; o.solid_angle_hi = om.hi;
                 o.bits = bits;
                 // the directions, best effort (o.directions = 0 if undecided)
-                Frame f = exact_frame(center, axis_x, axis_y, len_x, len_y);
+                Frame f = exact_frame(axis_x, axis_y, len_x, len_y, L);
                 exact_directions(f, mu[0], mu[2], o.kind == FFE_KIND_GENERIC, bits, max_bits, &o);
                 *out = o;
                 return FFE_OK;

@@ -12,7 +12,7 @@ import ffe
 import ffe.exact as exact
 import oracle
 from cases import FAMILIES, GENERATORS, sample
-from ffe.exact_kind import classify as rational_classify
+from rational_kind import classify as rational_classify
 from test_exact import EX, EY, near
 
 

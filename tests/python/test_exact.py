@@ -13,7 +13,7 @@ import ffe
 import ffe.exact as exact
 import oracle
 from cases import FAMILIES, GENERATORS, sample
-from ffe.exact_kind import classify as rational_classify
+from rational_kind import classify as rational_classify
 from measure import ulp_error
 
 EX, EY = (1.0, 0.0, 0.0), (0.0, 1.0, 0.0)

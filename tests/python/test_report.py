@@ -1,12 +1,21 @@
 """The degenerate-case report (`python -m ffe report`) and the exact
-classification it relies on (ffe.exact_kind)."""
+classification it relies on (ffe.exact.classify, cross-checked by the
+rational classifier tests/python/rational_kind.py)."""
 import json
 import math
 import os
 
 import ffe
-from ffe.exact_kind import classify
+from ffe import exact
+from rational_kind import classify as rational_classify
 from test_cli import run
+
+
+def classify(*case):
+    """The exact path's kind, which the report prints, and the rational cross-check's."""
+    kind = exact.classify(*case)["kind"]
+    assert kind == rational_classify(*case), case
+    return kind
 
 EX, EY = (1.0, 0.0, 0.0), (0.0, 1.0, 0.0)
 

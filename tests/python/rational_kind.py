@@ -1,11 +1,14 @@
-"""Exact classification of an input in rational arithmetic (Python fractions):
-the kinds of the C library decided with no rounding at all, taking the float64
-inputs as exact rationals, with the library's definition of the local frame
-(x = C.Vx, y = C.Vy, z = det[C, Vx, Vy], the axes used as given).
+"""A test-only cross-check of the exact path's classification (ffe.exact.classify,
+src/exact/exact.cpp), in Python fractions: the kinds decided with no rounding,
+the float64 inputs taken as exact rationals.
 
-This is the reference for the kinds in `python -m ffe report` and the tests.
-It is slow (exact fractions with thousands of bits), meant for reports and
-checks, not for rendering.
+It keeps its own reading of the ellipse on purpose (x = C.Vx, y = C.Vy,
+z = det[C, Vx, Vy], the longer axis first), like the oracle
+python/ffe/reference.py: a cross-check that called the library's reading
+(src/internal.h, ffei_principal_frame_of) could not catch an error in it.
+tests/python/test_reading.py checks that the two readings agree. Slow
+(fractions of thousands of bits); not part of the package (it was
+python/ffe/exact_kind.py; `python -m ffe report` uses ffe.exact.classify).
 """
 from fractions import Fraction
 
