@@ -75,11 +75,8 @@ typedef struct ffe_exact_cone {
 
 #define FFE_EXACT_DEFAULT_MAX_BITS 4096
 
-/* proofs/exact.md X-2: the first working precision of Ziv's strategy (doubled up to max_bits), and the least max_bits accepted. */
-#define FFE_EXACT_MIN_BITS 120
-
-/* proofs/exact.md X-4: the largest max_bits accepted (2^20), a bound on the work of a call. */
-#define FFE_EXACT_MAX_BITS_LIMIT 1048576
+#define FFE_EXACT_MIN_BITS 120 /* proofs/exact.md X-2: the first working precision of Ziv's strategy (doubled up to max_bits), and the least max_bits accepted. */
+#define FFE_EXACT_MAX_BITS_LIMIT 1048576 /* proofs/exact.md X-4: the largest max_bits accepted (2^20), a bound on the work of a call. */
 
 FFE_API ffe_status ffe_exact_front_facing(const double center[3], const double axis_x[3],
                                   const double axis_y[3], double len_x, double len_y,
@@ -100,11 +97,8 @@ FFE_API ffe_status ffe_exact_front_facing(const double center[3], const double a
  * FFE_ERR_EXACT_LIMIT as ffe_exact_front_facing (fallback only). */
 #define FFE_CERTIFIED_DEFAULT_TOLERANCE 0x1p-40
 
-/* proofs/certify.md C-6: the least tolerance accepted (2u: a correctly rounded result meets it). */
-#define FFE_CERTIFIED_MIN_TOLERANCE 0x1p-52
-
-/* proofs/certify.md C-5: the largest tolerance accepted (the certificate's solid-angle bound needs eps < 2^-10). */
-#define FFE_CERTIFIED_MAX_TOLERANCE 0x1p-10
+#define FFE_CERTIFIED_MIN_TOLERANCE 0x1p-52 /* proofs/certify.md C-6: the least tolerance accepted (2u: a correctly rounded result meets it). */
+#define FFE_CERTIFIED_MAX_TOLERANCE 0x1p-10 /* proofs/certify.md C-5: the largest tolerance accepted (the certificate's solid-angle bound needs eps < 2^-10). */
 
 typedef struct ffe_certified_info {
     ffe_error_bound bound; /* the relative bounds that hold for the returned values */

@@ -1063,7 +1063,7 @@ def mutated_header(name, literal, directory):
     import re
     path = os.path.join(constants.ROOT, constants.HEADERS[0])
     text = open(path).read()
-    new, n = re.subn(r"^(#define %s )\S+$" % name, r"\g<1>%s" % literal, text, flags=re.M)
+    new, n = re.subn(r"^(#define %s )\S+" % name, r"\g<1>%s" % literal, text, flags=re.M)
     assert n == 1, name
     out = os.path.join(directory, "ffe_constants.h")
     with open(out, "w") as f:

@@ -5,10 +5,9 @@ src/. proofs/check.py reads its values from here and fills the ${NAME} fields
 of the Gappa templates proofs/*.g with them; tests/python/test_proofs.py
 checks the format and that src/ uses the names.
 
-Format, per constant (a comment directly above its #define):
+Format, one line per constant:
 
-    /* proofs/FILE LEMMA: one-line statement of what was proved. */
-    #define FFE_NAME VALUE
+    #define FFE_NAME VALUE /* proofs/FILE LEMMA: one-line statement of what was proved */
 
 VALUE: a hex float literal (0x1.4p-51) or a decimal integer (80).
 """
@@ -22,8 +21,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # internal ones; the public header holds the few that the API documents)
 HEADERS = ("src/ffe_constants.h", "include/ffe_exact.h")
 LABEL = r"(?:S|W|EFT|B|X|C)-\d+[a-z]?"
-ENTRY = re.compile(r"/\*\s*(proofs/[\w.]+)\s+(%s):\s*(.*?)\s*\*/\s*\n#define\s+(FFE_\w+)\s+(\S+)\s*\n" % LABEL,
-                   re.S)
+ENTRY = re.compile(r"^#define (FFE_\w+) (\S+) /\* (proofs/[\w.]+) (%s): (.*?) \*/$" % LABEL, re.M)
 
 
 @dataclass(frozen=True)
@@ -48,7 +46,7 @@ def parse_value(text):
 def parse(text, header):
     out = {}
     for m in ENTRY.finditer(text):
-        proof, lemma, statement, name, literal = m.groups()
+        name, literal, proof, lemma, statement = m.groups()
         if name in out:
             raise ValueError("%s defined twice in %s" % (name, header))
         out[name] = Constant(name, literal, parse_value(literal), proof, lemma,

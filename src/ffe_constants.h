@@ -14,197 +14,88 @@
  * checks that prove it. `proofs/check.py --self-test` changes some of these
  * values in a copy of this file and shows the checks fail.
  *
- * Format (parsed): one comment "proofs/FILE LEMMA: statement" directly above
- * each "#define NAME VALUE", VALUE a hex float or decimal integer literal.
- * Do not reformat without running the tests.
+ * Format (parsed), one line per constant, so that one grep shows it all:
+ * "#define FFE_NAME VALUE" and on the same line a comment "proofs/FILE LEMMA:
+ * statement", VALUE a hex float or decimal integer literal. Do not reformat without
+ * running the tests (tests/python/test_proofs.py).
  */
 #ifndef FFE_CONSTANTS_H
 #define FFE_CONSTANTS_H
 
 /* ---- binary64 and pi ---- */
 
-/* proofs/certify.md C-3: u = 2^-53, the unit roundoff of binary64, round to nearest: |fl(x) - x| <= u |x| barring underflow (the unit of the error bounds below). */
-#define FFE_UNIT_ROUNDOFF 0x1p-53
-
-/* proofs/bounds.md B-4: fl(pi) < pi < FFE_PI_UP, one ulp apart (exact rational comparison). */
-#define FFE_PI 0x1.921fb54442d18p+1
-
-/* proofs/bounds.md B-4: fl(2 pi) < 2 pi < FFE_TWO_PI_UP, one ulp apart (exact rational comparison). */
-#define FFE_TWO_PI 0x1.921fb54442d18p+2
-
-/* proofs/bounds.md B-4: the successor of fl(pi) is above pi. */
-#define FFE_PI_UP 0x1.921fb54442d19p+1
-
-/* proofs/bounds.md B-4: the successor of fl(2 pi) is above 2 pi. */
-#define FFE_TWO_PI_UP 0x1.921fb54442d19p+2
+#define FFE_UNIT_ROUNDOFF 0x1p-53 /* proofs/certify.md C-3: u = 2^-53, the unit roundoff of binary64, round to nearest: |fl(x) - x| <= u |x| barring underflow (the unit of the error bounds below). */
+#define FFE_PI 0x1.921fb54442d18p+1 /* proofs/bounds.md B-4: fl(pi) < pi < FFE_PI_UP, one ulp apart (exact rational comparison). */
+#define FFE_TWO_PI 0x1.921fb54442d18p+2 /* proofs/bounds.md B-4: fl(2 pi) < 2 pi < FFE_TWO_PI_UP, one ulp apart (exact rational comparison). */
+#define FFE_PI_UP 0x1.921fb54442d19p+1 /* proofs/bounds.md B-4: the successor of fl(pi) is above pi. */
+#define FFE_TWO_PI_UP 0x1.921fb54442d19p+2 /* proofs/bounds.md B-4: the successor of fl(2 pi) is above 2 pi. */
 
 /* ---- the local problem (src/ffe.c, src/secular.c) ---- */
 
-/* proofs/secular.md S-10: squares of scaled coordinates below 2^-600 are deflated or expanded around the plane; the Gappa bounds of S-6 (proofs/secular.g) assume weights >= this. */
-#define FFE_NEGLIGIBLE_SQUARE 0x1p-600
-
-/* proofs/eft.md EFT-5: Dot2's absolute error before the final rounding is at most 7.01 u^2 A <= 2^-98 (1 - u)^3 A (rounding model, sympy) and 16 u^2 A (Gappa, proofs/ffe.g); gamma_3^2 < 2^-98 (proofs/eft.g). */
-#define FFE_DOT_FILTER 0x1p-98
-
-/* proofs/eft.md EFT-5: the compensated det stage's error is at most 22.01 u^2 A <= 2^-97 (1 - u)^5 A (rounding model, sympy; Gappa: 2^-98 A, proofs/ffe.g). */
-#define FFE_DET_FILTER 0x1p-97
-
-/* proofs/eft.md EFT-5: accepting filter * A <= 2^-56 |r| leaves a relative error (u + 2^-56)/(1 - u) < 1.2 u <= 2^-52 (proofs/eft.g). */
-#define FFE_ACCEPT_RATIO 0x1p-56
-
-/* proofs/eft.md EFT-4: distillation stops when the rest R <= 2^-55 |t[n-1]|; then, for n <= 24, the sum is within u (1 + 2^-50) relative (proofs/eft.g). */
-#define FFE_SUM_REST_RATIO 0x1p-55
-
-/* proofs/eft.md EFT-4: passes of the distillation: 40 passes of at least 53 bits each exceed the 2098 bits of the binary64 exponent range. */
-#define FFE_SUM_MAX_PASSES 40
-
-/* proofs/secular.md S-6: the computed residual differs from f(tau) by at most 5u (1 + sum |w_i/(p_i - tau)|): three roundings per term (gamma_3, proofs/secular.g) and two in the sum. */
-#define FFE_SECULAR_RESIDUAL_BOUND 0x1.4p-51
-
-/* proofs/secular.md S-5: the iteration cap; reached only through bisection steps, of which 64 exhaust a binary64 bracket. */
-#define FFE_SECULAR_MAX_ITERATIONS 80
-
-/* proofs/secular.md S-11: below this scaled half-length (distance >= 1/2) the far-field closed form is within 1.51 eta, eta = l1^2/(d^2 - l1^2) < 2^-57.9, of the exact tangents. */
-#define FFE_FAR_FIELD_THRESHOLD 0x1p-30
-
-/* proofs/secular.md S-4: the canonical-major rule's "nothing left": a vector m with |m_perp|^2 < 2^-52 |m|^2 (|m_perp| < 2^-26 |m|) after projection orthogonal to dir is replaced by the next canonical axis (e1, then e2). A convention, not a bound; one value for secular.c and ffe.c. */
-#define FFE_MAJOR_RESIDUAL_SQ 0x1p-52
-
-/* proofs/secular.md S-4: the safe range of a squared norm: in [2^-1000, 2^1000] its square root and reciprocal are normal and exact to within rounding; outside it a vector is rescaled first (vec3_normalize, and the canonical-major rule of secular.c and ffe.c). */
-#define FFE_NORM2_SAFE_MIN 0x1p-1000
-
-/* proofs/secular.md S-4: the upper end of the safe range of a squared norm (see FFE_NORM2_SAFE_MIN). */
-#define FFE_NORM2_SAFE_MAX 0x1p+1000
+#define FFE_NEGLIGIBLE_SQUARE 0x1p-600 /* proofs/secular.md S-10: squares of scaled coordinates below 2^-600 are deflated or expanded around the plane; the Gappa bounds of S-6 (proofs/secular.g) assume weights >= this. */
+#define FFE_DOT_FILTER 0x1p-98 /* proofs/eft.md EFT-5: Dot2's absolute error before the final rounding is at most 7.01 u^2 A <= 2^-98 (1 - u)^3 A (rounding model, sympy) and 16 u^2 A (Gappa, proofs/ffe.g); gamma_3^2 < 2^-98 (proofs/eft.g). */
+#define FFE_DET_FILTER 0x1p-97 /* proofs/eft.md EFT-5: the compensated det stage's error is at most 22.01 u^2 A <= 2^-97 (1 - u)^5 A (rounding model, sympy; Gappa: 2^-98 A, proofs/ffe.g). */
+#define FFE_ACCEPT_RATIO 0x1p-56 /* proofs/eft.md EFT-5: accepting filter * A <= 2^-56 |r| leaves a relative error (u + 2^-56)/(1 - u) < 1.2 u <= 2^-52 (proofs/eft.g). */
+#define FFE_SUM_REST_RATIO 0x1p-55 /* proofs/eft.md EFT-4: distillation stops when the rest R <= 2^-55 |t[n-1]|; then, for n <= 24, the sum is within u (1 + 2^-50) relative (proofs/eft.g). */
+#define FFE_SUM_MAX_PASSES 40 /* proofs/eft.md EFT-4: passes of the distillation: 40 passes of at least 53 bits each exceed the 2098 bits of the binary64 exponent range. */
+#define FFE_SECULAR_RESIDUAL_BOUND 0x1.4p-51 /* proofs/secular.md S-6: the computed residual differs from f(tau) by at most 5u (1 + sum |w_i/(p_i - tau)|): three roundings per term (gamma_3, proofs/secular.g) and two in the sum. */
+#define FFE_SECULAR_MAX_ITERATIONS 80 /* proofs/secular.md S-5: the iteration cap; reached only through bisection steps, of which 64 exhaust a binary64 bracket. */
+#define FFE_FAR_FIELD_THRESHOLD 0x1p-30 /* proofs/secular.md S-11: below this scaled half-length (distance >= 1/2) the far-field closed form is within 1.51 eta, eta = l1^2/(d^2 - l1^2) < 2^-57.9, of the exact tangents. */
+#define FFE_MAJOR_RESIDUAL_SQ 0x1p-52 /* proofs/secular.md S-4: the canonical-major rule's "nothing left": a vector m with |m_perp|^2 < 2^-52 |m|^2 (|m_perp| < 2^-26 |m|) after projection orthogonal to dir is replaced by the next canonical axis (e1, then e2). A convention, not a bound; one value for secular.c and ffe.c. */
+#define FFE_NORM2_SAFE_MIN 0x1p-1000 /* proofs/secular.md S-4: the safe range of a squared norm: in [2^-1000, 2^1000] its square root and reciprocal are normal and exact to within rounding; outside it a vector is rescaled first (vec3_normalize, and the canonical-major rule of secular.c and ffe.c). */
+#define FFE_NORM2_SAFE_MAX 0x1p+1000 /* proofs/secular.md S-4: the upper end of the safe range of a squared norm (see FFE_NORM2_SAFE_MIN). */
 
 /* ---- the solid angle (src/solid_angle.c) ---- */
 
-/* proofs/solid_angle.md W-5: for |t| < 2^-10 the R_C series truncated after t^4/9 has remainder |t|^5/11 < 2^-53. */
-#define FFE_RC_SERIES_THRESHOLD 0x1p-10
-
-/* proofs/solid_angle.md W-5: duplication stops when every normalized deviation is <= 2^-10; the fifth-order series then leaves Carlson's 3 r^6/(1 - r)^(3/2) < 2^-58 (mpmath). */
-#define FFE_RJ_DEVIATION_BOUND 0x1p-10
-
-/* proofs/solid_angle.md W-8: the duplication loop's bound; carlson_rounding_checks propagates the rounding bound for every m up to it. */
-#define FFE_CARLSON_MAX_STEPS 200
-
-/* proofs/solid_angle.md W-4: for A > 2^64, 0 <= 4 atan(B)/Omega - 1 <= (4 + 2 ln 2A)/(pi A) < 2^-58 (mpmath at the threshold). */
-#define FFE_WEDGE_THRESHOLD 0x1p+64
-
-/* proofs/solid_angle.md W-6: for A <= 2^-26, |pi A B (1 - 3 (A^2 + B^2)/8)/Omega - 1| < 2^-100 (mpmath); Gappa's rounding bound of the series on A, B <= 2^-26 (proofs/solid_angle.g). */
-#define FFE_SMALL_CONE_THRESHOLD 0x1p-26
-
-/* proofs/solid_angle.md W-7: the AGM region (1 + A^2)(1 + B^2) <= 9, on which eps_0 >= -1/2 and sum Q >= 1/2 (mpmath). */
-#define FFE_AGM_REGION 0x1.2p+3
-
-/* proofs/solid_angle.md W-7: the AGM stops only once |Q_{n+1}| <= 2^-20 sum (one of three tests; the tail after it is < 2^-56 sum, mpmath). */
-#define FFE_AGM_TERM_BOUND 0x1p-20
-
-/* proofs/solid_angle.md W-7: the AGM's tail estimate |Q_{n+1} eps_{n+1}| <= 2^-57 sum (the second test). */
-#define FFE_AGM_TAIL_BOUND 0x1p-57
-
-/* proofs/solid_angle.md W-7: a - g <= 2^-27 a (the third test): one more mean is M to within 2^-57 a. */
-#define FFE_AGM_GAP_BOUND 0x1p-27
-
-/* proofs/solid_angle.md W-8: the AGM loop's bound; agm_rounding_checks propagates the rounding bound for every n from 1 up to it. */
-#define FFE_AGM_MAX_STEPS 12
-
-/* proofs/solid_angle.md W-8: the closed forms' relative bound: the small-cone series within 3.89e-16 (proofs/solid_angle.g), fl(pi) within u/8, truncation 2^-100: below 2^-50. */
-#define FFE_CLOSED_FORM_ERROR 0x1p-50
-
-/* proofs/solid_angle.md W-8: carlson_error(m) = (40 m + 130) u + 2^-58 is above the propagated rounding bound of m duplication steps, m <= FFE_CARLSON_MAX_STEPS (exact rationals): its coefficient of m u. */
-#define FFE_CARLSON_ERROR_PER_STEP 40
-
-/* proofs/solid_angle.md W-8: carlson_error's constant term, in units of u. */
-#define FFE_CARLSON_ERROR_BASE 130
-
-/* proofs/solid_angle.md W-8: carlson_error's truncation term (Carlson's bound at r = 2^-10, below 2^-58). */
-#define FFE_CARLSON_ERROR_TAIL 0x1p-58
-
-/* proofs/solid_angle.md W-8: agm_error(n) = (6 n^2 + 50 n + 60) u + 2^-56 is above the propagated rounding bound of n AGM steps, 1 <= n <= FFE_AGM_MAX_STEPS (exact rationals): its coefficient of n^2 u. */
-#define FFE_AGM_ERROR_QUADRATIC 6
-
-/* proofs/solid_angle.md W-8: agm_error's coefficient of n u. */
-#define FFE_AGM_ERROR_LINEAR 50
-
-/* proofs/solid_angle.md W-8: agm_error's constant term, in units of u. */
-#define FFE_AGM_ERROR_BASE 60
-
-/* proofs/solid_angle.md W-8: agm_error's tail term (the stopping rule's 2^-56 of W-7). */
-#define FFE_AGM_ERROR_TAIL 0x1p-56
+#define FFE_RC_SERIES_THRESHOLD 0x1p-10 /* proofs/solid_angle.md W-5: for |t| < 2^-10 the R_C series truncated after t^4/9 has remainder |t|^5/11 < 2^-53. */
+#define FFE_RJ_DEVIATION_BOUND 0x1p-10 /* proofs/solid_angle.md W-5: duplication stops when every normalized deviation is <= 2^-10; the fifth-order series then leaves Carlson's 3 r^6/(1 - r)^(3/2) < 2^-58 (mpmath). */
+#define FFE_CARLSON_MAX_STEPS 200 /* proofs/solid_angle.md W-8: the duplication loop's bound; carlson_rounding_checks propagates the rounding bound for every m up to it. */
+#define FFE_WEDGE_THRESHOLD 0x1p+64 /* proofs/solid_angle.md W-4: for A > 2^64, 0 <= 4 atan(B)/Omega - 1 <= (4 + 2 ln 2A)/(pi A) < 2^-58 (mpmath at the threshold). */
+#define FFE_SMALL_CONE_THRESHOLD 0x1p-26 /* proofs/solid_angle.md W-6: for A <= 2^-26, |pi A B (1 - 3 (A^2 + B^2)/8)/Omega - 1| < 2^-100 (mpmath); Gappa's rounding bound of the series on A, B <= 2^-26 (proofs/solid_angle.g). */
+#define FFE_AGM_REGION 0x1.2p+3 /* proofs/solid_angle.md W-7: the AGM region (1 + A^2)(1 + B^2) <= 9, on which eps_0 >= -1/2 and sum Q >= 1/2 (mpmath). */
+#define FFE_AGM_TERM_BOUND 0x1p-20 /* proofs/solid_angle.md W-7: the AGM stops only once |Q_{n+1}| <= 2^-20 sum (one of three tests; the tail after it is < 2^-56 sum, mpmath). */
+#define FFE_AGM_TAIL_BOUND 0x1p-57 /* proofs/solid_angle.md W-7: the AGM's tail estimate |Q_{n+1} eps_{n+1}| <= 2^-57 sum (the second test). */
+#define FFE_AGM_GAP_BOUND 0x1p-27 /* proofs/solid_angle.md W-7: a - g <= 2^-27 a (the third test): one more mean is M to within 2^-57 a. */
+#define FFE_AGM_MAX_STEPS 12 /* proofs/solid_angle.md W-8: the AGM loop's bound; agm_rounding_checks propagates the rounding bound for every n from 1 up to it. */
+#define FFE_CLOSED_FORM_ERROR 0x1p-50 /* proofs/solid_angle.md W-8: the closed forms' relative bound: the small-cone series within 3.89e-16 (proofs/solid_angle.g), fl(pi) within u/8, truncation 2^-100: below 2^-50. */
+#define FFE_CARLSON_ERROR_PER_STEP 40 /* proofs/solid_angle.md W-8: carlson_error(m) = (40 m + 130) u + 2^-58 is above the propagated rounding bound of m duplication steps, m <= FFE_CARLSON_MAX_STEPS (exact rationals): its coefficient of m u. */
+#define FFE_CARLSON_ERROR_BASE 130 /* proofs/solid_angle.md W-8: carlson_error's constant term, in units of u. */
+#define FFE_CARLSON_ERROR_TAIL 0x1p-58 /* proofs/solid_angle.md W-8: carlson_error's truncation term (Carlson's bound at r = 2^-10, below 2^-58). */
+#define FFE_AGM_ERROR_QUADRATIC 6 /* proofs/solid_angle.md W-8: agm_error(n) = (6 n^2 + 50 n + 60) u + 2^-56 is above the propagated rounding bound of n AGM steps, 1 <= n <= FFE_AGM_MAX_STEPS (exact rationals): its coefficient of n^2 u. */
+#define FFE_AGM_ERROR_LINEAR 50 /* proofs/solid_angle.md W-8: agm_error's coefficient of n u. */
+#define FFE_AGM_ERROR_BASE 60 /* proofs/solid_angle.md W-8: agm_error's constant term, in units of u. */
+#define FFE_AGM_ERROR_TAIL 0x1p-56 /* proofs/solid_angle.md W-8: agm_error's tail term (the stopping rule's 2^-56 of W-7). */
 
 /* ---- the culling bounds (src/bounds.c) ---- */
 
-/* proofs/bounds.md B-4: the relative widening of a chain of <= 16 roundings: (1 + u)^16 - 1 < 2^-48 < 2^-40 (Gappa: the area and cap chains below 2^-48, proofs/bounds.g). */
-#define FFE_BOUNDS_REL_MARGIN 0x1p-40
-
-/* proofs/bounds.md B-4: the absolute widening covering underflow (below 2^-1060 for chains of <= 8 products of operands <= 4). */
-#define FFE_BOUNDS_ABS_MARGIN 0x1p-1000
-
-/* proofs/bounds.md B-4: the plain determinant's error factor: gamma_5 <= 2^-50 (1 - u)^5 (five roundings per term, counted by sympy). */
-#define FFE_DET_ERROR_FACTOR 0x1p-50
-
-/* proofs/bounds.md B-2: R <= max(lx, ly)(1 + delta), delta = FFE_AXIS_TOLERANCE, with the rounding: delta (1 + delta) < 2^-19. */
-#define FFE_RADIUS_WIDENING 0x1p-19
-
-/* proofs/bounds.md B-4: distances below 2^-300 are not cubed (proofs/bounds.g proves the area chain from it up). */
-#define FFE_MIN_CUBED_DISTANCE 0x1p-300
+#define FFE_BOUNDS_REL_MARGIN 0x1p-40 /* proofs/bounds.md B-4: the relative widening of a chain of <= 16 roundings: (1 + u)^16 - 1 < 2^-48 < 2^-40 (Gappa: the area and cap chains below 2^-48, proofs/bounds.g). */
+#define FFE_BOUNDS_ABS_MARGIN 0x1p-1000 /* proofs/bounds.md B-4: the absolute widening covering underflow (below 2^-1060 for chains of <= 8 products of operands <= 4). */
+#define FFE_DET_ERROR_FACTOR 0x1p-50 /* proofs/bounds.md B-4: the plain determinant's error factor: gamma_5 <= 2^-50 (1 - u)^5 (five roundings per term, counted by sympy). */
+#define FFE_RADIUS_WIDENING 0x1p-19 /* proofs/bounds.md B-2: R <= max(lx, ly)(1 + delta), delta = FFE_AXIS_TOLERANCE, with the rounding: delta (1 + delta) < 2^-19. */
+#define FFE_MIN_CUBED_DISTANCE 0x1p-300 /* proofs/bounds.md B-4: distances below 2^-300 are not cubed (proofs/bounds.g proves the area chain from it up). */
 
 /* ---- the certificate (src/certify.c) ---- */
 
-/* proofs/certify.md C-3: down(x) = x - (|x| 2^-51 + 2^-1073) <= r <= up(x) for x = fl(r) (Gappa, proofs/certify.g; exact rationals, proofs/check.py): the relative step. */
-#define FFE_OUTWARD_REL 0x1p-51
-
-/* proofs/certify.md C-3: the absolute step of down and up (covers subnormal r). */
-#define FFE_OUTWARD_ABS 0x1p-1073
-
-/* proofs/certify.md C-3: the computed local coordinates are within 1.2 u relative of the exact ones (EFT-5, EFT-4; proofs/eft.g), below 2u = 2^-52. */
-#define FFE_COORDINATE_REL_ERROR 0x1p-52
-
-/* proofs/certify.md C-3: underflow adds at most 2^-1060 to a coordinate (24 terms of at most 2^-1075), below 2^-1000. */
-#define FFE_COORDINATE_ABS_ERROR 0x1p-1000
-
-/* proofs/certify.md C-3: radii are inflated by 1 + 2^-20 for the roundings of their own evaluation: (1 + u)^k <= 1 + 2^-20 for any chain of k <= 2^30 roundings. */
-#define FFE_RADIUS_INFLATION 0x1.00001p+0
-
-/* proofs/certify.md C-3: per secular term, the two roundings of t_i (Gappa: 2.2205e-16 = 2.0001 u, proofs/certify.g) and the summation's three: the coefficient of u sum |t_i| is below 5.02. */
-#define FFE_CERTIFY_TERM_ROUNDINGS 0x1.4147ae147ae14p+2
-
-/* proofs/certify.md C-3: the summation and the final subtraction 1 - sum, three roundings of results at most 1 + sum |t_i|: the constant coefficient of u is below 3.01. */
-#define FFE_CERTIFY_SUM_ROUNDINGS 0x1.8147ae147ae14p+1
-
-/* proofs/certify.md C-5: the solid-angle bound (K + 2 eps + eps^2)/(1 - eps)^2 is used only for eps < 2^-10. */
-#define FFE_CERTIFY_MAX_EPS 0x1p-10
+#define FFE_OUTWARD_REL 0x1p-51 /* proofs/certify.md C-3: down(x) = x - (|x| 2^-51 + 2^-1073) <= r <= up(x) for x = fl(r) (Gappa, proofs/certify.g; exact rationals, proofs/check.py): the relative step. */
+#define FFE_OUTWARD_ABS 0x1p-1073 /* proofs/certify.md C-3: the absolute step of down and up (covers subnormal r). */
+#define FFE_COORDINATE_REL_ERROR 0x1p-52 /* proofs/certify.md C-3: the computed local coordinates are within 1.2 u relative of the exact ones (EFT-5, EFT-4; proofs/eft.g), below 2u = 2^-52. */
+#define FFE_COORDINATE_ABS_ERROR 0x1p-1000 /* proofs/certify.md C-3: underflow adds at most 2^-1060 to a coordinate (24 terms of at most 2^-1075), below 2^-1000. */
+#define FFE_RADIUS_INFLATION 0x1.00001p+0 /* proofs/certify.md C-3: radii are inflated by 1 + 2^-20 for the roundings of their own evaluation: (1 + u)^k <= 1 + 2^-20 for any chain of k <= 2^30 roundings. */
+#define FFE_CERTIFY_TERM_ROUNDINGS 0x1.4147ae147ae14p+2 /* proofs/certify.md C-3: per secular term, the two roundings of t_i (Gappa: 2.2205e-16 = 2.0001 u, proofs/certify.g) and the summation's three: the coefficient of u sum |t_i| is below 5.02. */
+#define FFE_CERTIFY_SUM_ROUNDINGS 0x1.8147ae147ae14p+1 /* proofs/certify.md C-3: the summation and the final subtraction 1 - sum, three roundings of results at most 1 + sum |t_i|: the constant coefficient of u is below 3.01. */
+#define FFE_CERTIFY_MAX_EPS 0x1p-10 /* proofs/certify.md C-5: the solid-angle bound (K + 2 eps + eps^2)/(1 - eps)^2 is used only for eps < 2^-10. */
 
 /* ---- the exact path (src/exact/exact.cpp); its range of max_bits is public: FFE_EXACT_MIN_BITS in include/ffe_exact.h ---- */
 
-/* proofs/exact.md X-4: the size limit of an exact rational (bits of a numerator or denominator), far above ~2 (2 1074 + 53) 4 bits of any finite input's products. */
-#define FFE_EXACT_MAX_RATIONAL_BITS 40000
-
-/* proofs/exact.md X-2: guard bits of the tangents' square roots above the roots' approximation precision (tuning: every MPFR step is rounded outward, so any value is sound). */
-#define FFE_EXACT_TANGENT_GUARD_BITS 16
-
-/* proofs/exact.md X-3: guard bits of the solid angle's working precision q = bits + 32 (X-3's written radius holds for any q). */
-#define FFE_EXACT_OMEGA_GUARD_BITS 32
-
-/* proofs/exact.md X-5: guard bits of the directions' interval endpoints (tuning: the intervals are rounded outward, so any value is sound). */
-#define FFE_EXACT_DIRECTION_GUARD_BITS 64
-
-/* proofs/exact.md X-3: the duplication loop's bound in MPFR (not reached: the deviations shrink by 4 per step). */
-#define FFE_EXACT_CARLSON_MAX_STEPS 100000
-
-/* proofs/exact.md X-3: the stopping deviation eps = 2^-(q/FFE_EXACT_RJ_STOP_DIVISOR + FFE_EXACT_RJ_STOP_OFFSET) of the MPFR duplication: its divisor. */
-#define FFE_EXACT_RJ_STOP_DIVISOR 6
-
-/* proofs/exact.md X-3: the stopping deviation's offset (see FFE_EXACT_RJ_STOP_DIVISOR). */
-#define FFE_EXACT_RJ_STOP_OFFSET 4
-
-/* proofs/exact.md X-3: roundings per duplication step in the written radius (40 m + 120) 2^-q. */
-#define FFE_EXACT_RJ_ROUNDINGS_PER_STEP 40
-
-/* proofs/exact.md X-3: roundings of the final series and products in the written radius. */
-#define FFE_EXACT_RJ_ROUNDINGS_BASE 120
-
-/* proofs/exact.md X-3: the truncation term 2^-(q + 22) of the written radius. */
-#define FFE_EXACT_RJ_TRUNCATION_BITS 22
+#define FFE_EXACT_MAX_RATIONAL_BITS 40000 /* proofs/exact.md X-4: the size limit of an exact rational (bits of a numerator or denominator), far above ~2 (2 1074 + 53) 4 bits of any finite input's products. */
+#define FFE_EXACT_TANGENT_GUARD_BITS 16 /* proofs/exact.md X-2: guard bits of the tangents' square roots above the roots' approximation precision (tuning: every MPFR step is rounded outward, so any value is sound). */
+#define FFE_EXACT_OMEGA_GUARD_BITS 32 /* proofs/exact.md X-3: guard bits of the solid angle's working precision q = bits + 32 (X-3's written radius holds for any q). */
+#define FFE_EXACT_DIRECTION_GUARD_BITS 64 /* proofs/exact.md X-5: guard bits of the directions' interval endpoints (tuning: the intervals are rounded outward, so any value is sound). */
+#define FFE_EXACT_CARLSON_MAX_STEPS 100000 /* proofs/exact.md X-3: the duplication loop's bound in MPFR (not reached: the deviations shrink by 4 per step). */
+#define FFE_EXACT_RJ_STOP_DIVISOR 6 /* proofs/exact.md X-3: the stopping deviation eps = 2^-(q/FFE_EXACT_RJ_STOP_DIVISOR + FFE_EXACT_RJ_STOP_OFFSET) of the MPFR duplication: its divisor. */
+#define FFE_EXACT_RJ_STOP_OFFSET 4 /* proofs/exact.md X-3: the stopping deviation's offset (see FFE_EXACT_RJ_STOP_DIVISOR). */
+#define FFE_EXACT_RJ_ROUNDINGS_PER_STEP 40 /* proofs/exact.md X-3: roundings per duplication step in the written radius (40 m + 120) 2^-q. */
+#define FFE_EXACT_RJ_ROUNDINGS_BASE 120 /* proofs/exact.md X-3: roundings of the final series and products in the written radius. */
+#define FFE_EXACT_RJ_TRUNCATION_BITS 22 /* proofs/exact.md X-3: the truncation term 2^-(q + 22) of the written radius. */
 
 #endif /* FFE_CONSTANTS_H */

@@ -25,8 +25,8 @@ def main():
     # the header's constants, read by ffe.exact rather than typed again there: the
     # integer ones as cffi integer constants, the hex-float ones as doubles
     source = open(header).read()
-    ints = re.findall(r"^#define (FFE_\w+) \d+\s*$", source, flags=re.M)
-    doubles = re.findall(r"^#define (FFE_\w+) 0x[0-9a-fA-F.]+p[+-]?\d+\s*$", source, flags=re.M)
+    ints = re.findall(r"^#define (FFE_\w+) \d+\s*(?:/\*.*)?$", source, flags=re.M)
+    doubles = re.findall(r"^#define (FFE_\w+) 0x[0-9a-fA-F.]+p[+-]?\d+\s*(?:/\*.*)?$", source, flags=re.M)
     text += "".join("\n#define %s ..." % n for n in ints)
     text += "".join("\nstatic const double %s;" % n for n in doubles)
     ffi.cdef(text + "\n")
