@@ -223,6 +223,28 @@ def deflation_scale_checks(degree_claim=2):
     t0, t1 = tangents(l, az, p0), tangents(s * l, s * az, p1)
     check("S-7b", "the deflation's tangents mu_pos/(l |z|) and (l1/l) sqrt(mu_pos)/|z| are invariant",
           sp.simplify(t1[0] - t0[0]) == 0 and sp.simplify(l1 / l * (t1[1] - t0[1])) == 0)
+    # the shipped thresholds: data at or above the rescaling threshold have
+    # products (beta^2, 4 alpha w_0, of data within 2^2 of the largest... at
+    # least the largest squared) that are normal; the deflation floor keeps
+    # the product of the roots normal
+    t_rescale = K.q("FFE_TWO_POLE_RESCALE_BELOW")
+    normal_min = sp.Rational(1, 2 ** 1022)
+    check("S-7b", "FFE_TWO_POLE_RESCALE_BELOW^2 = %s is a normal number (so is the largest datum's square)"
+          % sp.log(t_rescale ** 2, 2), bool(t_rescale ** 2 >= normal_min))
+    floor = K.q("FFE_DEFLATION_PRODUCT_FLOOR")
+    check("S-7b", "FFE_DEFLATION_PRODUCT_FLOOR = 2^%s >= 2^-1022: the roots' product alpha z^2 is normal"
+          % sp.log(floor, 2), bool(floor >= normal_min))
+
+
+def rim_sign_checks():
+    """S-8a: the sentinel of a negative rim measure below the underflow is
+    the smallest positive subnormal (its value carries only the sign); and
+    the exact equality case: with l2 = |y|, rim = -(x l2)^2 (sympy)."""
+    check("S-8a", "FFE_RIM_UNDERFLOW_SIGN is 2^-1074, the smallest subnormal",
+          bool(K.q("FFE_RIM_UNDERFLOW_SIGN") == sp.Rational(1, 2 ** 1074)))
+    l1, l2, x = sp.symbols("l1 l2 x", positive=True)
+    rim = (l1 * l2) ** 2 - (x * l2) ** 2 - (l2 * l1) ** 2  # y = l2
+    check("S-8a", "l2 = |y|: rim = -(x l2)^2", sp.expand(rim + (x * l2) ** 2) == 0)
 
 
 def thin_checks(bound_factor=1):
@@ -240,7 +262,8 @@ def thin_checks(bound_factor=1):
             x, y, z = (mp.mpf(rng.uniform(-1, 1)) * mp.mpf(2) ** -rng.randint(0, 20) for _ in range(3))
             rho2 = y * y + z * z
             gap_guess = a1
-            target = mp.mpf(2) ** -rng.randint(2, 110)
+            lowest = -int(mp.log(K.mp("FFE_THIN_RATIO_BOUND"), 2))  # the code's threshold: r down to it
+            target = mp.mpf(2) ** -rng.randint(2, lowest)
             a2 = target * rho2 / (1 + x * x / gap_guess)
             gap = a1 - a2
             r = a2 * (1 + x * x / gap) / rho2
@@ -255,6 +278,9 @@ def thin_checks(bound_factor=1):
             ok = ok and err <= bound
             worst = max(worst, float(err / bound))
     check("S-12a", "thin: |alpha2 z^2/rho^2 - mu2| <= r/(1-r) mu2 (200 cases, worst %.2f of the bound)" % worst, ok, "mpmath")
+    rb = K.mp("FFE_THIN_RATIO_BOUND")
+    check("S-12a", "at the shipped threshold r <= %s: r/(1-r) < 2^-100, far below u" % mp.nstr(rb, 3),
+          bool(rb / (1 - rb) < mp.mpf(2) ** -100), "mpmath")
 
 
 def same_cone_checks():
@@ -1032,7 +1058,7 @@ def coq_checks(tighten=False):
                     "all theorems proved", "make setup installs coq and libcoq-flocq")
 
 
-CHECKS = (symbolic_checks, derivation_checks, circle_checks, deflation_scale_checks, thin_checks,
+CHECKS = (symbolic_checks, derivation_checks, circle_checks, deflation_scale_checks, rim_sign_checks, thin_checks,
           same_cone_checks, numeric_checks, bounds_checks,
           far_field_checks, certify_checks, shipped_constant_checks, agm_rounding_checks,
           carlson_rounding_checks, rounding_count_checks, eft5_model_checks, gappa_checks, coq_checks)

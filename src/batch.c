@@ -41,8 +41,8 @@ enum { BATCH_CHUNK = 512 };
 enum { BATCH_MIN_PER_THREAD = 1024 };
 
 typedef struct batch_shared {
-    const ffe_batch_job *job;
-    ffe_batch_isa isa;
+    const ffei_batch_job *job;
+    ffei_batch_isa isa;
     size_t n;
     size_t next; /* the first element not yet claimed; only through __atomic builtins */
 } batch_shared;
@@ -55,10 +55,10 @@ static void run_chunks(batch_shared *sh)
         if (begin >= sh->n)
             return;
         size_t end = sh->n - begin < BATCH_CHUNK ? sh->n : begin + BATCH_CHUNK;
-        ffe_batch_range(sh->isa, sh->job, begin, end, NULL, NULL);
+        ffei_batch_range(sh->isa, sh->job, begin, end, NULL, NULL);
     }
 #else
-    ffe_batch_range(sh->isa, sh->job, 0, sh->n, NULL, NULL);
+    ffei_batch_range(sh->isa, sh->job, 0, sh->n, NULL, NULL);
 #endif
 }
 
@@ -70,7 +70,7 @@ static void *thread_main(void *arg)
 }
 #endif
 
-ffe_status ffe_batch_with_isa(ffe_batch_isa isa, size_t min_per_thread, size_t n,
+ffe_status ffei_batch_with_isa(ffei_batch_isa isa, size_t min_per_thread, size_t n,
                               const double *centers,
                               const double *axes_x, const double *axes_y, const double *len_x,
                               const double *len_y, const ffe_batch_options *options,
@@ -80,13 +80,13 @@ ffe_status ffe_batch_with_isa(ffe_batch_isa isa, size_t min_per_thread, size_t n
     if (options)
         opt = *options;
     if ((opt.want & ~FFE_WANT_ALL) || !(opt.min_solid_angle >= 0.0) || opt.threads < 0
-        || !ffe_batch_isa_available(isa))
+        || !ffei_batch_isa_available(isa))
         return FFE_ERR_BAD_OPTION;
     if (n == 0)
         return FFE_OK;
     if (!centers || !axes_x || !axes_y || !len_x || !len_y || !out || !item_status)
         return FFE_ERR_NULL_POINTER;
-    ffe_batch_job job = {centers, axes_x, axes_y, len_x, len_y, opt.want, opt.min_solid_angle,
+    ffei_batch_job job = {centers, axes_x, axes_y, len_x, len_y, opt.want, opt.min_solid_angle,
                          out, item_status};
     batch_shared sh = {&job, isa, n, 0};
     size_t threads = opt.threads > 1 ? (size_t)opt.threads : 1;
@@ -116,6 +116,6 @@ ffe_status ffe_front_facing_batch(size_t n, const double *centers, const double 
                                   const double *len_y, const ffe_batch_options *options,
                                   ffe_cone *out, ffe_status *item_status)
 {
-    return ffe_batch_with_isa(ffe_batch_best_isa(), BATCH_MIN_PER_THREAD, n, centers, axes_x,
+    return ffei_batch_with_isa(ffei_batch_best_isa(), BATCH_MIN_PER_THREAD, n, centers, axes_x,
                               axes_y, len_x, len_y, options, out, item_status);
 }

@@ -189,7 +189,7 @@ KINLINE vi KN(vsame_)(vd a, vd b)
 KINLINE vd KN(vaccurate_sum_)(vd *t, int n, vi lanes)
 {
     vi run = lanes;
-    for (int pass = 0; pass < 40 && VANY(run); ++pass) {
+    for (int pass = 0; pass < FFE_SUM_MAX_PASSES && VANY(run); ++pass) {
         vd rest = VS(0.0);
         vi same = run;
         vd prev = t[0];
@@ -203,7 +203,7 @@ KINLINE vd KN(vaccurate_sum_)(vd *t, int n, vi lanes)
         }
         for (int i = 0; i < n - 1; ++i)
             rest += VABS(t[i]);
-        vi stop = VLE(rest, 0x1p-55 * VABS(t[n - 1])) | VEQ(rest, VS(0.0));
+        vi stop = VLE(rest, FFE_SUM_REST_RATIO * VABS(t[n - 1])) | VEQ(rest, VS(0.0));
         run &= ~(stop | same);
     }
     vd s = VS(0.0);
@@ -224,7 +224,7 @@ KINLINE vd KN(vdot3_)(const vd a[3], const vd b[3], vi *ok)
     s = KN(vtwo_sum_)(s, p2, &q2);
     vd res = s + (((e0 + e1) + e2) + (q1 + q2));
     vd mag = (VABS(p0) + VABS(p1)) + VABS(p2);
-    vi exact = *ok & ~VLE(0x1p-98 * mag, 0x1p-56 * VABS(res)); /* dot_filter, accept_ratio */
+    vi exact = *ok & ~VLE(FFE_DOT_FILTER * mag, FFE_ACCEPT_RATIO * VABS(res)); /* dot_filter, accept_ratio */
     if (VANY(exact)) {
         vd t[6] = {p0, e0, p1, e1, p2, e2};
         res = VSEL(exact, KN(vaccurate_sum_)(t, 6, exact), res);
@@ -251,7 +251,7 @@ KINLINE vd KN(vdet3_)(const vd c[3], const vd u[3], const vd v[3], vi *ok)
         mag += VABS(c[i]) * (VABS(ph) + VABS(qh));
     }
     vd res = res_hi + (res_err + small);
-    vi exact = *ok & ~VLE(0x1p-97 * mag, 0x1p-56 * VABS(res)); /* det_filter, accept_ratio */
+    vi exact = *ok & ~VLE(FFE_DET_FILTER * mag, FFE_ACCEPT_RATIO * VABS(res)); /* det_filter, accept_ratio */
     if (VANY(exact)) {
         vd t[24];
         int n = 0;
@@ -276,7 +276,7 @@ KINLINE vd KN(vdet3_)(const vd c[3], const vd u[3], const vd v[3], vi *ok)
 #define VDOT(a, b) ((a)[0] * (b)[0] + (a)[1] * (b)[1] + (a)[2] * (b)[2])
 
 /* the fast range of vec3_norm2_in_range (src/vec3.h): outside it the lane leaves */
-#define VIN_RANGE(s) (VGE(s, VS(0x1p-1000)) & VLE(s, VS(0x1p+1000)))
+#define VIN_RANGE(s) (VGE(s, VS(FFE_NORM2_SAFE_MIN)) & VLE(s, VS(FFE_NORM2_SAFE_MAX)))
 
 /* two_pole_model_root (src/secular.c, S-5), both branches and selects */
 KINLINE vd KN(vmodel_root_)(vd c, vd w_near, vd w_other, vd gap)
@@ -288,8 +288,8 @@ KINLINE vd KN(vmodel_root_)(vd c, vd w_near, vd w_other, vd gap)
      * selected, then one division (the same operation on each lane) */
     vi bpos = VGT(b, VS(0.0));
     vd s = VSEL(bpos, b + sq, 2.0 * w_near * gap) / VSEL(bpos, 2.0 * c, sq - b);
-    s = VSEL(VGT(s, VS(0.0)), s, 0x1p-1000 * gap);
-    s = VSEL(VLT(s, gap), s, gap * (1.0 - 0x1p-53));
+    s = VSEL(VGT(s, VS(0.0)), s, 0x1p-1000 * gap); /* the clamps of two_pole_model_root: proofs/secular.md, S-5 */
+    s = VSEL(VLT(s, gap), s, gap * (1.0 - 0x1p-53)); /* proofs/secular.md, S-5 */
     return s;
 }
 
@@ -339,10 +339,10 @@ KINLINE void KN(vstep_)(vroot *it, const vd w[3], int lo, int hi, int far,
     vd abs_sum = VABS(t[0]) + VABS(t[1]) + VABS(t[2]);
     vd f = 1.0 - (t[0] + t[1] + t[2]);
     vi active = ~it->done;
-    vi converged = VLE(VABS(f), 0x1.4p-51 * (1.0 + abs_sum)); /* secular_residual_bound */
+    vi converged = VLE(VABS(f), FFE_SECULAR_RESIDUAL_BOUND * (1.0 + abs_sum)); /* secular_residual_bound */
     vi go = active & ~converged;
     it->steps += VSEL(go, VS(1.0), VS(0.0)); /* ++steps on the lanes that did not converge */
-    vi capped = go & VGE(it->steps, VS(80.0)); /* SECULAR_MAX_ITERATIONS */
+    vi capped = go & VGE(it->steps, VS((double)FFE_SECULAR_MAX_ITERATIONS)); /* SECULAR_MAX_ITERATIONS */
     go &= ~capped;
     it->done |= active & (converged | capped);
     if (!VANY(go))
@@ -377,16 +377,16 @@ KINLINE void KN(vstep_)(vroot *it, const vd w[3], int lo, int hi, int far,
  * bound) are set in *scalar, for the scalar function itself. */
 KINLINE vd KN(vomega_)(vd A, vd B, vi lanes, vi *scalar)
 {
-    vi nz = lanes & VNE(B, VS(0.0)) & ~VGT(A, VS(0x1p+64)); /* wedge_threshold */
-    vi small = nz & VLT(A, VS(0x1p-26));                     /* small_cone_threshold */
+    vi nz = lanes & VNE(B, VS(0.0)) & ~VGT(A, VS(FFE_WEDGE_THRESHOLD)); /* wedge_threshold */
+    vi small = nz & VLT(A, VS(FFE_SMALL_CONE_THRESHOLD));                     /* small_cone_threshold */
     vd omega = FFE_PI * A * B * (1.0 - 0.375 * (A * A + B * B));
-    vi region = nz & ~small & VLE((1.0 + A * A) * (1.0 + B * B), VS(9.0)); /* agm_region */
+    vi region = nz & ~small & VLE((1.0 + A * A) * (1.0 + B * B), VS(FFE_AGM_REGION)); /* agm_region */
     vi agm_ok = (vi)VS(0.0);
     if (VANY(region)) {
         vd a = KSQRT(1.0 + A * A), g = KSQRT(1.0 + B * B), pp = VS(1.0), p = VS(1.0);
         vd q = VS(1.0), sum = VS(1.0), ag = a * g;
         vi run = region;
-        for (int n = 0; n < 12 && VANY(run); ++n) {
+        for (int n = 0; n < FFE_AGM_MAX_STEPS && VANY(run); ++n) {
             vd eps = (pp - ag) / (pp + ag);
             vd pn = (pp + ag) / (2.0 * p);
             vd ppn = pn * pn;
@@ -395,9 +395,9 @@ KINLINE vd KN(vomega_)(vd A, vd B, vi lanes, vi *scalar)
             vd an = 0.5 * (a + g);
             vd gn = KSQRT(ag);
             vd agn = an * gn;
-            vi term_small = VLE(VABS(qn), 0x1p-20 * sumn);                             /* agm_term_bound */
-            vi tail_small = VLE(VABS(qn) * VABS(ppn - agn), 0x1p-57 * sumn * (ppn + agn)); /* agm_tail_bound */
-            vi gap_small = VLE(an - gn, 0x1p-27 * an);                                 /* agm_gap_bound */
+            vi term_small = VLE(VABS(qn), FFE_AGM_TERM_BOUND * sumn);                             /* agm_term_bound */
+            vi tail_small = VLE(VABS(qn) * VABS(ppn - agn), FFE_AGM_TAIL_BOUND * sumn * (ppn + agn)); /* agm_tail_bound */
+            vi gap_small = VLE(an - gn, FFE_AGM_GAP_BOUND * an);                                 /* agm_gap_bound */
             p = VSEL(run, pn, p);
             pp = VSEL(run, ppn, pp);
             q = VSEL(run, qn, q);
@@ -417,7 +417,7 @@ KINLINE vd KN(vomega_)(vd A, vd B, vi lanes, vi *scalar)
 }
 
 /* One element by the single call (a lane that left). */
-static void KN(single_)(const ffe_batch_job *job, size_t i)
+static void KN(single_)(const ffei_batch_job *job, size_t i)
 {
     job->item_status[i] = ffe_front_facing_want(job->centers + 3 * i, job->axes_x + 3 * i,
                                                 job->axes_y + 3 * i, job->len_x[i], job->len_y[i],
@@ -427,7 +427,7 @@ static void KN(single_)(const ffe_batch_job *job, size_t i)
 /* The group: elements idx[0..k-1] (k <= LANES, culling already done). The
  * kept lanes are written (out, FFE_OK); the others are solved by the single
  * call. Returns the number of lanes that left. */
-static KTARGET int KN(group_)(const ffe_batch_job *job, const size_t *idx, int k)
+static KTARGET int KN(group_)(const ffei_batch_job *job, const size_t *idx, int k)
 {
     const unsigned want = job->want;
     vd c[3], ax[3], ay[3], lx, ly;
@@ -484,7 +484,7 @@ static KTARGET int KN(group_)(const ffe_batch_job *job, const size_t *idx, int k
     vd az = VABS(z);
     vi small0 = VLT(w[0], VS(FFE_NEGLIGIBLE_SQUARE)), small1 = VLT(w[1], VS(FFE_NEGLIGIBLE_SQUARE));
     ok &= ~VLT(w[2], VS(FFE_NEGLIGIBLE_SQUARE)) & VNE(l1, VS(0.0)); /* in plane, point */
-    vi far = ok & VGT(l2, VS(0.0)) & VLE(l1, VS(0x1p-30));    /* far_field_threshold */
+    vi far = ok & VGT(l2, VS(0.0)) & VLE(l1, VS(FFE_FAR_FIELD_THRESHOLD));    /* far_field_threshold */
     ok &= far | VNE(a2, VS(0.0));                              /* segment */
     vd w0z = VSEL(small0, VS(0.0), w[0]), w1z = VSEL(small1, VS(0.0), w[1]); /* deflated */
     vd wxy = w0z + w1z;
@@ -494,8 +494,8 @@ static KTARGET int KN(group_)(const ffe_batch_job *job, const size_t *idx, int k
     /* the thin-ellipse closed form of mu2 (S-12a) leaves, and so do brackets
      * below two_pole_model_root's rescaling threshold (S-7b): with alpha2 and
      * gap at least 2^-450 neither root's model data is rescaled */
-    vi thin = VLE(a2 * (gap + w[0]), 0x1p-110 * (gap * (w[1] + w[2])));
-    generic &= ~thin & VGE(a2, VS(0x1p-450)) & VGE(gap, VS(0x1p-450));
+    vi thin = VLE(a2 * (gap + w[0]), FFE_THIN_RATIO_BOUND * (gap * (w[1] + w[2])));
+    generic &= ~thin & VGE(a2, VS(FFE_TWO_POLE_RESCALE_BELOW)) & VGE(gap, VS(FFE_TWO_POLE_RESCALE_BELOW));
     ok = far | circle | generic;
     if (!VANY(ok)) {
         for (int l = 0; l < k; ++l)
@@ -630,7 +630,7 @@ static KTARGET int KN(group_)(const ffe_batch_job *job, const size_t *idx, int k
             for (int q = 0; q < 3; ++q)
                 mm[q] = VSEL(again, m2[q], mm[q]);
             sm = VSEL(again, sm2, sm);
-            ok &= VGE(sm, 0x1p-52 * sm0);
+            ok &= VGE(sm, FFE_MAJOR_RESIDUAL_SQ * sm0);
             vd inv_m = 1.0 / KSQRT(sm);
             vd n[3] = {d[1] * mm[2] - d[2] * mm[1], d[2] * mm[0] - d[0] * mm[2],
                        d[0] * mm[1] - d[1] * mm[0]}; /* vec3_cross(d, m) */
@@ -677,12 +677,12 @@ static KTARGET int KN(group_)(const ffe_batch_job *job, const size_t *idx, int k
     return left;
 }
 
-/* ffe_batch_range for this ISA: culling per element (as the scalar loop),
+/* ffei_batch_range for this ISA: culling per element (as the scalar loop),
  * then groups of LANES elements through the kernel, grouped by the path
  * batch_path_hint predicts (a group pays for the paths of all its lanes:
  * the far field and circles are much cheaper than the iteration). The
  * grouping is scheduling only: each lane's result depends on its own inputs. */
-static KTARGET void KN(range_)(const ffe_batch_job *job, size_t begin, size_t end,
+static KTARGET void KN(range_)(const ffei_batch_job *job, size_t begin, size_t end,
                                size_t *lanes_left, size_t *lanes_total)
 {
     size_t idx[BATCH_PATHS][LANES];

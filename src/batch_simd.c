@@ -1,6 +1,6 @@
 /*
  * The lane kernels of the batch entry and their dispatch (src/batch.c calls
- * ffe_batch_range). The kernel source is src/batch_lanes.h, compiled here
+ * ffei_batch_range). The kernel source is src/batch_lanes.h, compiled here
  * once per ISA with GNU C vector extensions: AVX-512 F+DQ (8 lanes), AVX2 + FMA
  * (4 lanes) and portable code (4 lanes, the compiler's baseline ISA); the
  * ISA is chosen at run time (__builtin_cpu_supports). Every one of them
@@ -14,7 +14,7 @@
 
 /* Culling and bad bounds (as ffe_front_facing_batch documents): 1 if the
  * element's status is set here and it is not to be solved. */
-static int batch_culled(const ffe_batch_job *job, size_t i)
+static int batch_culled(const ffei_batch_job *job, size_t i)
 {
     if (!(job->min_solid_angle > 0.0))
         return 0;
@@ -40,7 +40,7 @@ static int batch_culled(const ffe_batch_job *job, size_t i)
  * guess costs time, never a bit of the result. */
 #if defined(__GNUC__)
 enum { BATCH_PATHS = 3 };
-static int batch_path_hint(const ffe_batch_job *job, size_t i)
+static int batch_path_hint(const ffei_batch_job *job, size_t i)
 {
     const double *c = job->centers + 3 * i;
     double lx = job->len_x[i], ly = job->len_y[i];
@@ -54,7 +54,7 @@ static int batch_path_hint(const ffe_batch_job *job, size_t i)
 #endif
 
 /* The reference: one single call per element. */
-static void range_scalar(const ffe_batch_job *job, size_t begin, size_t end)
+static void range_scalar(const ffei_batch_job *job, size_t begin, size_t end)
 {
     for (size_t i = begin; i < end; ++i) {
         if (batch_culled(job, i))
@@ -143,19 +143,19 @@ static void range_scalar(const ffe_batch_job *job, size_t begin, size_t end)
 #endif
 #endif
 
-int ffe_batch_isa_available(ffe_batch_isa isa)
+int ffei_batch_isa_available(ffei_batch_isa isa)
 {
     switch (isa) {
-    case FFE_BATCH_ISA_SCALAR:
-    case FFE_BATCH_ISA_PORTABLE:
+    case FFEI_BATCH_ISA_SCALAR:
+    case FFEI_BATCH_ISA_PORTABLE:
         return 1;
-    case FFE_BATCH_ISA_AVX2:
+    case FFEI_BATCH_ISA_AVX2:
 #ifdef FFE_BATCH_X86
         return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
 #else
         return 0;
 #endif
-    case FFE_BATCH_ISA_AVX512:
+    case FFEI_BATCH_ISA_AVX512:
 #ifdef FFE_BATCH_X86
         return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq")
                && __builtin_cpu_supports("avx2")
@@ -167,29 +167,29 @@ int ffe_batch_isa_available(ffe_batch_isa isa)
     return 0;
 }
 
-ffe_batch_isa ffe_batch_best_isa(void)
+ffei_batch_isa ffei_batch_best_isa(void)
 {
-    if (ffe_batch_isa_available(FFE_BATCH_ISA_AVX512))
-        return FFE_BATCH_ISA_AVX512;
-    if (ffe_batch_isa_available(FFE_BATCH_ISA_AVX2))
-        return FFE_BATCH_ISA_AVX2;
-    return FFE_BATCH_ISA_PORTABLE;
+    if (ffei_batch_isa_available(FFEI_BATCH_ISA_AVX512))
+        return FFEI_BATCH_ISA_AVX512;
+    if (ffei_batch_isa_available(FFEI_BATCH_ISA_AVX2))
+        return FFEI_BATCH_ISA_AVX2;
+    return FFEI_BATCH_ISA_PORTABLE;
 }
 
-void ffe_batch_range(ffe_batch_isa isa, const ffe_batch_job *job, size_t begin, size_t end,
+void ffei_batch_range(ffei_batch_isa isa, const ffei_batch_job *job, size_t begin, size_t end,
                      size_t *lanes_left, size_t *lanes_total)
 {
     switch (isa) {
 #ifdef FFE_BATCH_X86
-    case FFE_BATCH_ISA_AVX512:
+    case FFEI_BATCH_ISA_AVX512:
         range__avx512(job, begin, end, lanes_left, lanes_total);
         return;
-    case FFE_BATCH_ISA_AVX2:
+    case FFEI_BATCH_ISA_AVX2:
         range__avx2(job, begin, end, lanes_left, lanes_total);
         return;
 #endif
 #ifdef FFE_BATCH_LANES_AVAILABLE
-    case FFE_BATCH_ISA_PORTABLE:
+    case FFEI_BATCH_ISA_PORTABLE:
         range__portable(job, begin, end, lanes_left, lanes_total);
         return;
 #endif

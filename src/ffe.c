@@ -128,11 +128,11 @@ double ffei_rim_measure(double l1, double l2, double x, double y, double *root)
     if (rim == 0.0 && l2 > 0.0) {
         if (x != 0.0 && l2 == fabs(y)) {
             *root = fabs(x) * l2;
-            return -0x1p-1074;
+            return -FFE_RIM_UNDERFLOW_SIGN;
         }
         if (y != 0.0 && l1 == fabs(x)) {
             *root = fabs(y) * l1;
-            return -0x1p-1074;
+            return -FFE_RIM_UNDERFLOW_SIGN;
         }
     }
     return rim;

@@ -100,9 +100,9 @@ typedef struct ffei_local_cone {
 /* The robust solver in the principal frame (proofs/secular.md). Defined in src/secular.c. */
 FFEI_HIDDEN void ffei_solve_local(const ffei_local_problem *p, ffei_local_cone *out);
 
-/* (src/ffe.c) The rim measure (l1 l2)^2 - (x l2)^2 - (y l1)^2, sign-exact
- * (S-8, S-8a), with *root = sqrt(|rim|); also used by secular.c's thin
- * in-plane decision (S-12b). */
+/* The rim measure (l1 l2)^2 - (x l2)^2 - (y l1)^2, sign-exact (S-8, S-8a),
+ * with *root = sqrt(|rim|); also used by secular.c's thin in-plane decision
+ * (S-12b). Defined in src/ffe.c. */
 FFEI_HIDDEN double ffei_rim_measure(double l1, double l2, double x, double y, double *root);
 
 /* Solid angle of the cone with tangents a >= b >= 0 (a may be +inf), clamped
@@ -155,45 +155,47 @@ FFEI_HIDDEN void ffei_certify_tangents(const ffei_local_problem *p, double t1, d
  * (GNU vector extensions where the compiler has them); AVX2 (4 lanes) and
  * AVX512 (8 lanes) the same kernel compiled for those ISAs. Every ISA gives
  * results identical bit for bit to the single call. */
-typedef enum ffe_batch_isa {
-    FFE_BATCH_ISA_SCALAR = 0,
-    FFE_BATCH_ISA_PORTABLE = 1,
-    FFE_BATCH_ISA_AVX2 = 2,
-    FFE_BATCH_ISA_AVX512 = 3
-} ffe_batch_isa;
-enum { FFE_BATCH_NUM_ISAS = 4 };
+typedef enum ffei_batch_isa {
+    FFEI_BATCH_ISA_SCALAR = 0,
+    FFEI_BATCH_ISA_PORTABLE = 1,
+    FFEI_BATCH_ISA_AVX2 = 2,
+    FFEI_BATCH_ISA_AVX512 = 3
+} ffei_batch_isa;
+enum { FFEI_BATCH_NUM_ISAS = 4 };
 
 /* The arrays and options of one batch call (shared, read-only, by its threads;
  * out and item_status are written at the indices each thread claims). */
-typedef struct ffe_batch_job {
+typedef struct ffei_batch_job {
     const double *centers, *axes_x, *axes_y, *len_x, *len_y;
     unsigned want;
     double min_solid_angle;
     ffe_cone *out;
     ffe_status *item_status;
-} ffe_batch_job;
+} ffei_batch_job;
 
-/* 1 if the ISA can run on this machine (src/batch_simd.c). */
-FFEI_HIDDEN int ffe_batch_isa_available(ffe_batch_isa isa);
+/* 1 if the ISA can run on this machine. Defined in src/batch_simd.c. */
+FFEI_HIDDEN int ffei_batch_isa_available(ffei_batch_isa isa);
 
-/* The fastest available ISA (src/batch_simd.c). */
-FFEI_HIDDEN ffe_batch_isa ffe_batch_best_isa(void);
+/* The fastest available ISA. Defined in src/batch_simd.c. */
+FFEI_HIDDEN ffei_batch_isa ffei_batch_best_isa(void);
 
 /* Elements [begin, end) of the job with the given ISA, which must be
- * available (src/batch_simd.c): culling, the lane kernel, and the single call
+ * available: culling, the lane kernel, and the single call
  * for every element that leaves the common path. If lanes_left is not NULL,
  * it is incremented by the number of elements that went through the kernel
  * but were finished by the scalar code, and lanes_total by the number that
- * entered the kernel (for the measurements of bench/bench_batch.c). */
-FFEI_HIDDEN void ffe_batch_range(ffe_batch_isa isa, const ffe_batch_job *job, size_t begin,
+ * entered the kernel (for the measurements of bench/bench_batch.c).
+ * Defined in src/batch_simd.c. */
+FFEI_HIDDEN void ffei_batch_range(ffei_batch_isa isa, const ffei_batch_job *job, size_t begin,
                                 size_t end, size_t *lanes_left, size_t *lanes_total);
 
 /* ffe_front_facing_batch with an explicit ISA and thread threshold
- * (src/batch.c): the public entry calls it with ffe_batch_best_isa() and the
+ * (defined in src/batch.c): the public entry calls it with ffei_batch_best_isa() and the
  * measured break-even (BATCH_MIN_PER_THREAD); the tests call it with each
  * available ISA and min_per_thread = 1 (so that small inputs run on every
- * requested thread). FFE_ERR_BAD_OPTION if the ISA is not available. */
-FFEI_HIDDEN ffe_status ffe_batch_with_isa(ffe_batch_isa isa, size_t min_per_thread, size_t n,
+ * requested thread). FFE_ERR_BAD_OPTION if the ISA is not available.
+ * Defined in src/batch.c. */
+FFEI_HIDDEN ffe_status ffei_batch_with_isa(ffei_batch_isa isa, size_t min_per_thread, size_t n,
                                          const double *centers,
                                          const double *axes_x, const double *axes_y,
                                          const double *len_x, const double *len_y,

@@ -73,7 +73,7 @@ static void canonical_major(const double dir[3], double major[3])
  * and 4 alpha w_0 are formed from data at most 2^-450 (relative to the
  * scene's scale), whose products could underflow below 2^-900 (subnormal
  * below 2^-1022). Any value under 2^-511 / 2 would do; 2^-450 leaves margin. */
-static const double two_pole_rescale_below = 0x1p-450;
+static const double two_pole_rescale_below = FFE_TWO_POLE_RESCALE_BELOW;
 
 /*
  * Roots of the two-pole problem 1 - w_a/(alpha - mu) + w_0/mu = 0, i.e. of
@@ -408,7 +408,7 @@ static void solve_in_plane(const ffei_local_problem *p, ffei_local_cone *out)
 /* proofs/secular.md, S-12a: below this ratio r = alpha2 (1 + x^2/gap) /
  * (y^2 + z^2) the thin-ellipse form of mu2 is within r / (1 - r) < 2^-109.9
  * relative of the root. */
-static const double thin_ratio_bound = 0x1p-110;
+static const double thin_ratio_bound = FFE_THIN_RATIO_BOUND;
 
 /*
  * Below this half-length (after scaling, so the distance is at least 1/2) the
@@ -557,7 +557,7 @@ static void solve_segment(const ffei_local_problem *p, ffei_local_cone *out)
  */
 /* proofs/secular.md, S-7b: alpha z^2 >= 2^-1000 keeps both roots and their
  * product normal numbers */
-static const double deflation_product_floor = 0x1p-1000;
+static const double deflation_product_floor = FFE_DEFLATION_PRODUCT_FLOOR;
 static int solve_exact_deflation(const ffei_local_problem *p, ffei_local_cone *out)
 {
     double x = p->x, y = p->y, z = p->z;

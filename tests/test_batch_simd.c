@@ -120,8 +120,8 @@ int main(int argc, char **argv)
     const int thread_counts[] = {1, 2, 3, 7};
     const double mins[] = {0.0, 1e-3};
     int isas = 0;
-    for (int isa = 0; isa < FFE_BATCH_NUM_ISAS; ++isa) {
-        if (!ffe_batch_isa_available((ffe_batch_isa)isa)) {
+    for (int isa = 0; isa < FFEI_BATCH_NUM_ISAS; ++isa) {
+        if (!ffei_batch_isa_available((ffei_batch_isa)isa)) {
             printf("  %s: not available on this machine (skipped)\n", isa_names[isa]);
             continue;
         }
@@ -152,7 +152,7 @@ int main(int argc, char **argv)
                     ffe_batch_options opt = {want, mins[m], thread_counts[t]};
                     memset(out, 0xA5, n * sizeof *out);
                     memset(st, 0xA5, n * sizeof *st);
-                    ffe_status r = ffe_batch_with_isa((ffe_batch_isa)isa, 1, n, c, vx, vy, lx, ly,
+                    ffe_status r = ffei_batch_with_isa((ffei_batch_isa)isa, 1, n, c, vx, vy, lx, ly,
                                                       &opt, out, st);
                     ++configs;
                     long diff = 0;
@@ -188,8 +188,8 @@ int main(int argc, char **argv)
               isa_names[isa], bad, configs);
         /* how many elements the kernel kept (want = ALL, no culling) */
         size_t left = 0, total = 0;
-        ffe_batch_job job = {c, vx, vy, lx, ly, FFE_WANT_ALL, 0.0, out, st};
-        ffe_batch_range((ffe_batch_isa)isa, &job, 0, n, &left, &total);
+        ffei_batch_job job = {c, vx, vy, lx, ly, FFE_WANT_ALL, 0.0, out, st};
+        ffei_batch_range((ffei_batch_isa)isa, &job, 0, n, &left, &total);
         printf("  %s: %ld configurations (16 want x culling x threads 1,2,3,7) identical to the single "
                "calls; %zu of %zu lanes left the common path\n",
                isa_names[isa], configs, left, total);
@@ -206,14 +206,14 @@ int main(int argc, char **argv)
     long diff = 0;
     for (size_t i = 0; i < n; ++i)
         diff += st[i] != ref_st[i] || memcmp(&out[i], &ref[i], sizeof out[i]) != 0;
-    CHECK(diff == 0, "public entry (%s): %ld of %zu differ", isa_names[ffe_batch_best_isa()], diff, n);
+    CHECK(diff == 0, "public entry (%s): %ld of %zu differ", isa_names[ffei_batch_best_isa()], diff, n);
     /* an unavailable ISA is refused */
-    for (int isa = 0; isa < FFE_BATCH_NUM_ISAS; ++isa)
-        if (!ffe_batch_isa_available((ffe_batch_isa)isa))
-            CHECK(ffe_batch_with_isa((ffe_batch_isa)isa, 1, n, c, vx, vy, lx, ly, &opt, out, st)
+    for (int isa = 0; isa < FFEI_BATCH_NUM_ISAS; ++isa)
+        if (!ffei_batch_isa_available((ffei_batch_isa)isa))
+            CHECK(ffei_batch_with_isa((ffei_batch_isa)isa, 1, n, c, vx, vy, lx, ly, &opt, out, st)
                   == FFE_ERR_BAD_OPTION, "unavailable ISA refused");
     printf("test_batch_simd: %s (best ISA here: %s)\n", failures ? "FAILED" : "passed",
-           isa_names[ffe_batch_best_isa()]);
+           isa_names[ffei_batch_best_isa()]);
     free(in); free(c); free(vx); free(vy); free(lx); free(ly); free(ref); free(out); free(ref_st); free(st);
     return failures ? 1 : 0;
 }

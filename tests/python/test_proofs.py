@@ -101,7 +101,19 @@ LITERAL_EXEMPT = {
                   "24": "EFT term arrays"},
     "src/eft.h": {"4": "the four terms of EFT-3"},
     "src/seed.c": {"0x1p-26": "the published method as described (the baseline, no bound claimed)"},
-    "src/batch.c": {"200112": "_POSIX_C_SOURCE", "64": "a thread limit, not a proved number"},
+    "src/batch.c": {"200112": "_POSIX_C_SOURCE", "64": "a thread limit, not a proved number",
+                    "512": "the chunk claimed at a time (tuning, measured; no result depends on it)",
+                    "1024": "fewest elements per started thread (tuning, measured)"},
+    "src/batch_lanes.h": {"8": "bytes of a double in a vector", "0x7fffffffffffffff": "the sign-bit mask",
+                          "6": "EFT term arrays", "24": "EFT term arrays", "4": "EFT term arrays",
+                          "0x7ff": "binary64's exponent field", "52": "binary64's fraction width",
+                          "1022": "binary64's exponent bias - 1", "1023": "binary64's exponent bias",
+                          "0x1p-1000": "vec3_pow2's exact range of exponents, as a range of m",
+                          "0x1p+999": "vec3_pow2's exact range of exponents, as a range of m",
+                          "0.375": "the small-cone series 3/8 (W-6)"},
+    "src/batch_simd.c": {"4": "lanes per vector", "8": "lanes per vector",
+                         "0x1p-31": "the kernel's path guess (speed only: every lane is solved as the single call)"},
+    "src/internal.h": {"4": "the number of batch ISAs"},
 }
 
 
