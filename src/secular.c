@@ -604,132 +604,116 @@ static int solve_exact_deflation(const ffei_local_problem *p, ffei_local_cone *o
     return 1;
 }
 
-void ffei_solve_local(const ffei_local_problem *p, ffei_local_cone *out)
-{
-    double a1 = p->alpha1, a2 = p->alpha2, x = p->x, y = p->y, z = p->z;
-    double w[3] = {x * x, y * y, z * z};
-    double az = fabs(z);
-    out->mu1 = out->mu2 = 0.0;
-    /* Coordinates below 2^-300 of the scale are deflated (x, y) or handled by
-     * the expansion around the plane (z, S-10): otherwise the roots near a
-     * pole would be formed in the subnormal range. Their effect is below
-     * 2^-200 relative for ellipses down to size/distance 2^-200 (README,
-     * "Range"). ffe.c uses the same threshold for the rim measure. */
-    for (int i = 0; i < 3; ++i)
-        if (w[i] < FFE_NEGLIGIBLE_SQUARE)
-            w[i] = 0.0;
+/* ---- the cases of ffei_solve_local, each next to its lemma ---- */
 
-    if (p->l1 == 0.0) {
-        /* point */
-        set3(out->dir, x, y, z);
-        if (!vec3_normalize(out->dir))
-            set3(out->dir, 0.0, 0.0, 1.0);
-        canonical_major(out->dir, out->major);
-        out->kind = FFE_KIND_POINT;
-        out->tan_major = out->tan_minor = 0.0;
-        if (p->major_positive) /* an ellipse below the underflow of the scene's scale (S-12b) */
-            out->kind = z != 0.0 ? FFE_KIND_GENERIC : FFE_KIND_EDGE_ON;
-        return;
-    }
-    if (p->l2 > 0.0 && w[2] != 0.0 && p->l1 <= far_field_threshold) {
-        /* before the tests on alpha1, alpha2: their squares may underflow here */
-        solve_far_field(p, out);
-        return;
-    }
-    if (p->l2 == 0.0 && w[1] + w[2] != 0.0 && p->l1 <= far_field_threshold) {
-        /* a far segment (S-11 with rho = 0: N = diag(0, y^2 + z^2), so
-         * tan_major = l1 sqrt(y^2 + z^2) / d^2, tan_minor = 0), whose alpha1
-         * can underflow where the two-pole problem of solve_segment would be
-         * formed; a thin ellipse whose l2 underflowed is generic off the
-         * plane and, this far (d >= 1/2 > 2^30 l1), outside it in the plane */
-        solve_far_field(p, out);
-        out->tan_minor = 0.0;
-        out->kind = !p->minor_positive ? FFE_KIND_SEGMENT
-                    : z != 0.0         ? FFE_KIND_GENERIC
-                                       : FFE_KIND_EDGE_ON;
-        return;
-    }
-    if (z != 0.0 && (x == 0.0 || y == 0.0) && !(x == 0.0 && y == 0.0) && p->l2 > 0.0
-        && p->gap != 0.0 && solve_exact_deflation(p, out))
-        return;
-    if (a2 == 0.0) {
-        /* a segment, or (outside the far field) ly/lx below ~2^-500, whose
-         * square underflows: the segment's cone with tan_minor to first
-         * order (S-12) */
-        solve_segment(p, out);
-        return;
-    }
-    if (w[2] == 0.0) {
-        solve_in_plane(p, out);
-        return;
-    }
-    if (p->gap == 0.0) {
-        /* circle (merged poles, S-7): mu1 = alpha, (mu2, mu3) from two poles. */
-        double wxy = w[0] + w[1];
-        if (wxy == 0.0) {
-            set3(out->dir, 0.0, 0.0, z > 0.0 ? 1.0 : -1.0);
-            set3(out->major, 1.0, 0.0, 0.0);
-            finish_cone(out, p, p->l1 / az, p->l1 / az);
-            out->kind = FFE_KIND_CIRCULAR_CONE; /* exactly, even if the tangent rounds to 0 */
-            return;
-        }
-        /* The tangents from the stable root alone (proofs/secular.md, S-7a):
-         * with m = -mu_neg, tan_major^2 = mu_pos / z^2 = alpha / m and
-         * tan_minor = mu_pos / (l |z|) = l |z| / m, one division each, and
-         * the other root is not formed. */
-        double root, ratio, tan_minor, lz = p->l1 * az;
-        if (two_pole_stable_root(a1, wxy, w[2], &root)) {
-            double mu_pos = root < a1 ? root : a1;
-            ratio = mu_pos / w[2];
-            tan_minor = mu_pos / lz;
-        } else {
-            ratio = a1 / root;
-            tan_minor = lz / root;
-        }
-        /* dir ~ (x / (1 + alpha/m), y / (1 + alpha/m), z) (S-4), scaled by
-         * 1 + alpha/m = 1 + tan_major^2 (to_world normalizes) */
-        set3(out->dir, x, y, z * (1.0 + ratio));
-        set3(out->major, -y, x, 0.0);
-        finish_cone(out, p, sqrt(ratio), tan_minor);
-        return;
-    }
-    if (w[0] == 0.0 && w[1] == 0.0) {
-        /* frontal: observer on the normal through the center. */
+/* Both half-lengths zero after the scaling (S-12b: a positive ellipse below
+ * the underflow of the scene's scale is generic, or edge_on in the plane). */
+static void solve_point(const ffei_local_problem *p, ffei_local_cone *out)
+{
+    set3(out->dir, p->x, p->y, p->z);
+    if (!vec3_normalize(out->dir))
+        set3(out->dir, 0.0, 0.0, 1.0);
+    canonical_major(out->dir, out->major);
+    out->kind = FFE_KIND_POINT;
+    out->tan_major = out->tan_minor = 0.0;
+    if (p->major_positive)
+        out->kind = p->z != 0.0 ? FFE_KIND_GENERIC : FFE_KIND_EDGE_ON;
+}
+
+/* A far segment (S-11 with rho = 0: N = diag(0, y^2 + z^2), so tan_major =
+ * l1 sqrt(y^2 + z^2) / d^2, tan_minor = 0), whose alpha1 can underflow where
+ * the two-pole problem of solve_segment would be formed; a thin ellipse
+ * whose l2 underflowed is generic off the plane and, this far (d >= 1/2 >
+ * 2^30 l1), outside it in the plane (S-12b). */
+static void solve_far_segment(const ffei_local_problem *p, ffei_local_cone *out)
+{
+    solve_far_field(p, out);
+    out->tan_minor = 0.0;
+    out->kind = !p->minor_positive ? FFE_KIND_SEGMENT
+                : p->z != 0.0      ? FFE_KIND_GENERIC
+                                   : FFE_KIND_EDGE_ON;
+}
+
+/* Circle (merged poles, S-7): mu1 = alpha, (mu2, mu3) from two poles; the
+ * tangents from the stable root alone (S-7a). */
+static void solve_circle(const ffei_local_problem *p, const double w[3], ffei_local_cone *out)
+{
+    double a1 = p->alpha1, x = p->x, y = p->y, z = p->z, az = fabs(z);
+    double wxy = w[0] + w[1];
+    if (wxy == 0.0) {
         set3(out->dir, 0.0, 0.0, z > 0.0 ? 1.0 : -1.0);
         set3(out->major, 1.0, 0.0, 0.0);
-        finish_cone(out, p, p->l1 / az, p->l2 / az);
+        finish_cone(out, p, p->l1 / az, p->l1 / az);
+        out->kind = FFE_KIND_CIRCULAR_CONE; /* exactly, even if the tangent rounds to 0 */
         return;
     }
-    if (w[0] == 0.0) {
-        /* deflation x = 0 (S-7): mu1 = alpha1 with eigenvector e1. */
-        double mu_pos, mu_neg;
-        two_pole_roots(a2, w[1], w[2], &mu_pos, &mu_neg);
-        double m = -mu_neg;
-        set3(out->dir, 0.0, neg_component(y, a2, m), z);
-        set3(out->major, 1.0, 0.0, 0.0);
-        finish_cone(out, p, (p->l1 / p->l2) * (sqrt(mu_pos) / az), (mu_pos / p->l2) / az);
-        return;
+    /* with m = -mu_neg, tan_major^2 = mu_pos / z^2 = alpha / m and tan_minor =
+     * mu_pos / (l |z|) = l |z| / m, one division each, and the other root is
+     * not formed (S-7a) */
+    double root, ratio, tan_minor, lz = p->l1 * az;
+    if (two_pole_stable_root(a1, wxy, w[2], &root)) {
+        double mu_pos = root < a1 ? root : a1;
+        ratio = mu_pos / w[2];
+        tan_minor = mu_pos / lz;
+    } else {
+        ratio = a1 / root;
+        tan_minor = lz / root;
     }
-    if (w[1] == 0.0) {
-        /* deflation y = 0 (S-7): alpha2 is an eigenvalue with eigenvector e2. */
-        double mu_pos, mu_neg;
-        two_pole_roots(a1, w[0], w[2], &mu_pos, &mu_neg);
-        double m = -mu_neg;
-        set3(out->dir, neg_component(x, a1, m), 0.0, z);
-        vec3_normalize(out->dir);
-        double big = (p->l2 / p->l1) * (sqrt(mu_pos) / az); /* tangent of alpha2 */
-        double own = (mu_pos / p->l1) / az;                 /* tangent of mu_pos */
-        if (mu_pos > a2) {
-            set3(out->major, out->dir[2], 0.0, -out->dir[0]);
-            finish_cone(out, p, own, big);
-        } else {
-            set3(out->major, 0.0, 1.0, 0.0);
-            finish_cone(out, p, big, own);
-        }
-        return;
-    }
+    /* dir ~ (x / (1 + alpha/m), y / (1 + alpha/m), z) (S-4), scaled by
+     * 1 + alpha/m = 1 + tan_major^2 (to_world normalizes) */
+    set3(out->dir, x, y, z * (1.0 + ratio));
+    set3(out->major, -y, x, 0.0);
+    finish_cone(out, p, sqrt(ratio), tan_minor);
+}
 
-    /* Generic: x, y, z nonzero and alpha1 > alpha2 > 0. */
+/* Frontal: the observer on the normal through the center (S-1: the dual is
+ * diagonal). */
+static void solve_frontal(const ffei_local_problem *p, ffei_local_cone *out)
+{
+    double az = fabs(p->z);
+    set3(out->dir, 0.0, 0.0, p->z > 0.0 ? 1.0 : -1.0);
+    set3(out->major, 1.0, 0.0, 0.0);
+    finish_cone(out, p, p->l1 / az, p->l2 / az);
+}
+
+/* Deflation x = 0 (exact, or x^2 below FFE_NEGLIGIBLE_SQUARE; S-7): mu1 =
+ * alpha1 with eigenvector e1. */
+static void solve_deflation_x(const ffei_local_problem *p, const double w[3], ffei_local_cone *out)
+{
+    double a2 = p->alpha2, az = fabs(p->z), mu_pos, mu_neg;
+    two_pole_roots(a2, w[1], w[2], &mu_pos, &mu_neg);
+    double m = -mu_neg;
+    set3(out->dir, 0.0, neg_component(p->y, a2, m), p->z);
+    set3(out->major, 1.0, 0.0, 0.0);
+    finish_cone(out, p, (p->l1 / p->l2) * (sqrt(mu_pos) / az), (mu_pos / p->l2) / az);
+}
+
+/* Deflation y = 0 (S-7): alpha2 is an eigenvalue with eigenvector e2. */
+static void solve_deflation_y(const ffei_local_problem *p, const double w[3], ffei_local_cone *out)
+{
+    double a1 = p->alpha1, a2 = p->alpha2, az = fabs(p->z), mu_pos, mu_neg;
+    two_pole_roots(a1, w[0], w[2], &mu_pos, &mu_neg);
+    double m = -mu_neg;
+    set3(out->dir, neg_component(p->x, a1, m), 0.0, p->z);
+    vec3_normalize(out->dir);
+    double big = (p->l2 / p->l1) * (sqrt(mu_pos) / az); /* tangent of alpha2 */
+    double own = (mu_pos / p->l1) / az;                 /* tangent of mu_pos */
+    if (mu_pos > a2) {
+        set3(out->major, out->dir[2], 0.0, -out->dir[0]);
+        finish_cone(out, p, own, big);
+    } else {
+        set3(out->major, 0.0, 1.0, 0.0);
+        finish_cone(out, p, big, own);
+    }
+}
+
+/* Generic: x, y, z nonzero and alpha1 > alpha2 > 0. The two roots of the
+ * secular equation (S-5, S-6) iterated in lockstep, or mu2 in closed form
+ * for a thin ellipse (S-12a); mu3 from the determinant (S-3); the
+ * eigenvectors (S-4). */
+static void solve_generic(const ffei_local_problem *p, const double w[3], ffei_local_cone *out)
+{
+    double a1 = p->alpha1, a2 = p->alpha2, x = p->x, y = p->y, z = p->z, az = fabs(z);
     pole_table pt;
     pole_table_init(p, &pt);
     secular_iteration i1, i2;
@@ -782,4 +766,86 @@ void ffei_solve_local(const ffei_local_problem *p, ffei_local_cone *out)
     for (int i = 0; i < 3; ++i)
         out->major[i] = i == i1.origin ? c[i] : c[i] * (near / (i1.pole[i] - i1.tau));
     finish_cone(out, p, tan_major, tan_minor);
+}
+
+/* The cases of the local problem, in the order they are decided. */
+typedef enum local_case {
+    LOCAL_POINT,           /* l1 = 0: solve_point (S-12b) */
+    LOCAL_FAR_FIELD,       /* l1 <= 2^-30, l2 > 0, z^2 not negligible: solve_far_field (S-11) */
+    LOCAL_FAR_SEGMENT,     /* the same with l2 = 0: solve_far_segment (S-11, S-12b) */
+    LOCAL_EXACT_DEFLATION, /* x = 0 or y = 0 exactly, z != 0: solve_exact_deflation (S-7b) */
+    LOCAL_SEGMENT,         /* alpha2 = 0: solve_segment (S-7, S-12, S-12b) */
+    LOCAL_IN_PLANE,        /* z^2 negligible: solve_in_plane (S-8, S-8a, S-10) */
+    LOCAL_CIRCLE,          /* alpha1 = alpha2: solve_circle (S-7, S-7a) */
+    LOCAL_FRONTAL,         /* x^2, y^2 negligible: solve_frontal */
+    LOCAL_DEFLATION_X,     /* x^2 negligible: solve_deflation_x (S-7) */
+    LOCAL_DEFLATION_Y,     /* y^2 negligible: solve_deflation_y (S-7) */
+    LOCAL_GENERIC          /* solve_generic (S-3..S-6, S-12a) */
+} local_case;
+
+/* The case of p, given its squares w with those below FFE_NEGLIGIBLE_SQUARE
+ * zeroed; the exact deflation is tried only if with_exact_deflation. */
+static local_case classify_local(const ffei_local_problem *p, const double w[3],
+                                 int with_exact_deflation)
+{
+    if (p->l1 == 0.0)
+        return LOCAL_POINT;
+    /* the far field before the tests on alpha1, alpha2: their squares may underflow there */
+    if (p->l2 > 0.0 && w[2] != 0.0 && p->l1 <= far_field_threshold)
+        return LOCAL_FAR_FIELD;
+    if (p->l2 == 0.0 && w[1] + w[2] != 0.0 && p->l1 <= far_field_threshold)
+        return LOCAL_FAR_SEGMENT;
+    if (with_exact_deflation && p->z != 0.0 && (p->x == 0.0 || p->y == 0.0)
+        && !(p->x == 0.0 && p->y == 0.0) && p->l2 > 0.0 && p->gap != 0.0)
+        return LOCAL_EXACT_DEFLATION;
+    /* a segment, or (outside the far field) ly/lx below ~2^-500, whose square
+     * underflows: the segment's cone with tan_minor to first order (S-12) */
+    if (p->alpha2 == 0.0)
+        return LOCAL_SEGMENT;
+    if (w[2] == 0.0)
+        return LOCAL_IN_PLANE;
+    if (p->gap == 0.0)
+        return LOCAL_CIRCLE;
+    if (w[0] == 0.0 && w[1] == 0.0)
+        return LOCAL_FRONTAL;
+    if (w[0] == 0.0)
+        return LOCAL_DEFLATION_X;
+    if (w[1] == 0.0)
+        return LOCAL_DEFLATION_Y;
+    return LOCAL_GENERIC;
+}
+
+/*
+ * The robust solver in the principal frame: the squares of the coordinates,
+ * the case (classify_local), and the case's solver. Coordinates below
+ * 2^-300 of the scale are deflated (x, y) or handled by the expansion around
+ * the plane (z, S-10): otherwise the roots near a pole would be formed in the
+ * subnormal range; their effect is below 2^-200 relative for ellipses down to
+ * size/distance 2^-200 (README, "Range"). ffe.c uses the same threshold for
+ * the rim measure. An exact deflation that cannot be solved on its own scale
+ * (solve_exact_deflation returns 0) takes the case it would have had without.
+ */
+void ffei_solve_local(const ffei_local_problem *p, ffei_local_cone *out)
+{
+    double w[3] = {p->x * p->x, p->y * p->y, p->z * p->z};
+    for (int i = 0; i < 3; ++i)
+        if (w[i] < FFE_NEGLIGIBLE_SQUARE)
+            w[i] = 0.0;
+    out->mu1 = out->mu2 = 0.0;
+    local_case k = classify_local(p, w, 1);
+    if (k == LOCAL_EXACT_DEFLATION && !solve_exact_deflation(p, out))
+        k = classify_local(p, w, 0);
+    switch (k) {
+    case LOCAL_POINT:           solve_point(p, out); break;
+    case LOCAL_FAR_FIELD:       solve_far_field(p, out); break;
+    case LOCAL_FAR_SEGMENT:     solve_far_segment(p, out); break;
+    case LOCAL_EXACT_DEFLATION: break; /* solved above */
+    case LOCAL_SEGMENT:         solve_segment(p, out); break;
+    case LOCAL_IN_PLANE:        solve_in_plane(p, out); break;
+    case LOCAL_CIRCLE:          solve_circle(p, w, out); break;
+    case LOCAL_FRONTAL:         solve_frontal(p, out); break;
+    case LOCAL_DEFLATION_X:     solve_deflation_x(p, w, out); break;
+    case LOCAL_DEFLATION_Y:     solve_deflation_y(p, w, out); break;
+    case LOCAL_GENERIC:         solve_generic(p, w, out); break;
+    }
 }
