@@ -236,6 +236,30 @@ def deflation_scale_checks(degree_claim=2):
           % sp.log(floor, 2), bool(floor >= normal_min))
 
 
+def exact_truncation_checks(extra_bits=0):
+    """X-3: with eps = 2^-k, k = floor(q/D) + O (D = FFE_EXACT_RJ_STOP_DIVISOR,
+    O = FFE_EXACT_RJ_STOP_OFFSET), Carlson's truncation 3 eps^6 / (1 - eps)^(3/2)
+    is below 2^-(q + T) (T = FFE_EXACT_RJ_TRUNCATION_BITS) for every working
+    precision q >= 64: 3 eps^6 2^(q + T) = 3 2^a with a = (q mod D) + T - D O
+    when D = 6, so it suffices that 3 2^a < (1 - 2^-k)^2 (which is below
+    (1 - eps)^(3/2)) for the largest a (q mod 6 = 5) and the smallest k (q =
+    64); exact rationals. The self-test claims 5 more bits (22, the earlier,
+    false statement: a = 3 at q = 2 mod 6)."""
+    div, off = int(K.q("FFE_EXACT_RJ_STOP_DIVISOR")), int(K.q("FFE_EXACT_RJ_STOP_OFFSET"))
+    tbits = int(K.q("FFE_EXACT_RJ_TRUNCATION_BITS")) + extra_bits
+    k_min = 64 // div + off
+    ok = div == 6
+    worst = Fraction(0)
+    for r in range(div):
+        a = r + tbits - div * off
+        lhs = 3 * Fraction(2) ** a
+        rhs = (1 - Fraction(1, 2 ** k_min)) ** 2
+        ok = ok and lhs < rhs
+        worst = max(worst, lhs / rhs)
+    check("X-3", "3 eps^6/(1-eps)^(3/2) < 2^-(q + %d) for every q >= 64 (worst residue: %.3f of it)"
+          % (tbits, float(worst)), bool(ok))
+
+
 def rim_sign_checks():
     """S-8a: the sentinel of a negative rim measure below the underflow is
     the smallest positive subnormal (its value carries only the sign); and
@@ -1059,6 +1083,7 @@ def coq_checks(tighten=False):
 
 
 CHECKS = (symbolic_checks, derivation_checks, circle_checks, deflation_scale_checks, rim_sign_checks, thin_checks,
+          exact_truncation_checks,
           same_cone_checks, numeric_checks, bounds_checks,
           far_field_checks, certify_checks, shipped_constant_checks, agm_rounding_checks,
           carlson_rounding_checks, rounding_count_checks, eft5_model_checks, gappa_checks, coq_checks)
@@ -1148,6 +1173,7 @@ def main():
         circle_checks(minor_claim=lambda l, az, M, mv: l * az / M)
         deflation_scale_checks(degree_claim=1)
         thin_checks(bound_factor=2)
+        exact_truncation_checks(extra_bits=5)
         certify_checks(rule_shift=1, widen=2.0 ** -60, power=1)
         agm_rounding_checks(claim=lambda n: (n * n + 5 * n + 10) * U + Fraction(1, 2 ** 56))
         carlson_rounding_checks(claim=lambda m: (10 * m + 20) * U + Fraction(1, 2 ** 58))

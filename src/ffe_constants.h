@@ -100,6 +100,6 @@
 #define FFE_EXACT_RJ_STOP_OFFSET 4 /* proofs/exact.md X-3: the stopping deviation's offset (see FFE_EXACT_RJ_STOP_DIVISOR). */
 #define FFE_EXACT_RJ_ROUNDINGS_PER_STEP 40 /* proofs/exact.md X-3: roundings per duplication step in the written radius (40 m + 120) 2^-q. */
 #define FFE_EXACT_RJ_ROUNDINGS_BASE 120 /* proofs/exact.md X-3: roundings of the final series and products in the written radius. */
-#define FFE_EXACT_RJ_TRUNCATION_BITS 22 /* proofs/exact.md X-3: the truncation term 2^-(q + 22) of the written radius. */
+#define FFE_EXACT_RJ_TRUNCATION_BITS 17 /* proofs/exact.md X-3: the truncation term 2^-(q + 17) of the written radius: 3 eps^6/(1 - eps)^(3/2) with eps = 2^-(floor(q/6) + 4) <= 2^-(q/6 + 19/6) is below it for every q (the earlier 22 was false for q not a multiple of 6). */
 
 #endif /* FFE_CONSTANTS_H */

@@ -353,7 +353,7 @@ void omega_mpfr(mpfr_t out, const mpfr_t A, const mpfr_t B, int bits, double *ra
     mpfr_div_ui(out, out, 3, MPFR_RNDN);
     // 40 roundings per duplication step and 120 for the rest, each at most
     // 2^-bits relative, on positive terms (the series is 1 + O(2^-4)); the
-    // truncation of the series is below 4 eps^6 <= 2^-(bits + 22)
+    // truncation of the series is below 3.01 eps^6 <= 2^-(bits + 17) for every bits
     *radius = std::ldexp(FFE_EXACT_RJ_ROUNDINGS_PER_STEP * (double)steps + FFE_EXACT_RJ_ROUNDINGS_BASE, -bits)
               + std::ldexp(1.0, -(bits + FFE_EXACT_RJ_TRUNCATION_BITS));
 }

@@ -23,12 +23,10 @@ NOT_MACHINE_CHECKED = {
     "FFE_EXACT_OMEGA_GUARD_BITS": "tuning: X-3's radius is written for any q",
     "FFE_EXACT_DIRECTION_GUARD_BITS": "tuning: intervals rounded outward, any value is sound (X-5)",
     "FFE_EXACT_CARLSON_MAX_STEPS": "a safety cap, not reached (X-3)",
-    # X-3 is a bound justified in writing (proofs/exact.md), not machine-checked
-    "FFE_EXACT_RJ_STOP_DIVISOR": "X-3, written",
-    "FFE_EXACT_RJ_STOP_OFFSET": "X-3, written",
+    # X-3's rounding count is justified in writing (proofs/exact.md), not machine-checked
+    # (its truncation term is: exact_truncation_checks)
     "FFE_EXACT_RJ_ROUNDINGS_PER_STEP": "X-3, written",
     "FFE_EXACT_RJ_ROUNDINGS_BASE": "X-3, written",
-    "FFE_EXACT_RJ_TRUNCATION_BITS": "X-3, written",
 }
 
 
