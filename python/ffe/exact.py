@@ -21,7 +21,19 @@ from typing import Optional, Tuple
 
 from . import Cone, _bounded_cone, _ellipse_args, _FIELDS_ELLIPSE, _message, _raise, _scalar
 from . import lib as _core
-from ._ffe_exact_cffi import ffi, lib
+try:
+    from ._ffe_exact_cffi import ffi, lib
+except ImportError as _e:  # the extension is optional (setup.py builds it when it can)
+    try:
+        from ._build_info import EXACT_MISSING as _missing
+    except ImportError:  # a checkout: `make python` builds it with EXACT=1 (the default when CGAL is found)
+        _missing = ["the extension was not built (make EXACT=1 python, or install CGAL: see README)"]
+    raise ImportError(
+        "ffe.exact is not available: this ffe was built without its exact-path extension "
+        "(ffe._ffe_exact_cffi). It needs, at build time, the CGAL, GMP and MPFR headers and a C++17 "
+        "compiler (Debian: apt-get install libcgal-dev libgmp-dev libmpfr-dev g++), then a rebuild "
+        "(pip install --force-reinstall --no-cache-dir --no-binary ffe 'ffe[exact]'). Missing at build time: %s"
+        % "; ".join(_missing), name="ffe.exact") from _e
 
 __all__ = ["classify", "front_facing", "certified", "ExactCone", "ExactLimit", "STAGES",
            "DEFAULT_TOLERANCE"]
