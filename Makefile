@@ -319,3 +319,17 @@ fuzz: build/fuzz_ffe
 	    build/fuzz-corpus tests/fuzz/corpus > build/fuzz.log 2>&1 \
 	  || { tail -n 40 build/fuzz.log; echo "fuzz: FAILED, the input is in build/crash-*"; exit 1; }
 	@grep -E '^(stat::number_of_executed_units|Done)' build/fuzz.log; grep -E ' DONE ' build/fuzz.log | tail -n 1
+
+# --- packaging and conventions (issue 18) -----------------------------------
+.PHONY: check test-wheel
+# `make check`: the usual name for the full test run.
+check: test
+
+# The Python package as users install it: sdist + wheel (python -m build),
+# the wheel installed into a fresh venv in a temporary directory, the property
+# suite run from there against the installed package (scripts/test-wheel.sh;
+# WHEEL_PYTHONS: the interpreters, e.g. "python3.9 python3.13").
+WHEEL_PYTHONS ?= python3
+test-wheel: setup
+	PYTHON=$(PYTHON) bash scripts/test-wheel.sh $(WHEEL_PYTHONS)
+test: test-wheel

@@ -11,8 +11,15 @@ from hypothesis import HealthCheck, settings
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
-# FFE_PYTHONPATH: test another build of the package (make sanitize)
-sys.path.insert(0, os.environ.get("FFE_PYTHONPATH") or os.path.join(ROOT, "python"))
+# FFE_PYTHONPATH: test another build of the package (make sanitize);
+# FFE_TEST_INSTALLED=1: test the installed package (make test-wheel): python/
+# is not put on the path, and importing ffe from the checkout is an error.
+if os.environ.get("FFE_TEST_INSTALLED") == "1":
+    import ffe as _ffe
+    if os.path.abspath(_ffe.__file__).startswith(os.path.join(ROOT, "python") + os.sep):
+        raise RuntimeError("FFE_TEST_INSTALLED=1 but ffe was imported from the checkout: %s" % _ffe.__file__)
+else:
+    sys.path.insert(0, os.environ.get("FFE_PYTHONPATH") or os.path.join(ROOT, "python"))
 sys.path.insert(0, HERE)
 
 settings.register_profile(
