@@ -5,8 +5,12 @@ LIBDIR ?= $(PREFIX)/lib
 INCLUDEDIR ?= $(PREFIX)/include
 CC ?= cc
 PYTHON ?= .venv/bin/python
-VERSION := 0.1.0
+# the version's one source is include/ffe.h (FFE_VERSION_MAJOR/MINOR/PATCH)
+VERSION := $(shell sed -n 's/^\#define FFE_VERSION_\(MAJOR\|MINOR\|PATCH\) \([0-9][0-9]*\).*/\2/p' include/ffe.h | paste -sd. -)
 SOVERSION := 0
+
+# only the ffe_* symbols are exported from the shared libraries
+FFE_SO_LDFLAGS := -Wl,--version-script=ffe.map
 
 # -ffp-contract=off: only the explicit fma() calls may fuse (the error-free
 # transformations and the error bounds in proofs/ assume it). No -ffast-math.
@@ -55,9 +59,9 @@ build/exact/exact.o: src/exact/exact.cpp src/ffe_constants.h include/ffe_exact.h
 .deps-exact:
 	bash scripts/setup-exact.sh
 
-build/libffe_exact.so.$(VERSION): build/exact/exact.o build/libffe.so
+build/libffe_exact.so.$(VERSION): build/exact/exact.o build/libffe.so | ffe.map
 	$(CXX) -shared -Wl,-soname,libffe_exact.so.$(SOVERSION) -o $@ build/exact/exact.o \
-	    -Lbuild -lffe -lmpfr -lgmp -lm -Wl,-rpath,'$$ORIGIN'
+	    -Lbuild -lffe -lmpfr -lgmp -lm -Wl,-rpath,'$$ORIGIN' $(FFE_SO_LDFLAGS)
 
 build/libffe_exact.so: build/libffe_exact.so.$(VERSION)
 	ln -sf libffe_exact.so.$(VERSION) build/libffe_exact.so.$(SOVERSION)
@@ -77,8 +81,8 @@ build/pic/%.o: src/%.c src/internal.h src/ffe_constants.h src/eft.h src/vec3.h s
 build/libffe.a: $(OBJ)
 	ar rcs $@ $^
 
-build/libffe.so.$(VERSION): $(PIC_OBJ)
-	$(CC) -shared -Wl,-soname,libffe.so.$(SOVERSION) -o $@ $^ -lm -pthread
+build/libffe.so.$(VERSION): $(PIC_OBJ) | ffe.map
+	$(CC) -shared -Wl,-soname,libffe.so.$(SOVERSION) -o $@ $^ -lm -pthread $(FFE_SO_LDFLAGS)
 
 build/libffe.so: build/libffe.so.$(VERSION)
 	ln -sf libffe.so.$(VERSION) build/libffe.so.$(SOVERSION)
@@ -333,3 +337,7 @@ WHEEL_PYTHONS ?= python3
 test-wheel: setup
 	PYTHON=$(PYTHON) bash scripts/test-wheel.sh $(WHEEL_PYTHONS)
 test: test-wheel
+
+.PHONY: print-version
+print-version:
+	@echo $(VERSION)

@@ -38,6 +38,11 @@ extern "C" {
 #define FFE_VERSION_MAJOR 0
 #define FFE_VERSION_MINOR 1
 #define FFE_VERSION_PATCH 0
+/* The version as one number, MAJOR * 10000 + MINOR * 100 + PATCH (the header
+ * compiled against; ffe_version_number() is the library linked). These three
+ * macros are the version's one source: the Makefile and the Python package
+ * read it from here. */
+#define FFE_VERSION_NUMBER (FFE_VERSION_MAJOR * 10000 + FFE_VERSION_MINOR * 100 + FFE_VERSION_PATCH)
 
 /* Largest accepted deviation of the axes from orthonormality in
  * ffe_front_facing: | |Vx|^2 - 1 |, | |Vy|^2 - 1 | and |Vx.Vy| must not exceed it. */
@@ -203,6 +208,12 @@ FFE_API const char *ffe_kind_name(ffe_kind kind);
 
 /* A static English message for a status; "unknown status" for other values. */
 FFE_API const char *ffe_strerror(ffe_status status);
+
+/* The version of the library linked: "MAJOR.MINOR.PATCH" (a static string)
+ * and FFE_VERSION_NUMBER's encoding of it; compare with the FFE_VERSION_*
+ * macros of the header a program was compiled against. */
+FFE_API const char *ffe_version(void);
+FFE_API int ffe_version_number(void);
 
 #ifdef __cplusplus
 }

@@ -570,3 +570,16 @@ const char *ffe_strerror(ffe_status status)
     }
     return "unknown status";
 }
+
+#define FFE_STR_(x) #x
+#define FFE_STR(x) FFE_STR_(x)
+
+const char *ffe_version(void)
+{
+    return FFE_STR(FFE_VERSION_MAJOR) "." FFE_STR(FFE_VERSION_MINOR) "." FFE_STR(FFE_VERSION_PATCH);
+}
+
+int ffe_version_number(void)
+{
+    return FFE_VERSION_NUMBER;
+}

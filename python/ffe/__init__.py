@@ -20,7 +20,8 @@ import numpy as np
 
 from ._ffe_cffi import ffi, lib
 
-__version__ = "0.1.0"  # the Makefile's VERSION
+# the library's version (ffe_version(): FFE_VERSION_* of include/ffe.h, the one source)
+__version__: str = ffi.string(lib.ffe_version()).decode()
 
 __all__ = [
     "Cone",
