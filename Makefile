@@ -9,6 +9,20 @@ PYTHON ?= .venv/bin/python
 VERSION := $(shell sed -n 's/^\#define FFE_VERSION_\(MAJOR\|MINOR\|PATCH\) \([0-9][0-9]*\).*/\2/p' include/ffe.h | paste -sd. -)
 SOVERSION := 0
 
+# The exact path (libffe_exact, ffe.exact: CGAL, GMP, MPFR) is optional:
+# EXACT=auto (default) builds it when its headers are there and otherwise says
+# what is missing and skips it; EXACT=1 requires it (installing the packages
+# as root); EXACT=0 skips it. The targets that use it imply EXACT=1.
+EXACT ?= auto
+ifneq ($(filter test check test-c test-python test-thorough sanitize sanitize-python stress bench bench-quick \
+                fuzz-exact test-cmake,$(MAKECMDGOALS)),)
+EXACT := 1
+endif
+ifeq ($(EXACT),auto)
+EXACT := $(shell bash scripts/setup-exact.sh --check >&2 && echo 1 || echo 0)
+endif
+EXACT_LIB := $(if $(filter 1,$(EXACT)),build/libffe_exact.so build/libffe_exact.a build/ffe_exact.pc)
+EXACT_PY := $(if $(filter 1,$(EXACT)),python/ffe/.built-exact)
 # only the ffe_* symbols are exported from the shared libraries
 FFE_SO_LDFLAGS := -Wl,--version-script=ffe.map
 
@@ -47,7 +61,7 @@ help:
 	@echo "make install    install headers, libraries and ffe.pc (PREFIX, DESTDIR)"
 	@echo "make clean      remove build/ and the Python extension"
 
-lib: build/libffe.a build/libffe.so build/ffe.pc build/libffe_exact.so
+lib: build/libffe.a build/libffe.so build/ffe.pc $(EXACT_LIB)
 
 # The exact path (C++17 on CGAL, GMP, MPFR; only this library links C++).
 CXX ?= g++
@@ -93,7 +107,7 @@ build/ffe.pc: ffe.pc.in Makefile
 	$(PC_SED) $< > $@
 
 # The cffi extension (API mode) is compiled from the same sources.
-python: setup python/ffe/.built python/ffe/.built-exact
+python: setup python/ffe/.built $(EXACT_PY)
 python/ffe/.built: .venv/.requirements-installed $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/vec3.h src/batch_lanes.h include/ffe.h python/ffe/_build_cffi.py
 	$(PYTHON) python/ffe/_build_cffi.py
 	@touch $@
@@ -145,20 +159,19 @@ test: test-c sanitize tsan fuzz-regressions test-example proofs test-python
 install: lib
 	install -d $(DESTDIR)$(INCLUDEDIR) $(DESTDIR)$(LIBDIR) $(DESTDIR)$(LIBDIR)/pkgconfig
 	install -m 644 include/ffe.h $(DESTDIR)$(INCLUDEDIR)/ffe.h
-	install -m 644 include/ffe_exact.h $(DESTDIR)$(INCLUDEDIR)/ffe_exact.h
-	install -m 755 build/libffe_exact.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libffe_exact.so.$(VERSION)
-	ln -sf libffe_exact.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libffe_exact.so.$(SOVERSION)
-	ln -sf libffe_exact.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libffe_exact.so
 	install -m 644 build/libffe.a $(DESTDIR)$(LIBDIR)/libffe.a
 	install -m 755 build/libffe.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libffe.so.$(VERSION)
 	ln -sf libffe.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libffe.so.$(SOVERSION)
 	ln -sf libffe.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libffe.so
 	$(PC_SED) ffe.pc.in > $(DESTDIR)$(LIBDIR)/pkgconfig/ffe.pc
+	$(INSTALL_CMAKE)
 
 uninstall:
 	rm -f $(DESTDIR)$(INCLUDEDIR)/ffe.h $(DESTDIR)$(INCLUDEDIR)/ffe_exact.h $(DESTDIR)$(LIBDIR)/libffe_exact.so* \
 	      $(DESTDIR)$(LIBDIR)/libffe.a \
-	      $(DESTDIR)$(LIBDIR)/libffe.so* $(DESTDIR)$(LIBDIR)/pkgconfig/ffe.pc
+	      $(DESTDIR)$(LIBDIR)/libffe.so* $(DESTDIR)$(LIBDIR)/pkgconfig/ffe.pc \
+	      $(DESTDIR)$(LIBDIR)/libffe_exact.a $(DESTDIR)$(LIBDIR)/pkgconfig/ffe_exact.pc
+	rm -rf $(DESTDIR)$(LIBDIR)/cmake/ffe
 
 clean:
 	rm -rf build python/ffe/_ffe_cffi*.so python/ffe/_ffe_cffi.c python/ffe/_ffe_cffi.o python/ffe/.built \
@@ -338,6 +351,56 @@ test-wheel: setup
 	PYTHON=$(PYTHON) bash scripts/test-wheel.sh $(WHEEL_PYTHONS)
 test: test-wheel
 
-.PHONY: print-version
+# The set-up layers (scripts/setup.sh): `make setup` is the runtime layer;
+# these targets set up the layer they need, `make test` all of them.
+.PHONY: setup-exact setup-proofs setup-fuzz setup-cmake setup-all print-version
+setup-exact setup-proofs setup-fuzz setup-cmake:
+	bash scripts/setup.sh $(@:setup-%=%)
+setup-all: setup setup-exact setup-proofs setup-fuzz setup-cmake
+proofs: setup-proofs
+test-python: setup-proofs
+test: setup-all test-cmake
+
 print-version:
 	@echo $(VERSION)
+
+# The exact path as a static library, and its pkg-config file.
+build/libffe_exact.a: build/exact/exact.o
+	ar rcs $@ $^
+build/ffe_exact.pc: ffe_exact.pc.in Makefile
+	$(PC_SED) $< > $@
+
+# `make install` of the exact path (when built) and of the CMake package
+# files (LIBDIR/cmake/ffe: ffeConfig.cmake, ffeConfigVersion.cmake; they find
+# the libraries and headers relative to their own location).
+install: $(if $(filter 1,$(EXACT)),install-exact)
+install-exact: lib
+	install -d $(DESTDIR)$(INCLUDEDIR) $(DESTDIR)$(LIBDIR)/pkgconfig
+	install -m 644 include/ffe_exact.h $(DESTDIR)$(INCLUDEDIR)/ffe_exact.h
+	install -m 755 build/libffe_exact.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libffe_exact.so.$(VERSION)
+	ln -sf libffe_exact.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libffe_exact.so.$(SOVERSION)
+	ln -sf libffe_exact.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libffe_exact.so
+	install -m 644 build/libffe_exact.a $(DESTDIR)$(LIBDIR)/libffe_exact.a
+	$(PC_SED) ffe_exact.pc.in > $(DESTDIR)$(LIBDIR)/pkgconfig/ffe_exact.pc
+CMAKE_SED = $(PC_SED) -e "s|@SOVERSION@|$(SOVERSION)|g" -e "s|@INCLUDEDIR_FROM_LIBDIR@|$$(realpath -m --relative-to=$(LIBDIR) $(INCLUDEDIR))|g"
+INSTALL_CMAKE = install -d $(DESTDIR)$(LIBDIR)/cmake/ffe \
+	&& $(CMAKE_SED) cmake/ffeConfig.cmake.in > $(DESTDIR)$(LIBDIR)/cmake/ffe/ffeConfig.cmake \
+	&& $(CMAKE_SED) cmake/ffeConfigVersion.cmake.in > $(DESTDIR)$(LIBDIR)/cmake/ffe/ffeConfigVersion.cmake
+
+# examples/example.c (and an exact-path program) built with CMake against a
+# staged `make install` through find_package(ffe): shared and static targets,
+# ffe::ffe and ffe::exact; plus the exact path through pkg-config (ffe_exact.pc).
+.PHONY: test-cmake install-exact
+test-cmake: lib setup-cmake
+	rm -rf build/stage-cmake build/cmake-example
+	$(MAKE) --no-print-directory install DESTDIR=$(CURDIR)/build/stage-cmake PREFIX=/usr
+	cmake -S tests/cmake -B build/cmake-example -DCMAKE_PREFIX_PATH=$(CURDIR)/build/stage-cmake/usr \
+	    -DFFE_TEST_EXACT=$(EXACT) > build/cmake-example.log 2>&1 || { cat build/cmake-example.log; exit 1; }
+	cmake --build build/cmake-example >> build/cmake-example.log 2>&1 || { cat build/cmake-example.log; exit 1; }
+	./build/cmake-example/example > /dev/null && ./build/cmake-example/example_static > /dev/null
+	@if [ "$(EXACT)" = 1 ]; then ./build/cmake-example/exact_example && ./build/cmake-example/exact_example_static \
+	  && PKG_CONFIG_PATH=$(CURDIR)/build/stage-cmake/usr/lib/pkgconfig PKG_CONFIG_SYSROOT_DIR=$(CURDIR)/build/stage-cmake \
+	     sh -c '$(CC) -std=c99 tests/cmake/exact_example.c $$(pkg-config --cflags --libs ffe_exact) -o build/exact_example_pc' \
+	  && LD_LIBRARY_PATH=$(CURDIR)/build/stage-cmake/usr/lib ./build/exact_example_pc; fi
+	@echo "test-cmake: find_package(ffe) targets ffe::ffe, ffe::ffe_static$(if $(filter 1,$(EXACT)),$(comma) ffe::exact$(comma) ffe::exact_static and pkg-config ffe_exact) OK"
+comma := ,

@@ -24,6 +24,7 @@ t0=$(date +%s)
 t1=$(date +%s)
 whl=$(ls "$tmp"/dist/ffe-*.whl)
 echo "test-wheel: built $(cd "$tmp/dist" && ls | tr "\n" " ")in $((t1 - t0)) s"
+failed=()
 for p in "${pythons[@]}"; do
   v=$("$p" -c 'import sys; print("%d.%d" % sys.version_info[:2])')
   # a wheel is built for one interpreter; another version needs its own
@@ -41,6 +42,7 @@ for p in "${pythons[@]}"; do
   echo "test-wheel: Python $v: installed $(basename "$w") ($(du -sh "$tmp/venv-$v/lib/"python*/site-packages/ffe | cut -f1) in site-packages/ffe)"
   args=(); for t in $ignore; do args+=("--ignore=$root/tests/python/$t"); done
   (cd "$tmp" && FFE_TEST_INSTALLED=1 "$tmp/venv-$v/bin/python" -m pytest -q -p no:cacheprovider \
-      "${args[@]}" -k "not test_solid_angle_quadrature" "$root/tests/python")
+      "${args[@]}" -k "not test_solid_angle_quadrature" "$root/tests/python") || failed+=("$v")
   echo "test-wheel: Python $v: tests in $(( $(date +%s) - t2 )) s"
 done
+[ ${#failed[@]} -eq 0 ] || { echo "test-wheel: FAILED on Python ${failed[*]}" >&2; exit 1; }

@@ -18,6 +18,8 @@ if os.environ.get("FFE_TEST_INSTALLED") == "1":
     import ffe as _ffe
     if os.path.abspath(_ffe.__file__).startswith(os.path.join(ROOT, "python") + os.sep):
         raise RuntimeError("FFE_TEST_INSTALLED=1 but ffe was imported from the checkout: %s" % _ffe.__file__)
+    # the tests that start `python -m ffe` put FFE_PYTHONPATH on the child's path
+    os.environ["FFE_PYTHONPATH"] = os.path.dirname(os.path.dirname(os.path.abspath(_ffe.__file__)))
 else:
     sys.path.insert(0, os.environ.get("FFE_PYTHONPATH") or os.path.join(ROOT, "python"))
 sys.path.insert(0, HERE)
