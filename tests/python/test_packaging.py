@@ -159,3 +159,42 @@ def test_exact0_builds_no_exact_path():
     r = subprocess.run(["make", "-n", "-B", "-C", ROOT, "lib", "python", "EXACT=0"], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert "exact.cpp" not in r.stdout and "setup-exact" not in r.stdout and "libffe_exact" not in r.stdout
+
+
+# --- licences (independent of scripts/spdx.py, which inserts the lines) ---
+SOURCE_SUFFIXES = (".c", ".h", ".cpp", ".py", ".pyi", ".sh", ".g", ".v")
+SOURCE_NAMES = ("Makefile", "CMakeLists.txt")
+
+
+def _tracked_sources():
+    if shutil.which("git") is None or not os.path.isdir(os.path.join(ROOT, ".git")):
+        pytest.skip("not a git checkout")
+    out = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True, check=True).stdout.split()
+    files = [p for p in out if p.endswith(SOURCE_SUFFIXES) or os.path.basename(p) in SOURCE_NAMES]
+    # scripts without a suffix (.ci/run)
+    files += [p for p in out if "." not in os.path.basename(p) and os.path.basename(p) not in SOURCE_NAMES
+              and os.path.isfile(os.path.join(ROOT, p)) and open(os.path.join(ROOT, p), "rb").read(2) == b"#!"]
+    return files
+
+
+def _spdx(path):
+    with open(os.path.join(ROOT, path), encoding="utf-8") as f:
+        head = [next(f, "") for _ in range(3)]
+    for line in head:
+        m = re.search(r"SPDX-License-Identifier: ([A-Za-z0-9.+-]+)", line)
+        if m:
+            return m.group(1)
+    return None
+
+
+def test_every_source_file_has_an_spdx_line_and_the_exact_path_is_gpl():
+    files = _tracked_sources()
+    assert len(files) > 50 and "src/exact/exact.cpp" in files
+    missing = [p for p in files if _spdx(p) is None]
+    assert not missing, "no SPDX-License-Identifier in the first 3 lines (python3 scripts/spdx.py): %s" % missing
+    gpl = {p for p in files if _spdx(p) == "GPL-3.0-or-later"}
+    assert gpl == {p for p in files if p.startswith("src/exact/") or p == "include/ffe_exact.h"}, gpl
+    assert {_spdx(p) for p in files} == {"MIT", "GPL-3.0-or-later"}
+    for name in ("LICENSE", "COPYING"):
+        assert os.path.isfile(os.path.join(ROOT, name)), name
+    assert "GNU GENERAL PUBLIC LICENSE" in open(os.path.join(ROOT, "COPYING")).read(200)
