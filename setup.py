@@ -64,7 +64,8 @@ class BuildPy(build_py):
         super().run()
         path = os.path.join(self.build_lib, "ffe", "_build_info.py")
         with open(path, "w") as f:
-            f.write("# written by setup.py at build time\nEXACT_MISSING = %r\n" % (EXACT_MISSING,))
+            f.write("# written by setup.py at build time\nfrom typing import List\n\n"
+                    "EXACT_MISSING: List[str] = %r\n" % (EXACT_MISSING,))
 
 
 setup(
