@@ -8,8 +8,11 @@ its headers are found. FFE_EXACT=0 skips the exact extension, FFE_EXACT=1
 makes its absence an error; the default (auto) builds it when it can and
 otherwise says what is missing (and `import ffe.exact` says it again).
 """
+import atexit
 import os
+import shutil
 import sys
+import tempfile
 
 from setuptools import setup
 from setuptools.command.build_ext import build_ext
@@ -43,6 +46,10 @@ else:
     PREBUILT["ffe._ffe_exact_cffi"] = _build_exact_cffi.prebuilt_objects()
 
 
+BUILD_BASE = tempfile.mkdtemp(prefix="ffe-build-")
+atexit.register(shutil.rmtree, BUILD_BASE, True)
+
+
 class BuildExt(build_ext):
     """Compiles the sources that have flags of their own (exact.cpp, any
     FFE_SRC_FLAGS_<stem> of the Makefile) to objects, then links them in."""
@@ -72,6 +79,8 @@ setup(
     version=_build_cffi.version(HERE),
     cffi_modules=MODULES,
     cmdclass={"build_ext": BuildExt, "build_py": BuildPy},
-    # setuptools' own build tree, away from the Makefile's build/ objects
-    options={"build": {"build_base": "build/setuptools"}},
+    # a fresh build tree per run, outside the checkout: pip builds in the
+    # source tree, and a build/ left by an earlier run (with or without the
+    # exact extension) would end up in the wheel
+    options={"build": {"build_base": BUILD_BASE}},
 )
