@@ -9,7 +9,8 @@ import random
 
 
 def unit(v):
-    n = math.sqrt(sum(t * t for t in v))
+    # not sum(): from Python 3.12 it adds floats with compensation, a different last bit
+    n = math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
     return [t / n for t in v]
 
 
