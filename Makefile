@@ -404,3 +404,9 @@ test-cmake: lib setup-cmake
 	  && LD_LIBRARY_PATH=$(CURDIR)/build/stage-cmake/usr/lib ./build/exact_example_pc; fi
 	@echo "test-cmake: find_package(ffe) targets ffe::ffe, ffe::ffe_static$(if $(filter 1,$(EXACT)),$(comma) ffe::exact$(comma) ffe::exact_static and pkg-config ffe_exact) OK"
 comma := ,
+
+# Per-source compiler flags (e.g. an ISA-specific kernel): FFE_SRC_FLAGS_<stem>
+# is added to that source's object rules here and to its compilation in the
+# Python extension (python/ffe/_build_cffi.py reads SRC and these variables).
+$(foreach s,$(SRC),$(if $(FFE_SRC_FLAGS_$(basename $(notdir $(s)))),$(eval \
+  $(s:src/%.c=build/obj/%.o) $(s:src/%.c=build/pic/%.o): FFE_CFLAGS += $(FFE_SRC_FLAGS_$(basename $(notdir $(s)))))))

@@ -198,3 +198,25 @@ def test_every_source_file_has_an_spdx_line_and_the_exact_path_is_gpl():
     for name in ("LICENSE", "COPYING"):
         assert os.path.isfile(os.path.join(ROOT, name)), name
     assert "GNU GENERAL PUBLIC LICENSE" in open(os.path.join(ROOT, "COPYING")).read(200)
+
+
+def test_sources_and_their_flags_come_from_the_makefile(tmp_path):
+    """The extension's C sources are the Makefile's SRC (with += lines), and a
+    source's FFE_SRC_FLAGS_<stem> reaches both builds."""
+    build = os.path.join(ROOT, "python", "ffe", "_build_cffi.py")
+    if not os.path.isfile(build) or shutil.which("make") is None:
+        pytest.skip("no checkout or no make")
+    spec = importlib.util.spec_from_file_location("_build_cffi_under_test", build)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    made = subprocess.run(["make", "-s", "--no-print-directory", "-C", ROOT, "-p", "-n", "EXACT=0", "print-version"],
+                          capture_output=True, text=True).stdout
+    src = re.search(r"^SRC :?= (.*)$", made, re.M).group(1).split()
+    assert [s for s, _ in mod.core_sources(ROOT)] == src
+    mk = tmp_path / "Makefile"
+    mk.write_text("SRC := src/a.c \\\n  src/b.c\nSRC += src/b_avx2.c\nFFE_SRC_FLAGS_b_avx2 := -mavx2 -mfma\n")
+    assert mod.core_sources(str(tmp_path)) == [("src/a.c", []), ("src/b.c", []), ("src/b_avx2.c", ["-mavx2", "-mfma"])]
+    r = subprocess.run(["make", "-n", "-B", "-C", ROOT, "build/obj/secular.o", "build/pic/secular.o", "build/obj/ffe.o",
+                        "EXACT=0", "FFE_SRC_FLAGS_secular=-DFFE_FLAG_PROBE"], capture_output=True, text=True).stdout
+    lines = [ln for ln in r.splitlines() if " -c " in ln]
+    assert [("FFE_FLAG_PROBE" in ln) for ln in lines] == [True, True, False], lines
