@@ -132,7 +132,7 @@ static double time_batch(const arrays *a, unsigned want, int isa, int threads, s
 {
     ffe_batch_options opt = {want, 0.0, threads};
     double t0 = now();
-    ffe_batch_with_isa((ffe_batch_isa)isa, min_per_thread, a->n, a->c, a->vx, a->vy, a->lx, a->ly,
+    ffei_batch_with_isa((ffei_batch_isa)isa, min_per_thread, a->n, a->c, a->vx, a->vy, a->lx, a->ly,
                        &opt, a->out, a->st);
     double t = now() - t0;
     fold(a);
@@ -188,7 +188,7 @@ __attribute__((noinline)) static void run_method(const arrays *a, const char *me
         time_single(a, want);
         return;
     }
-    for (int i = 0; i < FFE_BATCH_NUM_ISAS; ++i)
+    for (int i = 0; i < FFEI_BATCH_NUM_ISAS; ++i)
         if (strcmp(method, isa_names[i]) == 0)
             time_batch(a, want, i, 1, 1);
 }
@@ -241,11 +241,11 @@ int main(int argc, char **argv)
     a.vy = malloc(3 * n * sizeof(double)); a.lx = malloc(n * sizeof(double));
     a.ly = malloc(n * sizeof(double)); a.out = malloc(n * sizeof(ffe_cone));
     a.st = malloc(n * sizeof(ffe_status));
-    int isas[FFE_BATCH_NUM_ISAS], nisa = 0;
-    for (int i = 0; i < FFE_BATCH_NUM_ISAS; ++i)
-        if (ffe_batch_isa_available((ffe_batch_isa)i))
+    int isas[FFEI_BATCH_NUM_ISAS], nisa = 0;
+    for (int i = 0; i < FFEI_BATCH_NUM_ISAS; ++i)
+        if (ffei_batch_isa_available((ffei_batch_isa)i))
             isas[nisa++] = i;
-    int best = (int)ffe_batch_best_isa();
+    int best = (int)ffei_batch_best_isa();
     const unsigned wants[2] = {FFE_WANT_ALL, FFE_WANT_TANGENTS | FFE_WANT_DIR};
     const char *want_names[2] = {"ALL", "TANGENTS+DIR"};
     printf("bench_batch: n = %zu per scene, %d rounds; ratios are medians (min-max) of per-round ratios,\n"
@@ -267,8 +267,8 @@ int main(int argc, char **argv)
             a.ly[i] = in[i].ly;
         }
         size_t left = 0, total = 0;
-        ffe_batch_job job = {a.c, a.vx, a.vy, a.lx, a.ly, FFE_WANT_ALL, 0.0, a.out, a.st};
-        ffe_batch_range((ffe_batch_isa)best, &job, 0, n, &left, &total);
+        ffei_batch_job job = {a.c, a.vx, a.vy, a.lx, a.ly, FFE_WANT_ALL, 0.0, a.out, a.st};
+        ffei_batch_range((ffei_batch_isa)best, &job, 0, n, &left, &total);
         /* every ISA's batch against the single calls, bit for bit (want ALL) */
         for (int k = 0; k < nisa; ++k) {
             ffe_cone *ref = malloc(n * sizeof *ref);
@@ -288,13 +288,13 @@ int main(int argc, char **argv)
             free(ref);
         }
         for (int w = 0; w < 2; ++w) {
-            double single[MAXR], ratio[FFE_BATCH_NUM_ISAS][MAXR], thr[MAXR], ctl[MAXR];
-            double min_single = 1e300, min_batch[FFE_BATCH_NUM_ISAS];
-            for (int k = 0; k < FFE_BATCH_NUM_ISAS; ++k)
+            double single[MAXR], ratio[FFEI_BATCH_NUM_ISAS][MAXR], thr[MAXR], ctl[MAXR];
+            double min_single = 1e300, min_batch[FFEI_BATCH_NUM_ISAS];
+            for (int k = 0; k < FFEI_BATCH_NUM_ISAS; ++k)
                 min_batch[k] = 1e300;
             time_single(&a, wants[w]); /* warm-up */
             for (int r = 0; r < rounds; ++r) {
-                double t1 = 0, t2 = 0, ts = 0, tb[FFE_BATCH_NUM_ISAS] = {0};
+                double t1 = 0, t2 = 0, ts = 0, tb[FFEI_BATCH_NUM_ISAS] = {0};
                 int nm = nisa + 2; /* single, each ISA, 2 threads */
                 for (int q = 0; q < nm; ++q) {
                     int m = (q + r) % nm;
