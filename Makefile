@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # ffe: build, test, install. `make help` lists the targets.
 PREFIX ?= /usr/local
 DESTDIR ?=

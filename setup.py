@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """setuptools entry for the Python package (pyproject.toml has the metadata).
 
 The extensions are built by cffi (API mode, cffi_modules) from the same

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * Baselines of the benchmark (not part of the library), written from their
  * published descriptions:

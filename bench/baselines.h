@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Baselines of the benchmark (bench/baselines.c); not part of the library. */
 #ifndef FFE_BENCH_BASELINES_H
 #define FFE_BENCH_BASELINES_H

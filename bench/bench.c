@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * Benchmark harness: run time of every method on the same inputs, in the same
  * run, and each method's outputs on an error sample (the errors against the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * Timing of the batch entry against the single call (issue 15), per scene of
  * bench/bench.c (the same input generator, copied from its make_input), for

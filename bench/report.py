@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Errors against the reference, tables and the Pareto plot of `make bench`.
 
 Reads OUTDIR/timing.tsv and OUTDIR/sample-SCENE.tsv written by bench_ffe;

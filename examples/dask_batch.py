@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """ffe.front_facing_many over Dask chunks: the same batch, split into blocks
 of rows that Dask schedules on threads, processes or a cluster
 (`dask.array.map_blocks`); each block is one C call. The results equal the

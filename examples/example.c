@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* A C user's first program: the front-facing ellipse of a tilted disk light.
  * Built by `make test` against the installed library through pkg-config:
  *   cc example.c $(pkg-config --cflags --libs ffe) */

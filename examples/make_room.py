@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Write examples/room.json: a 12 m x 8 m x 3 m room lit by 240 ceiling disk
 lights and 60 elliptical wall and desk lights, seen from a 16 x 10 grid of
 points at desk height. Deterministic (seeded); the committed file is its

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * ffe: the front-facing ellipse that subtends the same solid angle as an
  * arbitrarily oriented ellipse (Heitz 2017), computed to high relative accuracy.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * ffe_exact: the exact path of ffe (C++17 on CGAL, GMP and MPFR behind a C
  * API; link with -lffe_exact). The float64 inputs are taken as exact

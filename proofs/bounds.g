@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Gappa proofs for src/bounds.c (lemma B-4 of proofs/bounds.md). Run by proofs/check.py.
 # Each chain of correctly rounded operations in the bounds has a relative rounding error
 # far below the margin rel_margin = 2^-40 that the code applies to it (B-4 turns these into

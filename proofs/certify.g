@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Gappa proofs for src/certify.c (lemma C-3 of proofs/certify.md). Run by proofs/check.py.
 # Binary64, round to nearest even; u = 2^-53.
 # A template: proofs/check.py fills each ${FFE_...} field with the value src/ffe_constants.h ships

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Machine checks of the lemmas in proofs/*.md (sympy: exact symbolic
 arithmetic; mpmath: high-precision numerical checks where a lemma is about an
 integral; gappa: floating-point rounding bounds; coq: the error-free

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """The proved constants as the code ships them: a parser of src/ffe_constants.h
 (and of the entries of include/ffe_exact.h in the same format), the single
 source of every error bound, filter, threshold, iteration cap and precision of

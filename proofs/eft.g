@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Gappa checks of the constants of src/ffe.c and src/eft.h (lemma EFT-5 of proofs/eft.md),
 # in Gappa's exact arithmetic. Run by proofs/check.py. u = 2^-53.
 # A template: proofs/check.py fills each ${FFE_...} field with the value src/ffe_constants.h ships

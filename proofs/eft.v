@@ -1,3 +1,4 @@
+(* SPDX-License-Identifier: MIT *)
 (* Coq/Flocq proofs of the error-free transformations of src/eft.h
    (lemmas EFT-1 and EFT-2 of proofs/eft.md). Checked by coqc (Coq 8.16,
    Flocq 4.1, both from Debian), run by proofs/check.py.

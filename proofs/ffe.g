@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Gappa proof for src/ffe.c: the compensated stage of accurate_dot3 (Dot2 for three
 # products, lemma EFT-5 of proofs/eft.md). Run by proofs/check.py. Binary64, round to
 # nearest even, subnormals included; u = 2^-53.

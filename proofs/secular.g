@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Gappa proofs for src/secular.c (lemmas in proofs/secular.md). Run by proofs/check.py.
 # Binary64, round to nearest even; u = 2^-53, 3u = 3.33067e-16.
 # A template: proofs/check.py fills each ${FFE_...} field with the value src/ffe_constants.h ships

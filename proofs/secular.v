@@ -1,3 +1,4 @@
+(* SPDX-License-Identifier: MIT *)
 (* Coq proof of the sign structure (+, +, -) of the dual cone, lemma S-2 of
    proofs/secular.md (supports src/secular.c: the brackets of the secular
    iteration, and every use of mu1 > mu2 > 0 > mu3). Checked by coqc (Coq

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # LAPACKE (Debian liblapacke-dev, for the dsyevr baseline of `make bench`
 # only: the library never links it), installed only if missing.
 set -euo pipefail

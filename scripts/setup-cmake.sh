@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The cmake layer (scripts/setup.sh): CMake (Debian) for make test-cmake, which
 # builds examples/ against the installed ffeConfig.cmake; only if missing.
 set -euo pipefail

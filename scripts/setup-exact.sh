@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The exact layer (scripts/setup.sh): CGAL (header-only), GMP, MPFR and g++
 # for the exact path (libffe_exact, ffe.exact), from Debian, only if missing.
 #   setup-exact.sh          install what is missing (as root), else explain and fail

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The fuzz layer (scripts/setup.sh): clang with libFuzzer (Debian) for
 # make fuzz and make fuzz-exact, installed only if missing.
 set -euo pipefail

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Shared by the set-up layers (scripts/setup-*.sh): install the Debian
 # packages a layer lacks when run as root; otherwise say which packages are
 # missing and which make targets need them, and fail (the caller decides

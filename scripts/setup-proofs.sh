@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The proofs layer (scripts/setup.sh): Gappa (the floating-point rounding
 # bounds) and Coq with Flocq (proofs/eft.v), from Debian, only if missing.
 # Needed by make proofs and the proof checks of make test / make test-python.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The runtime layer (scripts/setup.sh): the few Debian packages the C core and
 # the binding need (as root, only those missing), then .venv with the pinned
 # Python packages. No proof tool, no CGAL: those are the proofs and exact

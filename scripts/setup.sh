@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Set up a machine for ffe, in layers (each installs, as root, only the Debian
 # packages it lacks; idempotent):
 #   runtime  a C compiler, make, pkg-config, Python and .venv (requirements.txt):

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Insert an SPDX-License-Identifier line at the top of every tracked source
 file (idempotent: a file that has the right line is left alone, a wrong
 identifier is corrected).

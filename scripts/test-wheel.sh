@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The Python package as a user gets it (make test-wheel): build the sdist and
 # the wheel from it (python -m build, isolated), install the wheel with its
 # [test] extra into a fresh venv in a temporary directory, and run the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * The batch entry: n independent solves, optionally over POSIX threads.
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * The lane kernel of the batch entry: the common paths of the robust solver
  * (ffe_front_facing_want) for LANES elements at once, in GNU C vector

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * The lane kernels of the batch entry and their dispatch (src/batch.c calls
  * ffei_batch_range). The kernel source is src/batch_lanes.h, compiled here

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * Conservative bounds on the solid angle, for culling (proofs/bounds.md).
  *

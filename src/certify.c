@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * ffe_front_facing_bounded: the robust result with a rigorous a-posteriori
  * error bound (proofs/certify.md, C-1..C-6).

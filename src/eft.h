@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * Error-free transformations (internal). Round to nearest, binary64, no
  * extended precision (the Makefile passes -ffp-contract=off so that only the

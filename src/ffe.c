@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * Public entries of the robust path: validation, scaling, the accurate local
  * coordinates of the center (error-free transformations), the reduction of

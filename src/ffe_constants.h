@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * The proved numbers of libffe: every error bound, filter, threshold,
  * iteration cap and precision of src/ (C and C++), once, each with the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * Internal declarations shared by the translation units of libffe (not
  * installed). Naming: every function and type declared here is ffei_* and

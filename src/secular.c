@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * The robust solver in the principal frame of the ellipse.
  *

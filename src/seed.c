@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * The published method (Heitz 2017, hal-01561624), kept as published, as the
  * baseline of the benchmark and of the contrast tests. It is NOT the robust

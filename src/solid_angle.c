@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * Solid angle of an elliptic cone with half-angle tangents A >= B >= 0:
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Small 3-vector helpers shared by the translation units of libffe (internal). */
 #ifndef FFE_VEC3_H
 #define FFE_VEC3_H

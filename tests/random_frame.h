@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* A random orthonormal frame (vx, vy) from a uniform [0, 1) source, via a
  * random quaternion: shared by the C tests and the timing harness. */
 #ifndef FFE_TESTS_RANDOM_FRAME_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Bit-for-bit comparison of results, shared by the C tests, the fuzz harness
  * and the stress driver. */
 #ifndef FFE_TESTS_SAME_CONE_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The output may overlap any input (include/ffe.h): every entry reads all of
  * its inputs before it writes. For each entry, the ellipse's 11 doubles are
  * laid out in one buffer and the output is placed over every 8-byte offset

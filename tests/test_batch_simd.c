@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * The batch entry against the single call, bit for bit (issue 15): every ISA
  * of the lane kernel available on this machine (src/batch_simd.c: scalar

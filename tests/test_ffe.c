@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* C unit tests of libffe: closed forms, kinds, error statuses, exact
  * invariances. Prints "N passed, N failed" and exits non-zero on failure. */
 #include <float.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Thread safety: concurrent calls of every entry on shared read-only inputs
  * (the batch entry itself running 3 threads inside each of 4 callers, with
  * culling) give results identical, bit for bit, to a single-threaded run. Built with

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Type stubs of ffe (PEP 561: the package has py.typed). The runtime module
 # is python/ffe/__init__.py; tests/python/test_packaging.py runs mypy.stubtest
 # so that the two cannot drift apart (a new parameter must appear here).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Command line: `python -m ffe solve SCENE.json [--json] [--method M] [--strict]`,
 and `python -m ffe savings [ROOM.json]` (what output flags, culling and threads
 save on a room of many lights; see ffe/savings.py), and

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Build the cffi extension ffe._ffe_cffi (API mode) from the C sources.
 
 Two users, one description of the build:

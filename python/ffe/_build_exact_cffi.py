@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Build the cffi extension ffe._ffe_exact_cffi (API mode): the exact path
 (src/exact/exact.cpp, C++17 on CGAL, GMP, MPFR) and the C core compiled into
 one module, linked against the system's GMP, MPFR and libstdc++ only (no

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Numbers in scene and case files, and reading those files.
 
 One rule (the CLI and the report): a number is a JSON number or a hex-float

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """The exact path (libffe_exact: C++17 on CGAL, GMP, MPFR), from Python.
 
 classify(...)      the certified kind, deciding stage by stage (interval

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Type stubs of ffe.exact (runtime: exact.py; checked against it by mypy.stubtest).
 from dataclasses import dataclass
 from typing import Any, Dict, Optional, Tuple

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Independent high-precision oracle (mpmath), used by the tests and the
 accuracy report. Nothing here calls the library.
 

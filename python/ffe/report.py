@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """`python -m ffe report [CASES.json] --out DIR`: the degenerate-case report.
 
 CASES.json is a JSON list of objects with "center", "axis_x", "axis_y" (3

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """`python -m ffe savings [ROOM.json]`: what each saving of the batch API buys
 on a scene of many lights seen from many points (default examples/room.json).
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Hypothesis strategies (and seeded samples) of ellipses, by input family:
 the ones ffe's own property suite runs on, for testing code built on ffe.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The exact path (include/ffe_exact.h): certified classification in filtered
 // stages, correctly rounded tangents and a solid angle with a justified
 // enclosure. Lemmas: proofs/exact.md (X-1 .. X-4).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # make test-cmake: examples/example.c and an exact-path program built against
 # a staged `make install` through find_package(ffe) (CMAKE_PREFIX_PATH).
 cmake_minimum_required(VERSION 3.13)

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The exact path from C (make test-cmake: CMake ffe::exact, ffe::exact_static
  * and pkg-config ffe_exact): certified kind and correctly rounded tangents
  * of the README's ellipse, and the library version against the header's. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * libFuzzer harness: arbitrary bytes, read as doubles, fed to every public
  * entry. Asserts: no crash or sanitizer report, and every result is an error

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Replays fuzz inputs (tests/fuzz/regressions: every crash or inconsistency
  * the fuzzer found, and the seed corpus) through the harness without
  * libFuzzer, so `make test` checks them with any C compiler. */

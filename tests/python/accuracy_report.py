@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Measure the worst error per input family against the mpmath oracle, for
 the robust path and the published (seed) method, and write a Markdown table.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Input families for the property tests, the accuracy report and the
 benchmark's error sample: now ffe.testing (python/ffe/testing.py), public so
 that users can property-test their own code with them; this module keeps the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """pytest configuration: import paths and the Hypothesis profiles.
 
 Profiles (select with HYPOTHESIS_PROFILE=name, default "ci"):

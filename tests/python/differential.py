@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Differential testing of the robust path against the exact path over the
 whole binary64 range (issue 16): the exponents of each local coordinate and
 half-length are drawn independently below a common base exponent, the frame

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Errors of the library against the oracle, in ulps, with condition numbers.
 
 ulp(v) = 2^max(floor(log2 |v|) - 52, -1074): the spacing of binary64 numbers at v.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """The independent high-precision oracle used by the tests: it lives in the
 package (ffe.reference) so that `python -m ffe report` can use it too; it
 never calls the C library."""

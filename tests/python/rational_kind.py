@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """A test-only cross-check of the exact path's classification (ffe.exact.classify,
 src/exact/exact.cpp), in Python fractions: the kinds decided with no rounding,
 the float64 inputs taken as exact rationals.

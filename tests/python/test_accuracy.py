@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Accuracy of the robust path against the independent mpmath oracle, per
 input family: relative errors of the tangents and the solid angle at most
 8 ulp x max(1, kappa), dir within 64 ulp (radians / 2^-52), major checked

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Output flags, fast paths, culling bounds and the batch entry (issue 5).
 
 Flags and batch are compared with the full single call bit for bit; the

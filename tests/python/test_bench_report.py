@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """bench/report.py on a tiny synthetic build directory (no timing run, no
 oracle: the references are given in the cache): results.json must carry the
 `targets` list of issue 15 and of the earlier benchmark issue, well formed,

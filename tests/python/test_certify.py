@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """The certified path (issue 3, part 3): ffe_front_facing_bounded's
 a-posteriori bounds and ffe_front_facing_certified's exact fallback, against
 the independent mpmath oracle and the exact classification."""

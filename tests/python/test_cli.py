@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """The command-line entry on the bundled scene, and its handling of bad files."""
 import json
 import os

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """The command line on hostile files (issue 16 item 5, issue 18 item 6): no
 traceback for any input, exit statuses 0 / 1 (--strict) / 2 as documented,
 one bad ellipse never stops the others, errors name the path in the file;

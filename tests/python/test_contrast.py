@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Where the published (seed) method fails, as expected results: far away and
 near edge-on it loses all digits or breaks down (MATH.md), while the robust
 path stays within its bound on the same inputs. These tests document the

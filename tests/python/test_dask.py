@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """front_facing_many from Dask (examples/dask_batch.py): on a local
 dask.distributed cluster (two workers, in process), the results equal the
 in-process batch bit for bit, valid and bad elements alike."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """The robust path against the exact path on inputs drawn across the whole
 binary64 range (issue 16; tests/python/differential.py). The contract is
 asserted where the README claims it: local coordinates and half-lengths that

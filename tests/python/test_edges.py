@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Wrong answers at the edges of binary64 that consistency fuzzing cannot see
 (issue 16): each case is compared with the exact path (ffe.exact: the inputs
 read as exact rationals, kinds certified, values correctly rounded), which

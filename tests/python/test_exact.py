@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """The exact path (libffe_exact, ffe.exact) against the independent mpmath
 oracle and on exactly degenerate inputs (issue 3, first part: certified
 classification and correctly rounded references)."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Hostile and unusual arguments to the Python API (issue 16 item 4, issue 18
 item 5): real numbers only (int, float, numpy reals; no str, bytes, bool,
 complex, mapping or set), exact shapes, overflow as ValueError naming the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """The internal interface (src/internal.h): each declaration says which file
 defines it, nothing is exported that one file uses alone, and every
 non-static function of src/ is either public (ffe_*, include/) or internal

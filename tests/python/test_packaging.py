@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Packaging and interface conventions (issue 18): the exported symbols of
 the shared libraries, the version's one source, the type stubs against the
 runtime, mypy --strict on a user's snippet, the message of a missing exact

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """The proof checks run, a wrong statement fails them, and every proof file and
 lemma that the sources cite exists (STYLE: every path cited in a comment exists)."""
 import os

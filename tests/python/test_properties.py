@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Properties of the robust path: cone equivalence, the eigenvalue sign
 structure, solid-angle equality with an in-plane quadrature, invariances,
 idempotence, kinds and errors. The oracle is tests/python/oracle.py (mpmath),

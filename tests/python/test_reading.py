@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """One reading of the ellipse (src/internal.h, ffei_principal_frame_of): the
 robust path and the exact path share it; the oracle (python/ffe/reference.py)
 and the rational cross-check (tests/python/rational_kind.py) keep their own on

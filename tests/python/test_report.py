@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """The degenerate-case report (`python -m ffe report`) and the exact
 classification it relies on (ffe.exact.classify, cross-checked by the
 rational classifier tests/python/rational_kind.py)."""

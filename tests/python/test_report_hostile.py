@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """`python -m ffe report` on hostile cases and unwritable outputs (issue 16
 item 5, issue 18 item 6): one bad case never stops the others, nothing is
 created before the cases are read, outputs are replaced atomically, errors

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Under `make sanitize-python` (FFE_SANITIZED=1): the sanitizers are really
 active in the extension under test, so the suite run there can fail. A
 deliberately wrong call (n larger than the arrays) must be reported by

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Replays tests/stress/worst.wc: the worst cases the stress driver found
 (`make stress`), one per line in hex floats, each against the oracle. The
 robust entry must meet the contract (8 ulp x max(1, kappa)); the conjugate

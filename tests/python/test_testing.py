@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """ffe.testing used the way a downstream user would: import the package,
 take its strategies, and property-test one's own code with them (here a
 user's "light sampler" that needs the cone of each ellipse)."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Measure the stress driver's candidates against the oracle and keep the
 worst cases as a regression file (CORE-MATH style: one case per line, hex
 floats, a comment saying how it was found).

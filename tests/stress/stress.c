@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * Stress driver: millions of random inputs drawn across exponents,
  * orientations and near-degenerate constructions, through the robust path.
