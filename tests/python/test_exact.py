@@ -7,7 +7,7 @@ import time
 
 import mpmath as mp
 import pytest
-from hypothesis import given
+from hypothesis import example, given
 from hypothesis import strategies as st
 
 import ffe
@@ -142,17 +142,33 @@ near = st.builds(
 
 
 @given(st.one_of(near, *FAMILIES.values()))
+# a circle seen from 2.2e-16 above its rim: exactly generic, but its exact
+# tangents round to the same double, as the float path's do (circular_cone);
+# generated on Python 3.9's Hypothesis, it failed the one-way deviation before
+@example(((-0.0, 0.9999999999999993, -2.220446049250312e-16), (-0.9999999999999996, 0.0, 0.0),
+          (0.0, 2.220446049250313e-16, 0.9999999999999998), 1.0, 1.0))
 def test_float_classification_against_the_exact_one(case):
     """The float path's kind equals the exact one, except the documented
     differences (README, Kinds), each checked against the exact values:
-    an exactly circular cone can come out as generic (the float decision
-    compares the computed tangents); a height so small that the exact
+    generic against circular_cone when the tangents are within rounding of
+    each other, in either direction (the float decision compares the computed
+    tangents); a height so small that the exact
     tangents round to +inf (resp. tan_minor to 0) gives the in-plane limit
     kind observer_inside (resp. edge_on)."""
     e = exact.classify(*case)["kind"]
-    f = ffe.front_facing(*case).kind
+    got = ffe.front_facing(*case)
+    f = got.kind
     assert e == rational_classify(*case)
     if f == e or (e == "circular_cone" and f == "generic"):
+        return
+    if e == "generic" and f == "circular_cone":
+        # the other direction of the same deviation (README, Kinds): tangents
+        # within rounding of each other, rounded equal; both within the
+        # contract of the exact values (8 ulp x max(1, kappa))
+        x = exact.front_facing(*case)
+        ref = oracle.reference(*case)
+        for name, k in (("tan_major", ref.kappa_major), ("tan_minor", ref.kappa_minor)):
+            assert ulp_error(getattr(got, name), getattr(x, name)) <= 8 * max(1.0, k), (case, name, x)
         return
     x = exact.front_facing(*case)
     assert e in ("generic", "circular_cone"), (case, e, f)
