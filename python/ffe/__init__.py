@@ -35,6 +35,7 @@ __all__ = [
     "cone_solid_angle",
     "solid_angle_bounds",
     "front_facing_many",
+    "solid_angle_many",
     "status_message",
     "CULLED",
     "ConeArrays",
@@ -501,6 +502,33 @@ def _array(name, v, shape=None):
     return v
 
 
+def _broadcast_inputs(names, values):
+    """The batch inputs as arrays of shapes (n, 3) x 3 and (n,) x 2, numpy
+    broadcasting a single vector (3,) or a single length () against the
+    others (views with zero strides: nothing is copied). n comes from the
+    arrays that have a leading dimension; every one of them must have the same
+    n (no other broadcasting: a (1, 3) is not stretched, so that a wrong shape
+    is an error naming its field)."""
+    arrays = [_array(name, v) for name, v in zip(names, values)]
+    n = None
+    for i, (name, a) in enumerate(zip(names, arrays)):
+        vector = i < 3
+        single = (3,) if vector else ()
+        if a.shape == single:
+            continue
+        if (vector and (a.ndim != 2 or a.shape[1] != 3)) or (not vector and a.ndim != 1):
+            raise ValueError("%s: must have shape %s or %s, got %s"
+                             % (name, "(n, 3)" if vector else "(n,)", single, a.shape))
+        if n is None:
+            n = a.shape[0]
+        elif a.shape[0] != n:
+            raise ValueError("%s: has %d elements, the arrays before it %d" % (name, a.shape[0], n))
+    if n is None:
+        raise ValueError("centers: at least one argument must be an array of n elements "
+                         "(shape (n, 3) or (n,)); for one ellipse use front_facing")
+    return [np.broadcast_to(a, (n, 3) if i < 3 else (n,)) for i, a in enumerate(arrays)]
+
+
 def _threads(threads):
     if isinstance(threads, (bool, np.bool_)) or not isinstance(threads, (int, np.integer)) \
             or not 1 <= threads <= _INT_MAX:
@@ -534,9 +562,11 @@ def front_facing_many(centers, axes_x, axes_y, len_x, len_y, want="all",
     """The robust path over arrays, in C calls of 2^15 x threads elements (no
     Python-level loop over elements; Ctrl-C interrupts between calls).
 
-    centers, axes_x, axes_y: shape (n, 3); len_x, len_y: shape (n,); arrays
-    of real numbers (int or float dtypes; converted to float64 chunk by chunk,
-    so no copy is made of an input that is already float64). want: as in
+    centers, axes_x, axes_y: shape (n, 3), or (3,) for one vector shared by
+    every element; len_x, len_y: shape (n,), or () for one length shared
+    (numpy broadcasting, without copies); arrays of real numbers (int or float
+    dtypes; converted to float64 chunk by chunk, so no copy is made of an
+    input that is already float64). want: as in
     front_facing. min_solid_angle: skip (status CULLED) ellipses whose solid
     angle is provably below it (ffe_solid_angle_bounds). threads: C threads to
     use (results are identical bit for bit for any count). errors="raise": a
@@ -548,14 +578,9 @@ def front_facing_many(centers, axes_x, axes_y, len_x, len_y, want="all",
     the inputs; the results are identical to a call without out; it is
     returned (with None for the fields not wanted).
     """
-    c = _array("centers", centers)
-    if c.ndim != 2:
-        raise ValueError("centers: must have shape (n, 3), got %s" % (c.shape,))
-    n = c.shape[0]
-    arrays = [_array("centers", c, (n, 3)), _array("axes_x", axes_x, (n, 3)),
-              _array("axes_y", axes_y, (n, 3)), _array("len_x", len_x, (n,)),
-              _array("len_y", len_y, (n,))]
     names = ("centers", "axes_x", "axes_y", "len_x", "len_y")
+    arrays = _broadcast_inputs(names, (centers, axes_x, axes_y, len_x, len_y))
+    n = arrays[0].shape[0]
     flags = _want_flags(want)
     msa = _scalar("min_solid_angle", min_solid_angle)
     if not msa >= 0.0:
@@ -618,3 +643,13 @@ def front_facing_many(centers, axes_x, axes_y, len_x, len_y, want="all",
         raise ValueError("%s[%d]: %s (%d bad elements in all)"
                          % (field, i, _message(int(res["status"][i])), n_bad))
     return ConeArrays(**res)
+
+
+def solid_angle_many(centers, axes_x, axes_y, len_x, len_y, min_solid_angle=0.0, threads=1,
+                     errors="raise"):
+    """The solid angles of n ellipses (front_facing_many with want="solid_angle",
+    broadcasting alike): a float64 array of shape (n,), NaN where an element
+    is bad (errors="mark") or culled."""
+    return front_facing_many(centers, axes_x, axes_y, len_x, len_y, want="solid_angle",
+                             min_solid_angle=min_solid_angle, threads=threads,
+                             errors=errors).solid_angle

@@ -11,14 +11,14 @@ import numpy.typing as npt
 __version__: str
 __all__ = ["Cone", "BoundedCone", "SeedBreakdown", "front_facing_bounded", "front_facing",
            "front_facing_conjugate", "solid_angle", "cone_solid_angle", "solid_angle_bounds",
-           "front_facing_many", "status_message", "CULLED", "ConeArrays", "KINDS", "WANT"]
+           "front_facing_many", "solid_angle_many", "status_message", "CULLED", "ConeArrays", "KINDS", "WANT"]
 
 ffi: Any
 lib: Any
 
 Vec3 = Tuple[float, float, float]
-# a number: a float, an int, a numpy scalar, a Fraction, ... or a numeric string
-_Scalar = Union[SupportsFloat, str]
+# a number: a float, an int, a numpy scalar, a Fraction, ... (no strings: ValueError)
+_Scalar = SupportsFloat
 # a 3-vector: 3 numbers, or an array of shape (3,)
 _Vector = Union[Sequence[_Scalar], npt.NDArray[Any]]
 # the `want` keyword: "all", one name of WANT, or names of WANT
@@ -74,8 +74,14 @@ class ConeArrays:
     @property
     def culled(self) -> npt.NDArray[np.bool_]: ...
     def kind_names(self) -> npt.NDArray[np.str_]: ...
+    @classmethod
+    def empty(cls, n: int, want: _Want = "all") -> "ConeArrays": ...
 
 def status_message(status: int) -> str: ...
 def front_facing_many(centers: npt.ArrayLike, axes_x: npt.ArrayLike, axes_y: npt.ArrayLike,
                       len_x: npt.ArrayLike, len_y: npt.ArrayLike, want: _Want = "all",
-                      min_solid_angle: _Scalar = 0.0, threads: int = 1, errors: str = "raise") -> ConeArrays: ...
+                      min_solid_angle: _Scalar = 0.0, threads: int = 1, errors: str = "raise",
+                      out: Optional[ConeArrays] = None) -> ConeArrays: ...
+def solid_angle_many(centers: npt.ArrayLike, axes_x: npt.ArrayLike, axes_y: npt.ArrayLike,
+                     len_x: npt.ArrayLike, len_y: npt.ArrayLike, min_solid_angle: _Scalar = 0.0,
+                     threads: int = 1, errors: str = "raise") -> npt.NDArray[np.float64]: ...

@@ -131,12 +131,14 @@ def test_culled_elements_carry_no_value():
 
 def test_many_argument_errors_name_the_field():
     c, vx, vy, lx, ly = _arrays(sample("generic", 4))
-    with pytest.raises(ValueError, match=r"^axes_y: must have shape \(4, 3\)"):
+    with pytest.raises(ValueError, match=r"^axes_y: has 3 elements, the arrays before it 4"):
         ffe.front_facing_many(c, vx, vy[:3], lx, ly)
-    with pytest.raises(ValueError, match=r"^len_x: must have shape \(4,\)"):
+    with pytest.raises(ValueError, match=r"^len_x: must have shape \(n,\) or \(\)"):
         ffe.front_facing_many(c, vx, vy, lx[:, None], ly)
     with pytest.raises(ValueError, match="^centers:"):
-        ffe.front_facing_many(c[0], vx, vy, lx, ly)
+        ffe.front_facing_many(c[:, :2], vx, vy, lx, ly)
+    # one center for every ellipse is numpy broadcasting, not an error (test_broadcast.py)
+    assert ffe.front_facing_many(c[0], vx, vy, lx, ly).status.shape == (4,)
     with pytest.raises(ValueError, match="^min_solid_angle:"):
         ffe.front_facing_many(c, vx, vy, lx, ly, min_solid_angle=float("nan"))
     with pytest.raises(ValueError, match="^threads:"):

@@ -127,9 +127,9 @@ def test_many_rejects_complex_strings_bool_and_overflow(i):
 
 def test_many_rejects_wrong_shapes_and_threads():
     c, vx, vy, lx, ly = _arrays(4)
-    with pytest.raises(ValueError, match=r"^len_x: must have shape \(4,\)"):
+    with pytest.raises(ValueError, match=r"^len_x: must have shape \(n,\) or \(\)"):
         ffe.front_facing_many(c, vx, vy, lx[:, None], ly)
-    with pytest.raises(ValueError, match=r"^axes_x: must have shape \(4, 3\)"):
+    with pytest.raises(ValueError, match=r"^axes_x: must have shape \(n, 3\) or \(3,\)"):
         ffe.front_facing_many(c, vx[:, :, None], vy, lx, ly)
     for t in (2 ** 40, 2 ** 31, -1, 0, 1.0, True, "2"):
         with pytest.raises(ValueError, match="^threads: "):
@@ -230,9 +230,13 @@ def test_out_is_checked():
         ffe.ConeArrays.empty(-1)
 
 
-def test_version_is_the_makefile_version():
-    mk = open(os.path.join(ROOT, "Makefile")).read()
-    assert ffe.__version__ == re.search(r"^VERSION := (\S+)", mk, re.M).group(1)
+def test_version_is_the_headers_version():
+    """ffe.__version__ is the library's, whose one source is FFE_VERSION_* in
+    include/ffe.h (the Makefile's VERSION is derived from it)."""
+    h = open(os.path.join(ROOT, "include", "ffe.h")).read()
+    parts = [re.search(r"^#define FFE_VERSION_%s (\d+)" % k, h, re.M).group(1)
+             for k in ("MAJOR", "MINOR", "PATCH")]
+    assert ffe.__version__ == ".".join(parts)
 
 
 def _run(code):

@@ -98,7 +98,7 @@ def batch(n: int) -> Optional[npt.NDArray[np.float64]]:
 
 
 def bounds() -> Tuple[float, float]:
-    lo, hi = ffe.solid_angle_bounds((0, 0, 2), (1, 0, 0), (0, 1, 0), "0x1p-1", 0.25)
+    lo, hi = ffe.solid_angle_bounds((0, 0, 2), (1, 0, 0), (0, 1, 0), float.fromhex("0x1p-1"), 0.25)  # the API takes numbers only (strings: ValueError)
     exact = ffe.exact.front_facing((0, 0, 2), (1, 0, 0), (0, 1, 0), 1.0, 0.5)
     return lo + exact.tan_major_enclosure[0], hi
 
