@@ -146,8 +146,9 @@ test-example: lib
 test-python: python
 	$(PYTHON) -m pytest -q tests/python
 
+# -v: each test is named as it ends, and the ten slowest are listed (a progress display)
 test-thorough: python
-	HYPOTHESIS_PROFILE=thorough $(PYTHON) -m pytest -q tests/python
+	HYPOTHESIS_PROFILE=thorough $(PYTHON) -m pytest -v --durations=10 tests/python
 
 proofs: setup
 	$(PYTHON) proofs/check.py

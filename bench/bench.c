@@ -42,6 +42,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 #include "baselines.h"
 #include "ffe.h"
 #include "ffe_exact.h"
@@ -463,6 +464,9 @@ int main(int argc, char **argv)
          * segment), so that all rows of a round sample the same stretch of
          * a shared machine's time at a grain of a few milliseconds */
         for (int r = 0; r < reps; ++r) {
+            if (isatty(2)) /* progress on a terminal only (logs stay clean) */
+                fprintf(stderr, "\rbench: scene %s (%d of %d), round %d of %d   ", scenes[s], s + 1,
+                        NSCENES, r + 1, reps);
             double total[NROWS] = {0}, segmin[NROWS];
             size_t count[NROWS] = {0};
             for (int m = 0; m < NROWS; ++m)
@@ -513,7 +517,7 @@ int main(int argc, char **argv)
                     reps, m < NMETHODS ? timed_count(methods[m].fn, n) : n);
         }
         fflush(tf);
-        fprintf(stderr, "bench: scene %s done\n", scenes[s]);
+        fprintf(stderr, "%sbench: scene %s done\n", isatty(2) ? "\r" : "", scenes[s]);
     }
     /* the paired run (after a warm-up): in each round, the robust path on
      * generic and disks alternately, PAIR_CHUNK inputs of each at a time (a

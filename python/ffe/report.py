@@ -30,6 +30,7 @@ from . import SeedBreakdown, front_facing
 from . import reference as oracle
 from ._numbers import describe as _describe, loads as _loads, vector as _vector
 from ._numbers import number as _number
+from ._progress import Progress
 
 
 class ReportError(Exception):
@@ -372,11 +373,17 @@ def run_sweeps(outdir=None):
     lines = []
     summary = []
     worst_robust = 0.0
-    for sweep in sweeps():
+    all_sweeps = list(sweeps())
+    total = sum(len(pts) for _, _, _, curves in all_sweeps for _, pts in curves)
+    progress = Progress("report", total)
+    for sweep in all_sweeps:
         name, title, xlabel, curves = sweep
         rows = {}
         for label, pts in curves:
-            rows[label] = [(p, analyze(case)) for p, case in pts]
+            rows[label] = []
+            for p, case in pts:
+                rows[label].append((p, analyze(case)))
+                progress.step("sweep %s" % name)
         png = "sweep-%s.png" % name
         figures[png] = draw_sweep(sweep, rows)
         lines.append("## %s\n\n![%s](%s)\n" % (title, name, png))
@@ -395,6 +402,7 @@ def run_sweeps(outdir=None):
                     r["seed"]["kind"], _fmt(r["seed"].get("max_error_ulp"))))
                 data.append({"sweep": name, "curve": label, "parameter": p, **r})
         lines.append("")
+    progress.__exit__(None, None, None)
     head = ["# Degenerate-case report (built-in sweeps)", ""]
     robust_fail = [s for s in summary if s[2] is not None]
     head.append("**Findings.** Over %d sweep points toward six degeneracies, the robust path's worst "
@@ -449,7 +457,9 @@ def run_cases(cases_path, raw=None):
         raw = read_cases(cases_path)
     data, lines = [], []
     n_invalid = 0
+    progress = Progress("report", len(raw))
     for i, obj in enumerate(raw):
+        progress.step("case %d" % (i + 1))
         name = case_name(obj, i)
         try:
             name, case = parse_case(obj, i)
@@ -462,6 +472,7 @@ def run_cases(cases_path, raw=None):
         data.append(row)
         if "invalid" in row:
             n_invalid += 1
+    progress.__exit__(None, None, None)
     worst = max((r["robust"]["max_error_ulp"] for r in data if "robust" in r), default=0.0)
     kind_bad = [r["name"] for r in data if "robust" in r and not r["robust"]["kind_ok"]]
     lines += ["# Degenerate-case report (%s)" % cases_path, ""]

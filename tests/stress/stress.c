@@ -26,10 +26,13 @@
  * kind must be the exact classification, and each certified value within its
  * bound of the correctly rounded exact value (plus that value's own half ulp).
  */
+#define _POSIX_C_SOURCE 200112L /* isatty */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
+#include <unistd.h>
 #include "ffe.h"
 #include "ffe_exact.h"
 #include "random_frame.h"
@@ -224,7 +227,14 @@ int main(int argc, char **argv)
     static input top[TOP];
     int ntop = 0;
     long probed = 0, kinds[8] = {0};
+    int tty = isatty(2); /* progress on a terminal only (logs stay clean) */
+    time_t t0 = time(NULL);
     for (long i = 0; i < n; ++i) {
+        if (tty && (i & 0x3ffff) == 0 && i > 0) {
+            double el = difftime(time(NULL), t0);
+            fprintf(stderr, "\rstress: %ld of %ld inputs (%.0f%%), %.0f s elapsed, about %.0f s left   ",
+                    i, n, 100.0 * i / n, el, el / i * (n - i));
+        }
         input in;
         draw(&in);
         ffe_cone c, d;
@@ -262,6 +272,9 @@ int main(int argc, char **argv)
         if (i % SAMPLE_EVERY == 0)
             write_input(out, &in, "sample");
     }
+    if (tty)
+        fprintf(stderr, "\rstress: %ld inputs, %.0f s; the exact comparisons of the worst cases ...\n", n,
+                difftime(time(NULL), t0));
     qsort(top, (size_t)ntop, sizeof top[0], by_score);
     for (int k = 0; k < ntop; ++k) {
         write_input(out, &top[k], "disagreement");
