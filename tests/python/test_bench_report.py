@@ -124,8 +124,10 @@ def write_build_dir(d, mod):
 def results(tmp_path_factory):
     d = str(tmp_path_factory.mktemp("bench"))
     write_build_dir(d, load_report())
+    # the package under test (make sanitize-python builds it elsewhere: FFE_PYTHONPATH)
+    env = dict(os.environ, PYTHONPATH=os.environ.get("FFE_PYTHONPATH") or os.path.join(ROOT, "python"))
     subprocess.run([sys.executable, REPORT, d, "--jobs", "1", "--no-plot", "--command", "synthetic"],
-                   check=True, capture_output=True, text=True)
+                   check=True, capture_output=True, text=True, env=env)
     return json.load(open(os.path.join(d, "results.json")))
 
 
