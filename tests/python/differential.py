@@ -59,6 +59,43 @@ def kappas(case):
     return ref.kappa_major, ref.kappa_minor, oracle.solid_angle_kappa(ref)
 
 
+def kappas_by_perturbation(case, want):
+    """For the flat kinds (segment, edge_on: no oracle condition number), the
+    condition numbers of tan_major, tan_minor and the solid angle estimated
+    from the exact path itself: the largest relative change of each exact
+    value when one input (a center coordinate or a half-length) moves by one
+    ulp, divided by that relative move. None if the exact path fails."""
+    names = ("tan_major", "tan_minor", "solid_angle")
+    base = [getattr(want, n) for n in names]
+    worst = [0.0, 0.0, 0.0]
+    c, vx, vy, lx, ly = case
+    variants = []
+    for i in range(3):
+        for d in (math.inf, -math.inf):
+            cc = list(c)
+            cc[i] = math.nextafter(cc[i], d)
+            variants.append(((tuple(cc), vx, vy, lx, ly), abs(cc[i] - c[i]) / max(abs(c[i]), 5e-324)))
+    for j, v in ((3, lx), (4, ly)):
+        if v > 0:
+            args = list(case)
+            args[j] = math.nextafter(v, math.inf)
+            variants.append((tuple(args), (args[j] - v) / v))
+    for args, rel in variants:
+        try:
+            e = exact.front_facing(*args)
+        except (exact.ExactLimit, ValueError):
+            return None
+        for k, n in enumerate(names):
+            b, g = base[k], getattr(e, n)
+            if b == g:
+                continue
+            if not (math.isfinite(b) and math.isfinite(g)) or b == 0:
+                worst[k] = math.inf
+            else:
+                worst[k] = max(worst[k], abs(g - b) / abs(b) / rel)
+    return tuple(worst)
+
+
 def violation(case):
     """None if the robust result meets the contract against the exact path,
     else a description."""
@@ -82,6 +119,8 @@ def violation(case):
     if max(errs) <= CONTRACT_ULPS:
         return None
     ks = kappas(case)
+    if ks is None:
+        ks = kappas_by_perturbation(case, want)
     if ks is None:
         return "values %s (no condition number)" % (["%.3g" % e for e in errs],)
     bad = [(n, e, k) for n, e, k in zip(names, errs, ks) if e > CONTRACT_ULPS * max(1.0, k)]
