@@ -67,7 +67,8 @@ def digits_needed(center, len_x, len_y, height=None):
     small = min(v for v in (float(len_x), float(len_y), abs(float(height)) if height else big) if v > 0)
     if big == 0 or small == 0:
         return DPS
-    return max(DPS, 60 + int(4 * max(0.0, mp.log10(big / small))))
+    # the ratio in mpf: big / small overflows binary64 for a subnormal height
+    return max(DPS, 60 + int(4 * max(0, mp.log10(mp.mpf(big) / mp.mpf(small)))))
 
 
 def reference(center, axis_x, axis_y, len_x, len_y):
@@ -202,6 +203,38 @@ def solid_angle_quadrature(center, a, b, dps=40):
         pts = mp.linspace(0, 2 * mp.pi, 33)
         val = mp.quad(radial, pts)
         return +(height * area * val)
+
+
+def _conjugate_tangents(center, a, b, dps):
+    """Tangents of the exact dual a a^T + b b^T - c c^T at dps digits; None
+    off the domain (in the plane)."""
+    with mp.workdps(dps):
+        C, A, B = (mp.matrix([mp.mpf(t) for t in v]) for v in (center, a, b))
+        E = sorted(mp.eigsy(A * A.T + B * B.T - C * C.T)[0], reverse=True)
+        if not (E[1] > 0 and E[2] < 0):
+            return None
+        return mp.sqrt(E[0] / -E[2]), mp.sqrt(E[1] / -E[2])
+
+
+def conjugate_reference(center, a, b):
+    """(tan_major, tan_minor) of the ellipse {C + u a + v b : u^2 + v^2 <= 1}
+    for conjugate semi-diameters a, b as given (the reading of
+    ffe_front_facing_conjugate), or None off the domain. The eigenvalues span
+    up to twice the input's decimal range (far away: 1e-458 next to 1e6,
+    which 220 fixed digits do not resolve): the digits are doubled from 50
+    until two evaluations agree to 40 digits."""
+    dps = 50
+    got = _conjugate_tangents(center, a, b, dps)
+    while dps < 20000:
+        dps *= 2
+        more = _conjugate_tangents(center, a, b, dps)
+        if got is None and more is None:
+            return None
+        if got is not None and more is not None and all(
+                abs(g - m) <= mp.mpf(10) ** -40 * abs(m) for g, m in zip(got, more)):
+            return more
+        got = more
+    raise ArithmeticError("conjugate_reference: no agreement at 20000 digits")
 
 
 def ulp_error(got, ref, cap=None):

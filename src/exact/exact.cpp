@@ -847,9 +847,13 @@ extern "C" FFE_API ffe_status ffe_front_facing_certified(const double center[3],
     cone.solid_angle = e.solid_angle;
     if (info) {
         // correctly rounded: |fl(t) - t| <= 2^-53 |t| (0 for the exact constants 0 and inf);
+        // a finite t above the binary64 range rounds to +inf (enclosure [DBL_MAX, inf]):
+        // no relative bound holds, the bound is +inf;
         // the solid angle: the rounding of a value in [lo, hi] against any value in it
         auto rounded = [](double lo, double hi) {
-            return (lo == hi) ? 0.0 : FFE_UNIT_ROUNDOFF;
+            if (lo == hi)
+                return 0.0;
+            return std::isinf(hi) ? INFINITY : FFE_UNIT_ROUNDOFF;
         };
         info->bound.certified = 1;
         info->bound.tan_major = rounded(e.tan_major_lo, e.tan_major_hi);

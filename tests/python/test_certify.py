@@ -3,10 +3,11 @@
 a-posteriori bounds and ffe_front_facing_certified's exact fallback, against
 the independent mpmath oracle and the exact classification."""
 import math
+import sys
 
 import mpmath as mp
 import pytest
-from hypothesis import given
+from hypothesis import example, given
 from hypothesis import strategies as st
 
 import ffe
@@ -44,6 +45,8 @@ def test_bounds_hold_against_the_oracle(family):
 
 
 @given(st.one_of(near, *FAMILIES.values()))
+# the thorough profile: a subnormal height made the oracle's digit count overflow
+@example(((0.0, 0.0, 5e-324), (1.0, 0.0, 0.0), (0.0, 1.0, 0.0), 1.0, 1.0))
 def test_certified_kind_is_the_exact_kind_and_values_meet_the_tolerance(case):
     """Degenerate and near-degenerate inputs (exact in-plane, rim, frontal
     circles, zero and subnormal coordinates) and every family: the kind is
@@ -54,9 +57,15 @@ def test_certified_kind_is_the_exact_kind_and_values_meet_the_tolerance(case):
     assert c.kind == kind == rational_classify(*case), (case, c)
     assert c.certified
     tol = exact.DEFAULT_TOLERANCE
-    assert max(c.tan_major_bound, c.tan_minor_bound, c.solid_angle_bound) <= tol
     if kind in ("generic", "circular_cone"):
         ref = oracle.reference(*case)
+        for got, bound, r in ((c.tan_major, c.tan_major_bound, ref.tan_major),
+                              (c.tan_minor, c.tan_minor_bound, ref.tan_minor)):
+            if r > sys.float_info.max:  # rounds to +inf: no relative bound (README)
+                assert got == math.inf and bound == math.inf, (case, c)
+                return
+    assert max(c.tan_major_bound, c.tan_minor_bound, c.solid_angle_bound) <= tol
+    if kind in ("generic", "circular_cone"):
         om = oracle.cone_solid_angle(ref.tan_major, ref.tan_minor)
         for got, bound, r in ((c.tan_major, c.tan_major_bound, ref.tan_major),
                               (c.tan_minor, c.tan_minor_bound, ref.tan_minor),

@@ -356,4 +356,9 @@ def test_fuzz_any_argument_gives_a_result_or_a_value_error(i, value, entry):
         try:
             call(*args)
         except ValueError as exc:
-            assert str(exc).startswith(names[i]), (names[i], str(exc))
+            # orthogonality is a property of the pair: a valid unit vector
+            # given as axis_x can collide with axis_y, and the check names
+            # axis_y (the thorough profile: axis_x = (0, 1, 0) = axis_y)
+            pair = i in (1, 2) and "not orthogonal" in str(exc)
+            allowed = (names[1], names[2]) if pair else (names[i],)
+            assert str(exc).startswith(allowed), (names[i], str(exc))

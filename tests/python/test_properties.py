@@ -7,7 +7,7 @@ import math
 
 import mpmath as mp
 import pytest
-from hypothesis import assume, given
+from hypothesis import assume, example, given
 from hypothesis import strategies as st
 
 import ffe
@@ -93,13 +93,18 @@ def test_sign_structure(case):
 
 
 @given(st.one_of(generic, circles, thin, frontal))
+@example(((-0.0, 0.3548686609715304, 4.485985759391153), (-0.9999999999999993, 0.0, 0.0),
+          (0.0, -0.9968857243091458, 0.07885970243811792), 1.73398796422704, 1.73398796422704))
 def test_solid_angle_quadrature(case):
-    """ffe.solid_angle against quadrature in the ellipse's own plane."""
+    """ffe.solid_angle against quadrature in the ellipse's own plane, for the
+    ellipse as the library reads it (README: local coordinates x = C.Vx,
+    y = C.Vy, z = det[C, Vx, Vy], the axes taken as orthonormal): quadrature
+    over {C + u lx Vx + v ly Vy} instead differs by the axes' deviation from
+    orthonormal (a circle with |Vx| = 1 - 7e-16: 24 ulp, the thorough profile)."""
     c, vx, vy, lx, ly = case
     ref = oracle.reference(*case)
     k = oracle.solid_angle_kappa(ref)
-    a, b = oracle.semi_diameters(vx, vy, lx, ly)  # exact: the same ellipse
-    q = oracle.solid_angle_quadrature(c, a, b)
+    q = oracle.solid_angle_quadrature((ref.x, ref.y, ref.z), (mp.mpf(lx), 0, 0), (0, mp.mpf(ly), 0))
     got = ffe.solid_angle(*case)
     assert ulp_error(got, q) <= 8 * max(1.0, k), (case, got, q, k)
 

@@ -10,11 +10,10 @@ import pytest
 
 import ffe
 from measure import measure, scaled, ulp_error
-from test_accuracy import BOUND_ULP, world_reference
+from test_accuracy import BOUND_ULP, CONJUGATE_BOUND_ULP, world_reference
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 WC = os.path.join(os.path.dirname(HERE), "stress", "worst.wc")
-CONJUGATE_BOUND_ULP = 16.0
 
 
 def _cases():

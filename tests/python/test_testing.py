@@ -3,6 +3,7 @@
 take its strategies, and property-test one's own code with them (here a
 user's "light sampler" that needs the cone of each ellipse)."""
 import math
+import sys
 from collections import Counter
 
 import pytest
@@ -15,9 +16,13 @@ from ffe.testing import FAMILY_NAMES, bad_ellipses, ellipses, sample
 
 def light_pdf(ellipse):
     """A user's function: the uniform-cone sampling density 1 / solid angle
-    (0 for an ellipse that subtends no solid angle)."""
+    (0 for an ellipse that subtends no solid angle; +inf where 1 / solid
+    angle overflows: far ellipses reach subnormal solid angles, 5e-320 sr
+    in the thorough profile)."""
     omega = ffe.front_facing(*ellipse, want="solid_angle").solid_angle
-    return 0.0 if omega == 0.0 else 1.0 / omega
+    if omega == 0.0:
+        return 0.0
+    return math.inf if omega < 1.0 / sys.float_info.max else 1.0 / omega
 
 
 @pytest.mark.parametrize("family", FAMILY_NAMES)
@@ -29,7 +34,10 @@ def test_user_property_on_every_family(family):
         assert 0.0 <= cone.solid_angle <= 2 * math.pi
         assert cone.tan_major >= cone.tan_minor >= 0.0
         pdf = light_pdf(ellipse)
-        assert pdf == 0.0 or math.isclose(pdf * cone.solid_angle, 1.0, rel_tol=1e-15)
+        if cone.solid_angle >= 1.0 / sys.float_info.max:
+            assert math.isclose(pdf * cone.solid_angle, 1.0, rel_tol=1e-15)
+        else:
+            assert pdf == (0.0 if cone.solid_angle == 0.0 else math.inf)
     check()
 
 
