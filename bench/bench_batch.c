@@ -268,7 +268,7 @@ int main(int argc, char **argv)
             a.ly[i] = in[i].ly;
         }
         size_t left = 0, total = 0;
-        ffei_batch_job job = {a.c, a.vx, a.vy, a.lx, a.ly, FFE_WANT_ALL, 0.0, a.out, a.st};
+        ffei_batch_job job = {a.c, a.vx, a.vy, a.lx, a.ly, FFE_WANT_ALL, 0.0, a.out, a.st, 0.0, NULL};
         ffei_batch_range((ffei_batch_isa)best, &job, 0, n, &left, &total);
         /* every ISA's batch against the single calls, bit for bit (want ALL) */
         for (int k = 0; k < nisa; ++k) {

@@ -175,6 +175,46 @@ FFE_API ffe_status ffe_front_facing_bounded(const double center[3], const double
                                     const double axis_y[3], double len_x, double len_y,
                                     ffe_cone *out, ffe_error_bound *bound);
 
+/* Accuracy on demand (README, "Tolerance"; proofs/certify.md, C-7..C-9): the
+ * range of tol. */
+#define FFE_TOL_MIN 0x1p-52
+#define FFE_TOL_MAX 0x1p-3
+
+/* ffe_front_facing_want at a relative tolerance tol in [FFE_TOL_MIN,
+ * FFE_TOL_MAX] (else FFE_ERR_BAD_OPTION, as for want bits outside
+ * FFE_WANT_ALL): the cheapest evaluation the library can prove within tol for
+ * the tangents and (if selected) the solid angle: the secular iteration
+ * stopped at the first proved eigenvalue enclosure of relative half-width
+ * tol/4, the far-field closed form as soon as its model error allows, and
+ * otherwise the default evaluation (ffe_front_facing_want's values, bit for
+ * bit). *bound is what was proved for the values written: |computed - exact|
+ * <= bound * exact for tan_major, tan_minor and, if selected, solid_angle
+ * (+inf if not selected); certified = 1 iff every selected bound is proved and
+ * <= tol. Proved: the finite cones (generic, circular_cone) with both
+ * half-lengths > 0, and the point; the other kinds get certified = 0 and +inf
+ * (their values are the default ones). The kind is decided as by
+ * ffe_front_facing (between generic and circular_cone, by the computed
+ * tangents, as there); dir and the axes are not bounded. Below tol = 2^-44
+ * the result is always the default one and its proved bound (about 2^-45 at
+ * best) exceeds tol: certified = 0. Same inputs and checks as
+ * ffe_front_facing_want; bound must not be NULL. */
+FFE_API ffe_status ffe_front_facing_tol(const double center[3], const double axis_x[3],
+                                const double axis_y[3], double len_x, double len_y,
+                                unsigned want, double tol, ffe_cone *out,
+                                ffe_error_bound *bound);
+
+/* ffe_front_facing_batch at tolerance tol: each element as by
+ * ffe_front_facing_tol(..., options->want, tol, &out[i], &bounds[i]) (bounds[i]
+ * written with out[i], for FFE_OK only); culling and threads as in
+ * ffe_front_facing_batch (results identical bit for bit for any thread
+ * count). FFE_ERR_BAD_OPTION for a bad option or tol. */
+FFE_API ffe_status ffe_front_facing_batch_tol(size_t n, const double *centers,
+                                      const double *axes_x, const double *axes_y,
+                                      const double *len_x, const double *len_y,
+                                      const ffe_batch_options *options, double tol,
+                                      ffe_cone *out, ffe_error_bound *bounds,
+                                      ffe_status *item_status);
+
 /* Solid angle only (same inputs and checks as ffe_front_facing). */
 FFE_API ffe_status ffe_solid_angle(const double center[3], const double axis_x[3],
                            const double axis_y[3], double len_x, double len_y,

@@ -71,24 +71,44 @@ static void *thread_main(void *arg)
 }
 #endif
 
+static ffe_status batch_run(ffei_batch_isa isa, size_t min_per_thread, size_t n,
+                            const double *centers, const double *axes_x, const double *axes_y,
+                            const double *len_x, const double *len_y,
+                            const ffe_batch_options *options, double tol, ffe_cone *out,
+                            ffe_error_bound *bounds, ffe_status *item_status);
+
 ffe_status ffei_batch_with_isa(ffei_batch_isa isa, size_t min_per_thread, size_t n,
                               const double *centers,
                               const double *axes_x, const double *axes_y, const double *len_x,
                               const double *len_y, const ffe_batch_options *options,
                               ffe_cone *out, ffe_status *item_status)
 {
+    return batch_run(isa, min_per_thread, n, centers, axes_x, axes_y, len_x, len_y, options, 0.0,
+                     out, NULL, item_status);
+}
+
+/* tol = 0: the default evaluation (bounds unused); else each element by
+ * ffe_front_facing_tol (src/batch_simd.c, range_tol). */
+static ffe_status batch_run(ffei_batch_isa isa, size_t min_per_thread, size_t n,
+                            const double *centers, const double *axes_x, const double *axes_y,
+                            const double *len_x, const double *len_y,
+                            const ffe_batch_options *options, double tol, ffe_cone *out,
+                            ffe_error_bound *bounds, ffe_status *item_status)
+{
     ffe_batch_options opt = {FFE_WANT_ALL, 0.0, 1};
     if (options)
         opt = *options;
     if ((opt.want & ~FFE_WANT_ALL) || !(opt.min_solid_angle >= 0.0) || opt.threads < 0
-        || !ffei_batch_isa_available(isa))
+        || !ffei_batch_isa_available(isa)
+        || (tol != 0.0 && !(tol >= FFE_TOL_MIN && tol <= FFE_TOL_MAX)))
         return FFE_ERR_BAD_OPTION;
     if (n == 0)
         return FFE_OK;
-    if (!centers || !axes_x || !axes_y || !len_x || !len_y || !out || !item_status)
+    if (!centers || !axes_x || !axes_y || !len_x || !len_y || !out || !item_status
+        || (tol != 0.0 && !bounds))
         return FFE_ERR_NULL_POINTER;
     ffei_batch_job job = {centers, axes_x, axes_y, len_x, len_y, opt.want, opt.min_solid_angle,
-                         out, item_status};
+                         out, item_status, tol, bounds};
     batch_shared sh = {&job, isa, n, 0};
     size_t threads = opt.threads > 1 ? (size_t)opt.threads : 1;
     if (threads > BATCH_MAX_THREADS)
@@ -119,4 +139,16 @@ ffe_status ffe_front_facing_batch(size_t n, const double *centers, const double 
 {
     return ffei_batch_with_isa(ffei_batch_best_isa(), BATCH_MIN_PER_THREAD, n, centers, axes_x,
                               axes_y, len_x, len_y, options, out, item_status);
+}
+
+ffe_status ffe_front_facing_batch_tol(size_t n, const double *centers, const double *axes_x,
+                                      const double *axes_y, const double *len_x,
+                                      const double *len_y, const ffe_batch_options *options,
+                                      double tol, ffe_cone *out, ffe_error_bound *bounds,
+                                      ffe_status *item_status)
+{
+    if (!(tol >= FFE_TOL_MIN && tol <= FFE_TOL_MAX)) /* 0 (the default mode inside) included */
+        return FFE_ERR_BAD_OPTION;
+    return batch_run(ffei_batch_best_isa(), BATCH_MIN_PER_THREAD, n, centers, axes_x, axes_y,
+                     len_x, len_y, options, tol, out, bounds, item_status);
 }

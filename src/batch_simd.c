@@ -177,9 +177,26 @@ ffei_batch_isa ffei_batch_best_isa(void)
     return FFEI_BATCH_ISA_PORTABLE;
 }
 
+/* The tolerance mode: one ffe_front_facing_tol per element (no lanes). */
+static void range_tol(const ffei_batch_job *job, size_t begin, size_t end)
+{
+    for (size_t i = begin; i < end; ++i) {
+        if (batch_culled(job, i))
+            continue;
+        job->item_status[i] = ffe_front_facing_tol(job->centers + 3 * i, job->axes_x + 3 * i,
+                                                   job->axes_y + 3 * i, job->len_x[i],
+                                                   job->len_y[i], job->want, job->tol,
+                                                   &job->out[i], &job->bounds[i]);
+    }
+}
+
 void ffei_batch_range(ffei_batch_isa isa, const ffei_batch_job *job, size_t begin, size_t end,
                      size_t *lanes_left, size_t *lanes_total)
 {
+    if (job->tol > 0.0) {
+        range_tol(job, begin, end);
+        return;
+    }
     switch (isa) {
 #ifdef FFE_BATCH_X86
     case FFEI_BATCH_ISA_AVX512:

@@ -65,12 +65,9 @@ static interval sqrt_pos(interval a)
     return out;
 }
 
-/* The data of the secular function in midpoint-radius form: computed weights
- * w_i = fl(c_i^2) and poles d_1 = fl(alpha1), d_2 = fl(alpha2) (d_3 = 0 exact)
- * with absolute radii containing the exact values (C-3). */
-typedef struct secular_data {
-    double w[3], w_rad[3], d[2], d_rad[2];
-} secular_data;
+/* The data of the secular function in midpoint-radius form (C-3):
+ * ffei_secular_data, internal.h. */
+typedef ffei_secular_data secular_data;
 
 /* Inflation of a radius for the roundings in its own evaluation (a few
  * operations, each within u; proofs/certify.md, C-3). */
@@ -149,19 +146,29 @@ static const double bracket_widths[] = {0x1p-46, 0x1p-43, 0x1p-40, 0x1p-34, 0x1p
 /* Enclosures of lambda1 and lambda2 at relative width delta around the
  * candidates; 1 if all four count tests are proved. lambda3 is not needed:
  * S-3 gives the tangents from lambda1, lambda2 and z alone (C-4). */
+int ffei_enclose_eigenvalue(const secular_data *s, double candidate, int which, double delta,
+                            double *lo, double *hi, unsigned *work)
+{
+    double a = candidate * (1.0 - delta), b = candidate * (1.0 + delta);
+    /* ascending order lambda3 <= lambda2 <= lambda1: lambda_k in [a, b) iff
+     * N(a) <= k - 1 and N(b) >= k (k = 2 for lambda2, 3 for lambda1) */
+    int k = which == 0 ? 3 : 2;
+    int ok = count_test(s, a, k - 1, 1);
+    if (work)
+        *work += ok ? 2u : 1u;
+    if (!ok || !count_test(s, b, k, 0))
+        return 0;
+    *lo = a;
+    *hi = b;
+    return 1;
+}
+
 static int enclose_eigenvalues(const secular_data *s, const double candidate[2], double delta,
                                interval lambda[2])
 {
-    double a1 = candidate[0] * (1.0 - delta), b1 = candidate[0] * (1.0 + delta);
-    double a2 = candidate[1] * (1.0 - delta), b2 = candidate[1] * (1.0 + delta);
-    /* ascending order lambda3 <= lambda2 <= lambda1: lambda_k in [a, b) iff
-     * N(a) <= k - 1 and N(b) >= k (k = 2 for lambda2, 3 for lambda1) */
-    if (!(count_test(s, a2, 1, 1) && count_test(s, b2, 2, 0) &&
-          count_test(s, a1, 2, 1) && count_test(s, b1, 3, 0)))
-        return 0;
-    lambda[0].lo = a1; lambda[0].hi = b1;
-    lambda[1].lo = a2; lambda[1].hi = b2;
-    return 1;
+    return ffei_enclose_eigenvalue(s, candidate[1], 1, delta, &lambda[1].lo, &lambda[1].hi, NULL)
+           && ffei_enclose_eigenvalue(s, candidate[0], 0, delta, &lambda[0].lo, &lambda[0].hi,
+                                      NULL);
 }
 
 /* max(|t - lo|, |hi - t|) / lo, rounded up: the relative error of t against
@@ -180,40 +187,62 @@ static void uncertified(ffe_error_bound *bound)
     bound->solid_angle = INFINITY;
 }
 
-void ffei_certify_tangents(const ffei_local_problem *p, double t1, double t2,
-                           const double roots[2], double omega_error, ffe_error_bound *bound)
+void ffei_secular_data_init(const ffei_local_problem *p, secular_data *s)
 {
-    uncertified(bound);
-    if (!(t2 > 0.0) || !(t1 >= t2) || !(t1 < INFINITY))
-        return;
-    interval z = coordinate(p->z);
-    if (!(z.lo > 0.0 || z.hi < 0.0))
-        return; /* the exact height may be zero */
-    interval abs_z = z.lo > 0.0 ? z : (interval){-z.hi, -z.lo};
-    interval l1 = length(p->l1), l2 = length(p->l2);
-    if (!(l2.lo > 0.0))
-        return;
-    secular_data s;
     const double coord[3] = {p->x, p->y, p->z};
     for (int i = 0; i < 3; ++i) {
         /* |x* - x| <= e; |x*^2 - fl(x^2)| <= e (2|x| + e) + u x^2 + 2^-1074 (proofs/certify.md, C-3) */
         double ax = fabs(coord[i]);
         double e = (coordinate_rel_error * ax + coordinate_abs_error) * radius_inflation;
-        s.w[i] = coord[i] * coord[i];
-        s.w_rad[i] = (e * (2.0 * ax + e) + FFE_UNIT_ROUNDOFF * s.w[i] + 0x1p-1074) * radius_inflation;
+        s->w[i] = coord[i] * coord[i];
+        s->w_rad[i] = (e * (2.0 * ax + e) + FFE_UNIT_ROUNDOFF * s->w[i] + 0x1p-1074) * radius_inflation;
     }
     /* l1, l2 exact unless subnormal (error < 2^-1075): |l*^2 - fl(l^2)| <= u l^2 + 2^-1070
      * (proofs/certify.md, C-3) */
-    s.d[0] = p->alpha1;
-    s.d[1] = p->alpha2;
+    s->d[0] = p->alpha1;
+    s->d[1] = p->alpha2;
     for (int i = 0; i < 2; ++i)
-        s.d_rad[i] = (FFE_UNIT_ROUNDOFF * s.d[i] + 0x1p-1070) * radius_inflation;
+        s->d_rad[i] = (FFE_UNIT_ROUNDOFF * s->d[i] + 0x1p-1070) * radius_inflation;
+}
 
-    /* C-2: the test points are centred on the solver's roots when the generic
-     * iteration ran (any double is a valid test point), else on the
-     * eigenvalues implied by the computed tangents (S-3):
-     * -lambda3 = m = (l1 l2 |z| / (t1 t2))^(2/3), lambda_i = t_i^2 m. */
-    double candidate[2];
+/* C-4 on enclosures of lambda1, lambda2 (any, even overlapping: each is an
+ * enclosure of its own eigenvalue, C-2). */
+int ffei_tangent_bounds(const ffei_local_problem *p, double t1, double t2, const double lo[2],
+                        const double hi[2], double *e_major, double *e_minor)
+{
+    interval z = coordinate(p->z);
+    if (!(z.lo > 0.0 || z.hi < 0.0))
+        return 0; /* the exact height may be zero */
+    interval abs_z = z.lo > 0.0 ? z : (interval){-z.hi, -z.lo};
+    interval l1 = length(p->l1), l2 = length(p->l2);
+    if (!(l2.lo > 0.0) || !(lo[1] > 0.0))
+        return 0;
+    interval lambda[2] = {{lo[0], hi[0]}, {lo[1], hi[1]}};
+    /* C-4: tan_major = lambda1 sqrt(lambda2) / (l1 l2 |z|), tan_minor = lambda2 sqrt(lambda1) / (...) */
+    interval denom = mul_pos(mul_pos(l1, l2), abs_z);
+    interval tan_major = div_pos(mul_pos(lambda[0], sqrt_pos(lambda[1])), denom);
+    interval tan_minor = div_pos(mul_pos(lambda[1], sqrt_pos(lambda[0])), denom);
+    if (!(tan_minor.lo > 0.0) || !(tan_major.hi < INFINITY))
+        return 0;
+    *e_major = relative_bound(t1, tan_major);
+    *e_minor = relative_bound(t2, tan_minor);
+    return *e_major < INFINITY && *e_minor < INFINITY;
+}
+
+double ffei_solid_angle_bound(double eps, double omega_error)
+{
+    if (!(eps >= 0.0 && eps < 1.0) || !(omega_error >= 0.0))
+        return INFINITY;
+    /* C-5, C-8: |Omega_computed - Omega| <= (K + 2 eps + eps^2) / (1 - eps)^2 Omega */
+    double one_minus = down(1.0 - eps);
+    if (!(one_minus > 0.0))
+        return INFINITY;
+    return up(up(omega_error + up(2.0 * eps + up(eps * eps))) / down(one_minus * one_minus));
+}
+
+int ffei_certificate_candidates(const ffei_local_problem *p, double t1, double t2,
+                                const double roots[2], double candidate[2])
+{
     if (roots && roots[0] > 0.0 && roots[1] > 0.0) {
         candidate[0] = roots[0];
         candidate[1] = roots[1];
@@ -223,9 +252,32 @@ void ffei_certify_tangents(const ffei_local_problem *p, double t1, double t2,
         candidate[0] = t1 * t1 * m;
         candidate[1] = t2 * t2 * m;
         if (!(m > 0.0))
-            return;
+            return 0;
     }
-    if (!(candidate[0] < INFINITY) || !(candidate[1] > 0.0))
+    return candidate[0] < INFINITY && candidate[1] > 0.0;
+}
+
+void ffei_certify_tangents(const ffei_local_problem *p, double t1, double t2,
+                           const double roots[2], double omega_error, ffe_error_bound *bound)
+{
+    uncertified(bound);
+    if (!(t2 > 0.0) || !(t1 >= t2) || !(t1 < INFINITY))
+        return;
+    interval z = coordinate(p->z);
+    if (!(z.lo > 0.0 || z.hi < 0.0))
+        return; /* the exact height may be zero */
+    interval l2 = length(p->l2);
+    if (!(l2.lo > 0.0))
+        return;
+    secular_data s;
+    ffei_secular_data_init(p, &s);
+
+    /* C-2: the test points are centred on the solver's roots when the generic
+     * iteration ran (any double is a valid test point), else on the
+     * eigenvalues implied by the computed tangents (S-3):
+     * -lambda3 = m = (l1 l2 |z| / (t1 t2))^(2/3), lambda_i = t_i^2 m. */
+    double candidate[2];
+    if (!ffei_certificate_candidates(p, t1, t2, roots, candidate))
         return;
     interval lambda[2];
     int found = 0;
@@ -234,20 +286,14 @@ void ffei_certify_tangents(const ffei_local_problem *p, double t1, double t2,
     if (!found || !(lambda[0].lo >= lambda[1].hi))
         return; /* not enclosed, or lambda1 == lambda2 (a circular cone) not excluded */
 
-    /* C-4: tan_major = lambda1 sqrt(lambda2) / (l1 l2 |z|), tan_minor = lambda2 sqrt(lambda1) / (...) */
-    interval denom = mul_pos(mul_pos(l1, l2), abs_z);
-    interval tan_major = div_pos(mul_pos(lambda[0], sqrt_pos(lambda[1])), denom);
-    interval tan_minor = div_pos(mul_pos(lambda[1], sqrt_pos(lambda[0])), denom);
-    if (!(tan_minor.lo > 0.0) || !(tan_major.hi < INFINITY))
+    double lo[2] = {lambda[0].lo, lambda[1].lo}, hi[2] = {lambda[0].hi, lambda[1].hi};
+    double e_major, e_minor;
+    if (!ffei_tangent_bounds(p, t1, t2, lo, hi, &e_major, &e_minor))
         return;
-    double e_major = relative_bound(t1, tan_major);
-    double e_minor = relative_bound(t2, tan_minor);
     double eps = fmax(e_major, e_minor);
     if (!(eps < FFE_CERTIFY_MAX_EPS))
         return;
-    /* C-5: |Omega_computed - Omega| <= (K + 2 eps + eps^2) / (1 - eps)^2 Omega */
-    double one_minus = down(1.0 - eps);
-    double e_omega = up(up(omega_error + up(2.0 * eps + up(eps * eps))) / down(one_minus * one_minus));
+    double e_omega = ffei_solid_angle_bound(eps, omega_error);
     bound->certified = 1;
     bound->tan_major = e_major;
     bound->tan_minor = e_minor;

@@ -235,7 +235,8 @@ static void to_world(const ffei_local_cone *lc, const double e1[3], const double
 static void observer_at_point(const double e1[3], const double e3[3], unsigned want,
                               ffe_cone *out)
 {
-    ffei_local_cone lc = {FFE_KIND_POINT, {0.0, 0.0, 1.0}, {1.0, 0.0, 0.0}, 0.0, 0.0, 0.0, 0.0};
+    ffei_local_cone lc = {FFE_KIND_POINT, {0.0, 0.0, 1.0}, {1.0, 0.0, 0.0}, 0.0, 0.0, 0.0, 0.0,
+                          {0, 0}, {0.0, 0.0}, {0.0, 0.0}, 0};
     double e2[3];
     vec3_cross(e3, e1, e2);
     to_world(&lc, e1, e2, e3, want, out);
@@ -317,6 +318,21 @@ int ffei_robust_local(const double center[3], const double axis_x_in[3], const d
                      double len_x, double len_y, unsigned want, ffe_cone *out,
                      ffei_local_problem *p, double roots[2])
 {
+    ffei_local_cone lc;
+    int has_local = ffei_robust_local_tol(center, axis_x_in, axis_y_in, len_x, len_y, want, 0.0,
+                                          out, p, &lc);
+    if (roots) {
+        roots[0] = has_local ? lc.mu1 : 0.0;
+        roots[1] = has_local ? lc.mu2 : 0.0;
+    }
+    return has_local;
+}
+
+int ffei_robust_local_tol(const double center[3], const double axis_x_in[3],
+                          const double axis_y_in[3], double len_x, double len_y, unsigned want,
+                          double tol_delta, ffe_cone *out, ffei_local_problem *p,
+                          ffei_local_cone *lc_out)
+{
     /* The axes are the frame that to_world maps through after it has begun
      * writing *out: copied first, so that out may overlap any input (the
      * center and the lengths are read before anything is written). */
@@ -359,14 +375,13 @@ int ffei_robust_local(const double center[3], const double axis_x_in[3], const d
     p->minor_positive = (len_x < len_y ? len_x : len_y) > 0.0;
     p->major_positive = vec3_max2(len_x, len_y) > 0.0;
     p->want = want;
+    p->tol_delta = tol_delta;
 
     ffei_local_cone lc;
     ffei_solve_local(p, &lc);
     to_world(&lc, e1, e2, e3, want, out);
-    if (roots) {
-        roots[0] = lc.mu1;
-        roots[1] = lc.mu2;
-    }
+    if (lc_out)
+        *lc_out = lc;
     return 1;
 }
 
@@ -508,6 +523,7 @@ ffe_status ffe_front_facing_conjugate(const double center[3], const double a[3],
         p.normal_side = 1.0; /* e3 = a x b / |a x b| */
     }
     p.want = FFE_WANT_ALL;
+    p.tol_delta = 0.0;
     ffei_local_cone lc;
     ffei_solve_local(&p, &lc);
     to_world(&lc, e1, e2, e3, FFE_WANT_ALL, out);

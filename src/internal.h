@@ -84,6 +84,10 @@ typedef struct ffei_local_problem {
     int major_positive; /* the larger one is > 0 as given: never a point (S-12b) */
     double normal_side; /* +1, or -1 if e3 is minus the given normal (the axes were swapped) */
     unsigned want; /* FFE_WANT_*: dir and major are computed only for DIR or AXES */
+    double tol_delta; /* 0: the default evaluation. > 0 (ffe_front_facing_tol only,
+                         src/tolerance.c): the relative half-width of the proved
+                         eigenvalue enclosures the solver may stop at, and the far
+                         field is tried earlier (proofs/certify.md, C-7, C-9) */
 } ffei_local_problem;
 
 /* The want bits for which the solver forms dir and major. */
@@ -96,6 +100,13 @@ typedef struct ffei_local_cone {
     double dir[3], major[3];
     double tan_major, tan_minor;
     double mu1, mu2; /* the secular roots when the generic iteration ran, else 0 */
+    /* tol_delta > 0 only: enclosed[k] = 1 if the solver proved lambda_lo[k] <=
+     * lambda_k* < lambda_hi[k] (k = 0: the larger eigenvalue mu1, 1: mu2; C-7);
+     * work counts the evaluations of the secular function (iteration steps and
+     * count tests), a deterministic measure of cost. Set to 0 otherwise. */
+    int enclosed[2];
+    double lambda_lo[2], lambda_hi[2];
+    unsigned work;
 } ffei_local_cone;
 
 /* The robust solver in the principal frame (proofs/secular.md). Defined in src/secular.c. */
@@ -149,6 +160,60 @@ FFEI_HIDDEN void ffei_certify_tangents(const ffei_local_problem *p, double t1, d
                                        const double roots[2], double omega_error,
                                        ffe_error_bound *bound);
 
+/* The data of the secular function in midpoint-radius form (proofs/certify.md,
+ * C-3): computed weights w_i = fl(c_i^2) and poles d_1 = fl(alpha1), d_2 =
+ * fl(alpha2) (d_3 = 0 exact) with absolute radii containing the exact values.
+ * Defined in src/certify.c. */
+typedef struct ffei_secular_data {
+    double w[3], w_rad[3], d[2], d_rad[2];
+} ffei_secular_data;
+
+/* Fills s from the scaled local problem (C-3). Defined in src/certify.c. */
+FFEI_HIDDEN void ffei_secular_data_init(const ffei_local_problem *p, ffei_secular_data *s);
+
+/* C-2 for one eigenvalue: which = 0 for lambda1 (the largest), 1 for lambda2;
+ * tests N(candidate (1 - delta)) and N(candidate (1 + delta)); 1 with the
+ * enclosure lo <= lambda* < hi if both counts are proved, else 0. *work (if
+ * not NULL) is incremented by the secular evaluations made. Defined in
+ * src/certify.c. */
+FFEI_HIDDEN int ffei_enclose_eigenvalue(const ffei_secular_data *s, double candidate, int which,
+                                        double delta, double *lo, double *hi, unsigned *work);
+
+/* C-2's test-point centres: the solver's roots if both are > 0 (roots may be
+ * NULL), else the eigenvalues implied by the tangents t1 >= t2 > 0 (S-3);
+ * 0 if they are not finite and positive. Defined in src/certify.c. */
+FFEI_HIDDEN int ffei_certificate_candidates(const ffei_local_problem *p, double t1, double t2,
+                                            const double roots[2], double candidate[2]);
+
+/* C-4: the relative bounds of the computed tangents t1 >= t2 from enclosures
+ * of lambda1 (lo[0], hi[0]) and lambda2 (lo[1], hi[1]); 1 if proved (the
+ * height's and lengths' enclosures exclude 0), else 0. Defined in src/certify.c. */
+FFEI_HIDDEN int ffei_tangent_bounds(const ffei_local_problem *p, double t1, double t2,
+                                    const double lo[2], const double hi[2], double *e_major,
+                                    double *e_minor);
+
+/* C-5 (with C-8: any eps < 1): the relative bound of the solid angle computed
+ * from tangents within eps by a kernel within omega_error, rounded up; +inf
+ * unless 0 <= eps < 1. Defined in src/certify.c. */
+FFEI_HIDDEN double ffei_solid_angle_bound(double eps, double omega_error);
+
+/* The robust path with the tolerance mode: ffei_robust_local with
+ * tol_delta (0 for the default evaluation, bit for bit) and the local result
+ * in *lc (its enclosures and work; lc may be NULL). Defined in src/ffe.c. */
+FFEI_HIDDEN int ffei_robust_local_tol(const double center[3], const double axis_x[3],
+                                      const double axis_y[3], double len_x, double len_y,
+                                      unsigned want, double tol_delta, ffe_cone *out,
+                                      ffei_local_problem *p, ffei_local_cone *lc);
+
+/* ffe_front_facing_tol with the work count (the evaluations of the secular
+ * function of every pass, C-7) added to *work if work is not NULL: the
+ * deterministic cost measure of the tests. Defined in src/tolerance.c. */
+FFEI_HIDDEN ffe_status ffei_front_facing_tol_work(const double center[3], const double axis_x[3],
+                                                  const double axis_y[3], double len_x,
+                                                  double len_y, unsigned want, double tol,
+                                                  ffe_cone *out, ffe_error_bound *bound,
+                                                  unsigned *work);
+
 /* The batch entry (src/batch.c, src/batch_simd.c). */
 
 /* Instruction sets of the batch kernel: SCALAR is the reference loop (one
@@ -172,6 +237,8 @@ typedef struct ffei_batch_job {
     double min_solid_angle;
     ffe_cone *out;
     ffe_status *item_status;
+    double tol;              /* 0: the default evaluation; else ffe_front_facing_tol's tol */
+    ffe_error_bound *bounds; /* tol > 0: the bound of each element (written with out[i]) */
 } ffei_batch_job;
 
 /* 1 if the ISA can run on this machine. Defined in src/batch_simd.c. */

@@ -708,6 +708,53 @@ static void solve_deflation_y(const ffei_local_problem *p, const double w[3], ff
     }
 }
 
+/* One root's step in the tolerance mode (proofs/certify.md, C-7): the
+ * iteration's own step, then, once its correction is at most
+ * FFE_TOL_CHECK_RATIO delta of the root, the proved enclosure of the new
+ * iterate at relative half-width delta (C-2); if it holds, the root is done
+ * there. The test points are only tested, so this stopping rule is sound
+ * whatever the iterate's accuracy: a poor iterate fails the test. */
+static void step_to_enclosure(const ffei_local_problem *p, const ffei_secular_data *s,
+                              const double pole_value[3], int which, secular_iteration *it,
+                              ffei_local_cone *out)
+{
+    double before = it->tau;
+    secular_step(it);
+    ++out->work;
+    double mu = pole_value[it->origin] + it->tau;
+    if (!it->done && !(fabs(it->tau - before) <= FFE_TOL_CHECK_RATIO * p->tol_delta * mu))
+        return;
+    if (ffei_enclose_eigenvalue(s, mu, which, p->tol_delta, &out->lambda_lo[which],
+                                &out->lambda_hi[which], &out->work)) {
+        out->enclosed[which] = 1;
+        it->done = 1;
+    }
+}
+
+/* The tolerance mode of solve_generic (C-7): the two iterations in lockstep,
+ * each stopped at its first proved enclosure of relative half-width
+ * tol_delta; the thin closed form of mu2 (S-12a) is tested once. A root not
+ * enclosed by the time the default rule stops it is left to the caller's
+ * certificate (src/tolerance.c). */
+static void iterate_to_enclosure(const ffei_local_problem *p, const double pole_value[3], int thin,
+                                 secular_iteration *i1, secular_iteration *i2,
+                                 ffei_local_cone *out)
+{
+    ffei_secular_data s;
+    ffei_secular_data_init(p, &s);
+    if (thin) {
+        double mu2 = p->alpha2 * ((p->z * p->z) / (p->y * p->y + p->z * p->z));
+        out->enclosed[1] = ffei_enclose_eigenvalue(&s, mu2, 1, p->tol_delta, &out->lambda_lo[1],
+                                                   &out->lambda_hi[1], &out->work);
+    }
+    while (!i1->done || !i2->done) {
+        if (!i1->done)
+            step_to_enclosure(p, &s, pole_value, 0, i1, out);
+        if (!i2->done)
+            step_to_enclosure(p, &s, pole_value, 1, i2, out);
+    }
+}
+
 /* Generic: x, y, z nonzero and alpha1 > alpha2 > 0. The two roots of the
  * secular equation (S-5, S-6) iterated in lockstep, or mu2 in closed form
  * for a thin ellipse (S-12a); mu3 from the determinant (S-3); the
@@ -730,13 +777,19 @@ static void solve_generic(const ffei_local_problem *p, const double w[3], ffei_l
         i2.done = 1;
     else
         secular_start(&pt, w, 2, 1, 0, &i2); /* mu2 in (0, alpha2) */
-    while (!i1.done || !i2.done) {
-        if (!i1.done)
-            secular_step(&i1);
-        if (!i2.done)
-            secular_step(&i2);
-    }
     double pole_value[3] = {a1, a2, 0.0};
+    if (p->tol_delta > 0.0) {
+        iterate_to_enclosure(p, pole_value, thin, &i1, &i2, out);
+    } else {
+        while (!i1.done || !i2.done) {
+            if (!i1.done)
+                secular_step(&i1);
+            if (!i2.done)
+                secular_step(&i2);
+        }
+        /* the evaluations made: each root's counted steps and its last one */
+        out->work = (unsigned)(i1.steps + 1) + (thin ? 0u : (unsigned)(i2.steps + 1));
+    }
     double mu1 = pole_value[i1.origin] + i1.tau;
     double mu2 = thin ? a2 * (w[2] / rho2) : pole_value[i2.origin] + i2.tau;
     out->mu1 = mu1;
@@ -833,9 +886,23 @@ void ffei_solve_local(const ffei_local_problem *p, ffei_local_cone *out)
         if (w[i] < FFE_NEGLIGIBLE_SQUARE)
             w[i] = 0.0;
     out->mu1 = out->mu2 = 0.0;
+    out->enclosed[0] = out->enclosed[1] = 0;
+    out->lambda_lo[0] = out->lambda_lo[1] = out->lambda_hi[0] = out->lambda_hi[1] = 0.0;
+    out->work = 0;
     local_case k = classify_local(p, w, 1);
     if (k == LOCAL_EXACT_DEFLATION && !solve_exact_deflation(p, out))
         k = classify_local(p, w, 0);
+    if (k == LOCAL_GENERIC && p->tol_delta > 0.0) {
+        /* the tolerance mode (proofs/certify.md, C-9): the far-field closed form
+         * as soon as S-11's eta = alpha1/(d^2 - alpha1) is at most
+         * FFE_TOL_FAR_FIELD_SHARE delta; its result is then proved (or
+         * redone) by the enclosure of src/tolerance.c */
+        double d2 = (p->x * p->x + p->y * p->y) + p->z * p->z;
+        if (p->alpha1 <= FFE_TOL_FAR_FIELD_SHARE * p->tol_delta * (d2 - p->alpha1)) {
+            k = LOCAL_FAR_FIELD;
+            out->work = 1;
+        }
+    }
     switch (k) {
     case LOCAL_POINT:           solve_point(p, out); break;
     case LOCAL_FAR_FIELD:       solve_far_field(p, out); break;

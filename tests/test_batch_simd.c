@@ -189,7 +189,7 @@ int main(int argc, char **argv)
               isa_names[isa], bad, configs);
         /* how many elements the kernel kept (want = ALL, no culling) */
         size_t left = 0, total = 0;
-        ffei_batch_job job = {c, vx, vy, lx, ly, FFE_WANT_ALL, 0.0, out, st};
+        ffei_batch_job job = {c, vx, vy, lx, ly, FFE_WANT_ALL, 0.0, out, st, 0.0, NULL};
         ffei_batch_range((ffei_batch_isa)isa, &job, 0, n, &left, &total);
         printf("  %s: %ld configurations (16 want x culling x threads 1,2,3,7) identical to the single "
                "calls; %zu of %zu lanes left the common path\n",
