@@ -1008,6 +1008,53 @@ def shipped_constant_checks():
           K["FFE_EXACT_MIN_BITS"] > 2 * 53 + 1 and K["FFE_EXACT_MAX_BITS_LIMIT"] == 2 ** 20)
 
 
+def tolerance_checks(k_omega=None, far_share=None):
+    """C-7, C-8, C-9 (proofs/certify.md): the tolerance entry's widths are tight
+    enough, C-5's bound holds for every eps < 1, and the far-field trial's
+    eigenvalues fall inside the enclosure. k_omega and far_share make the
+    statements wrong for the self-test."""
+    u = sp.Rational(1, 2 ** 53)
+    share = K.q("FFE_TOL_ENCLOSURE_SHARE")
+    min_delta = K.q("FFE_TOL_MIN_DELTA")
+    kernel = (6 * 16 + 50 * 4 + 60) * u if k_omega is None else k_omega  # agm_error(4), W-8
+    worst = 0
+    ok = True
+    k = 3
+    while sp.Rational(1, 2 ** k) >= 4 * min_delta:
+        tol = sp.Rational(1, 2 ** k)
+        delta = share * tol
+        # the tangent's interval has relative width (1 + delta)^(3/2) / (1 - delta)^(3/2) - 1
+        # <= 3 delta sqrt(1 + delta) / (1 - delta)^(3/2) <= 3 delta / (1 - delta)^2; the computed
+        # tangent at its centre is within half of it, plus 2^-48 for the data radii (C-3)
+        e = 3 * delta / (1 - delta) ** 2 / 2 + sp.Rational(1, 2 ** 48)
+        omega = (kernel + 2 * e + e ** 2) / (1 - e) ** 2
+        ok = ok and e <= tol / 2 and omega <= tol
+        worst = max(worst, omega / tol)
+        k += 1
+    check("C-7", "tol = 2^-3 .. 2^-%d, the computed tangent at its interval's centre: tangents within tol/2 and the solid angle's (K + 2e + e^2)/(1 - e)^2 "
+          "<= tol (worst %.3f tol) at delta = FFE_TOL_ENCLOSURE_SHARE tol = %s tol" % (k - 1, float(worst), share),
+          ok and k - 1 >= 40)
+    eps, kk = sp.symbols("eps K", nonnegative=True)
+    lhs = (kk + 2 * eps + eps ** 2) / (1 - eps) ** 2
+    rhs = 2 * eps + eps ** 2 + kk * (1 + eps) ** 2
+    diff = sp.factor(sp.together((lhs - rhs) * (1 - eps) ** 2))
+    # (lhs - rhs)(1 - eps)^2 = K (1 - (1 - eps^2)^2) + (2 eps + eps^2)(1 - (1 - eps)^2) >= 0 on [0, 1)
+    expected = kk * (1 - (1 - eps ** 2) ** 2) + (2 * eps + eps ** 2) * (1 - (1 - eps) ** 2)
+    check("C-8", "(K + 2 eps + eps^2)/(1 - eps)^2 - (2 eps + eps^2 + K (1 + eps)^2) = [K (1 - (1 - eps^2)^2) "
+          "+ (2 eps + eps^2)(1 - (1 - eps)^2)] / (1 - eps)^2 >= 0 for 0 <= eps < 1", sp.expand(diff - expected))
+    fs = K.q("FFE_TOL_FAR_FIELD_SHARE") if far_share is None else far_share
+    bad = 0
+    with mp.workdps(40):
+        for j in range(5, 60):
+            delta = mp.mpf(2) ** -j
+            e = mp.mpf("1.51") * mp.mpf(fs.p) / fs.q * delta
+            moved = (1 + e) ** 2 / (1 - e) ** (mp.mpf(4) / 3) - 1
+            bad += not moved < delta / 3
+    check("C-9", "far field: eta <= FFE_TOL_FAR_FIELD_SHARE delta = %s delta moves the implied eigenvalues by "
+          "(1 + 1.51 eta)^2/(1 - 1.51 eta)^(4/3) - 1 < delta/3 (delta = 2^-5 .. 2^-59)" % p2(fs), bad == 0,
+          tool="mpmath")
+
+
 GAPPA_FILES = ("secular.g", "bounds.g", "certify.g", "solid_angle.g", "eft.g", "ffe.g")
 
 # For the self-test: in each file, a replacement that makes a proved statement false
@@ -1086,7 +1133,7 @@ def coq_checks(tighten=False):
 CHECKS = (symbolic_checks, derivation_checks, circle_checks, deflation_scale_checks, rim_sign_checks, thin_checks,
           exact_truncation_checks,
           same_cone_checks, numeric_checks, bounds_checks,
-          far_field_checks, certify_checks, shipped_constant_checks, agm_rounding_checks,
+          far_field_checks, certify_checks, tolerance_checks, shipped_constant_checks, agm_rounding_checks,
           carlson_rounding_checks, rounding_count_checks, eft5_model_checks, gappa_checks, coq_checks)
 
 # For the self-test: changes of *shipped* values, each written into a copy of
@@ -1176,6 +1223,7 @@ def main():
         thin_checks(bound_factor=2)
         exact_truncation_checks(extra_bits=5)
         certify_checks(rule_shift=1, widen=2.0 ** -60, power=1)
+        tolerance_checks(k_omega=sp.Rational(1, 2 ** 40), far_share=sp.Rational(1, 2))
         agm_rounding_checks(claim=lambda n: (n * n + 5 * n + 10) * U + Fraction(1, 2 ** 56))
         carlson_rounding_checks(claim=lambda m: (10 * m + 20) * U + Fraction(1, 2 ** 58))
         rounding_count_checks(claimed=4)

@@ -236,7 +236,7 @@ static void observer_at_point(const double e1[3], const double e3[3], unsigned w
                               ffe_cone *out)
 {
     ffei_local_cone lc = {FFE_KIND_POINT, {0.0, 0.0, 1.0}, {1.0, 0.0, 0.0}, 0.0, 0.0, 0.0, 0.0,
-                          {0, 0}, {0.0, 0.0}, {0.0, 0.0}, 0};
+                          {0, 0}, {0.0, 0.0}, {0.0, 0.0}, 0, 0};
     double e2[3];
     vec3_cross(e3, e1, e2);
     to_world(&lc, e1, e2, e3, want, out);

@@ -103,10 +103,13 @@ typedef struct ffei_local_cone {
     /* tol_delta > 0 only: enclosed[k] = 1 if the solver proved lambda_lo[k] <=
      * lambda_k* < lambda_hi[k] (k = 0: the larger eigenvalue mu1, 1: mu2; C-7);
      * work counts the evaluations of the secular function (iteration steps and
-     * count tests), a deterministic measure of cost. Set to 0 otherwise. */
+     * count tests), a deterministic measure of cost; enclosed[k] = -1 if the
+     * solver's one test of that root failed. Set to 0 otherwise. */
     int enclosed[2];
     double lambda_lo[2], lambda_hi[2];
     unsigned work;
+    int shortcut; /* tol_delta > 0: the values are not the default evaluation's (a root
+                     stopped at its enclosure before the default rule, or the far field) */
 } ffei_local_cone;
 
 /* The robust solver in the principal frame (proofs/secular.md). Defined in src/secular.c. */

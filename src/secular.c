@@ -712,7 +712,8 @@ static void solve_deflation_y(const ffei_local_problem *p, const double w[3], ff
  * iteration's own step, then, once its correction is at most
  * FFE_TOL_CHECK_RATIO delta of the root, the proved enclosure of the new
  * iterate at relative half-width delta (C-2); if it holds, the root is done
- * there. The test points are only tested, so this stopping rule is sound
+ * there (enclosed[which] = 1), else the iteration runs on to the default rule
+ * (enclosed[which] = -1: not tested again). The test points are only tested, so this stopping rule is sound
  * whatever the iterate's accuracy: a poor iterate fails the test. */
 static void step_to_enclosure(const ffei_local_problem *p, const ffei_secular_data *s,
                               const double pole_value[3], int which, secular_iteration *it,
@@ -722,11 +723,16 @@ static void step_to_enclosure(const ffei_local_problem *p, const ffei_secular_da
     secular_step(it);
     ++out->work;
     double mu = pole_value[it->origin] + it->tau;
-    if (!it->done && !(fabs(it->tau - before) <= FFE_TOL_CHECK_RATIO * p->tol_delta * mu))
+    if (out->enclosed[which] < 0
+        || (!it->done && !(fabs(it->tau - before) <= FFE_TOL_CHECK_RATIO * p->tol_delta * mu)))
         return;
+    /* one test per root: a failed one (-1) is not repeated (the caller tries
+     * the final root at wider widths), so a failure costs at most two evaluations */
+    out->enclosed[which] = -1;
     if (ffei_enclose_eigenvalue(s, mu, which, p->tol_delta, &out->lambda_lo[which],
                                 &out->lambda_hi[which], &out->work)) {
         out->enclosed[which] = 1;
+        out->shortcut |= !it->done; /* stopped before the default rule would have */
         it->done = 1;
     }
 }
@@ -745,7 +751,7 @@ static void iterate_to_enclosure(const ffei_local_problem *p, const double pole_
     if (thin) {
         double mu2 = p->alpha2 * ((p->z * p->z) / (p->y * p->y + p->z * p->z));
         out->enclosed[1] = ffei_enclose_eigenvalue(&s, mu2, 1, p->tol_delta, &out->lambda_lo[1],
-                                                   &out->lambda_hi[1], &out->work);
+                                                   &out->lambda_hi[1], &out->work) ? 1 : -1;
     }
     while (!i1->done || !i2->done) {
         if (!i1->done)
@@ -889,6 +895,7 @@ void ffei_solve_local(const ffei_local_problem *p, ffei_local_cone *out)
     out->enclosed[0] = out->enclosed[1] = 0;
     out->lambda_lo[0] = out->lambda_lo[1] = out->lambda_hi[0] = out->lambda_hi[1] = 0.0;
     out->work = 0;
+    out->shortcut = 0;
     local_case k = classify_local(p, w, 1);
     if (k == LOCAL_EXACT_DEFLATION && !solve_exact_deflation(p, out))
         k = classify_local(p, w, 0);
@@ -901,6 +908,7 @@ void ffei_solve_local(const ffei_local_problem *p, ffei_local_cone *out)
         if (p->alpha1 <= FFE_TOL_FAR_FIELD_SHARE * p->tol_delta * (d2 - p->alpha1)) {
             k = LOCAL_FAR_FIELD;
             out->work = 1;
+            out->shortcut = 1;
         }
     }
     switch (k) {

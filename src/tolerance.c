@@ -40,14 +40,14 @@ static int enclose_both(const ffei_local_problem *p, const ffei_local_cone *lc, 
         lo[k] = lc->lambda_lo[k];
         hi[k] = lc->lambda_hi[k];
     }
-    if (lc->enclosed[0] && lc->enclosed[1])
+    if (lc->enclosed[0] == 1 && lc->enclosed[1] == 1)
         return 1;
     if (!ffei_certificate_candidates(p, t1, t2, roots, candidate))
         return 0;
     ffei_secular_data s;
     ffei_secular_data_init(p, &s);
     for (int k = 0; k < 2; ++k) {
-        if (lc->enclosed[k])
+        if (lc->enclosed[k] == 1)
             continue;
         int found = ffei_enclose_eigenvalue(&s, candidate[k], k, delta, &lo[k], &hi[k], work);
         for (size_t i = 0; !found && i < sizeof wider_widths / sizeof wider_widths[0]; ++i)
@@ -62,17 +62,20 @@ static int enclose_both(const ffei_local_problem *p, const ffei_local_cone *lc, 
 
 /* One pass: solve with the solver's half-width solver_delta (0: the default
  * evaluation), compute the solid angle if wanted, and prove the bound with
- * test half-width test_delta. Returns 1 if every selected bound is <= tol. */
+ * test half-width test_delta. Returns 2 if every selected bound is <= tol,
+ * 1 if they are proved but not all within tol, 0 if not proved; *shortcut = 1
+ * if the values are not the default evaluation's. */
 static int tol_pass(const double center[3], const double axis_x[3], const double axis_y[3],
                     double len_x, double len_y, unsigned want, double solver_delta,
                     double test_delta, double tol, ffe_cone *cone, ffe_error_bound *b,
-                    unsigned *work)
+                    unsigned *work, int *shortcut)
 {
     unsigned inner = (want | FFE_WANT_TANGENTS) & ~(unsigned)FFE_WANT_SOLID_ANGLE;
     ffei_local_problem p;
     ffei_local_cone lc;
     int has_local = ffei_robust_local_tol(center, axis_x, axis_y, len_x, len_y, inner,
                                           solver_delta, cone, &p, &lc);
+    *shortcut = has_local && lc.shortcut;
     if (has_local)
         *work += lc.work;
     double omega_error = INFINITY; /* set by the kernel for the finite cones (W-8) */
@@ -85,7 +88,7 @@ static int tol_pass(const double center[3], const double axis_x[3], const double
          * tangents and solid angle exactly 0 (S-12b) */
         b->certified = 1;
         b->tan_major = b->tan_minor = b->solid_angle = 0.0;
-        return 1;
+        return 2;
     }
     /* C-7: the finite cones off the plane, with both half-lengths positive as given */
     if (!has_local || !(cone->kind == FFE_KIND_GENERIC || cone->kind == FFE_KIND_CIRCULAR_CONE)
@@ -106,7 +109,7 @@ static int tol_pass(const double center[3], const double axis_x[3], const double
         ok = ok && b->solid_angle <= tol;
     }
     b->certified = ok;
-    return ok;
+    return ok ? 2 : 1;
 }
 
 ffe_status ffei_front_facing_tol_work(const double center[3], const double axis_x[3],
@@ -128,13 +131,18 @@ ffe_status ffei_front_facing_tol_work(const double center[3], const double axis_
     double test_delta = delta > FFE_TOL_MIN_DELTA ? delta : FFE_TOL_MIN_DELTA;
     ffe_cone cone;
     ffe_error_bound b;
-    int ok = 0;
+    int proved = 0, shortcut = 1;
     if (delta >= FFE_TOL_MIN_DELTA)
-        ok = tol_pass(center, axis_x, axis_y, len_x, len_y, want, delta, test_delta, tol, &cone,
-                      &b, work);
-    if (!ok) /* the default evaluation, proved at the same width */
+        proved = tol_pass(center, axis_x, axis_y, len_x, len_y, want, delta, test_delta, tol,
+                          &cone, &b, work, &shortcut);
+    /* the default evaluation, proved at the same width, when the first pass
+     * proved nothing (a proved bound above tol is kept: the default values,
+     * proved at the same width, would not do better), unless that pass already
+     * produced the default values (no root stopped early, no far field: the
+     * same steps in the same order), and so their proof */
+    if (proved == 0 && shortcut)
         (void)tol_pass(center, axis_x, axis_y, len_x, len_y, want, 0.0, test_delta, tol, &cone,
-                       &b, work);
+                       &b, work, &shortcut);
     /* every input was read: out may overlap them */
     out->kind = cone.kind;
     if (want & FFE_WANT_TANGENTS) {

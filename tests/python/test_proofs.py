@@ -28,6 +28,7 @@ NOT_MACHINE_CHECKED = {
     # (its truncation term is: exact_truncation_checks)
     "FFE_EXACT_RJ_ROUNDINGS_PER_STEP": "X-3, written",
     "FFE_EXACT_RJ_ROUNDINGS_BASE": "X-3, written",
+    "FFE_TOL_CHECK_RATIO": "tuning: when the tolerance mode tests an enclosure; a failed test only costs time (C-7)",
 }
 
 
