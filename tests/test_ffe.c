@@ -513,6 +513,135 @@ static void test_vec3(void)
           "vec3_norm2_in_range rescales out-of-range vectors");
 }
 
+
+/* ffe_front_facing_tol (proofs/certify.md, C-7..C-9): bad tol and want are
+ * refused; below tol = 2^-42 and on the kinds it does not bound the values
+ * are the default ones, bit for bit; on the families of bench/bench.c the
+ * bound is proved within tol from 2^-3 to 2^-30 (more than 99% down to 2^-40);
+ * the bound covers the distance to the default result (whose own error is
+ * near u: a sanity check, the oracle test is tests/python/test_tolerance.py);
+ * a looser tol costs at most 4 secular evaluations more than a tighter one
+ * (the deterministic work count: at most two failed tests per root, C-7); the
+ * batch equals the single call bit for bit on 1 and 3 threads. */
+static void test_tolerance(void)
+{
+    const double c[3] = {0.3, -0.4, 1.2};
+    ffe_cone o, d;
+    ffe_error_bound b;
+    const double bad[] = {NAN, 0x1p-53, 0x1.0000000000001p-3, 0.25, -0x1p-10, INFINITY, 0.0};
+    for (size_t k = 0; k < sizeof bad / sizeof bad[0]; ++k)
+        CHECK(ffe_front_facing_tol(c, EX, EY, 0.5, 0.2, FFE_WANT_ALL, bad[k], &o, &b)
+              == FFE_ERR_BAD_OPTION, "tol %g accepted", bad[k]);
+    CHECK(ffe_front_facing_tol(c, EX, EY, 0.5, 0.2, 16u, 0x1p-10, &o, &b) == FFE_ERR_BAD_OPTION, "want");
+    CHECK(ffe_front_facing_tol(c, EX, EY, 0.5, 0.2, FFE_WANT_ALL, 0x1p-10, &o, NULL)
+          == FFE_ERR_NULL_POINTER, "bound NULL");
+    CHECK(ffe_front_facing_tol(c, EX, EY, -0.5, 0.2, FFE_WANT_ALL, 0x1p-10, &o, &b)
+          == FFE_ERR_NEGATIVE_LENGTH, "input checks");
+    CHECK(ffe_front_facing_tol(c, EX, EY, 0.5, 0.2, FFE_WANT_ALL, FFE_TOL_MIN, &o, &b) == FFE_OK
+          && ffe_front_facing_tol(c, EX, EY, 0.5, 0.2, FFE_WANT_ALL, FFE_TOL_MAX, &o, &b) == FFE_OK,
+          "the ends of the range");
+    /* the point: exact zeros, bound 0 */
+    const double zero[3] = {0.0, 0.0, 0.0};
+    CHECK(ffe_front_facing_tol(c, EX, EY, 0.0, 0.0, FFE_WANT_ALL, 0x1p-10, &o, &b) == FFE_OK
+          && b.certified && b.tan_major == 0.0 && b.solid_angle == 0.0, "point");
+    CHECK(ffe_front_facing_tol(zero, EX, EY, 0.0, 0.0, FFE_WANT_ALL, 0x1p-10, &o, &b) == FFE_OK
+          && o.kind == FFE_KIND_POINT, "observer at a point");
+    /* in the plane: the default values, nothing proved */
+    const double outside[3] = {2.0, 0.0, 0.0};
+    CHECK(ffe_front_facing_tol(outside, EX, EY, 1.0, 0.5, FFE_WANT_ALL, 0x1p-10, &o, &b) == FFE_OK
+          && ffe_front_facing(outside, EX, EY, 1.0, 0.5, &d) == FFE_OK
+          && same_selected(&o, &d, FFE_WANT_ALL) && !b.certified && isinf(b.tan_major),
+          "edge_on: default values, certified = 0");
+    enum { N = 3000, NTOL = 6 };
+    static const int tol_exp[NTOL] = {3, 10, 20, 30, 40, 52};
+    int certified[NTOL] = {0}, within = 1, covers = 1, monotone = 1, identical = 1, unselected = 1;
+    static double cs[3 * N], vxs[3 * N], vys[3 * N], lxs[N], lys[N];
+    for (int i = 0; i < N; ++i) {
+        int family = i % 4; /* generic, far, thin, near-circle */
+        double vx[3], vy[3], cc[3];
+        random_frame(certify_uniform, vx, vy);
+        double scale = family == 1 ? pow(10.0, 1.0 + 12.0 * certify_uniform()) : 1.0;
+        for (int k = 0; k < 3; ++k)
+            cc[k] = (4.0 * certify_uniform() - 2.0) * scale;
+        double lx = 0.1 + certify_uniform();
+        double ly = family == 2 ? lx * pow(10.0, -12.0 * certify_uniform())
+                  : family == 3 ? lx * (1.0 - pow(10.0, -14.0 * certify_uniform()))
+                                : 0.1 + certify_uniform();
+        for (int k = 0; k < 3; ++k) {
+            cs[3 * i + k] = cc[k];
+            vxs[3 * i + k] = vx[k];
+            vys[3 * i + k] = vy[k];
+        }
+        lxs[i] = lx;
+        lys[i] = ly;
+        ffe_front_facing(cc, vx, vy, lx, ly, &d);
+        unsigned prev_work = 0;
+        for (int j = 0; j < NTOL; ++j) {
+            double tol = ldexp(1.0, -tol_exp[j]);
+            unsigned work = 0;
+            ffei_front_facing_tol_work(cc, vx, vy, lx, ly, FFE_WANT_ALL, tol, &o, &b, &work);
+            if (j > 0 && prev_work > work + 4)
+                monotone = 0;
+            prev_work = work;
+            if (tol_exp[j] > 42 && !same_selected(&o, &d, FFE_WANT_ALL))
+                identical = 0;
+            if (!b.certified)
+                continue;
+            ++certified[j];
+            if (!(b.tan_major <= tol && b.tan_minor <= tol && b.solid_angle <= tol))
+                within = 0;
+            /* the default result is within about u of the exact one */
+            if (fabs(o.tan_major - d.tan_major) > (b.tan_major + 0x1p-50) * d.tan_major
+                || fabs(o.tan_minor - d.tan_minor) > (b.tan_minor + 0x1p-50) * d.tan_minor
+                || fabs(o.solid_angle - d.solid_angle) > (b.solid_angle + 0x1p-48) * d.solid_angle)
+                covers = 0;
+        }
+        /* want: fields not selected are left untouched, the bound of the solid angle inf */
+        ffe_cone m;
+        memset(&m, 0x55, sizeof m);
+        ffe_cone m0 = m;
+        ffe_front_facing_tol(cc, vx, vy, lx, ly, FFE_WANT_TANGENTS, 0x1p-20, &m, &b);
+        if (memcmp(m.dir, m0.dir, sizeof m.dir) != 0 || memcmp(&m.solid_angle, &m0.solid_angle,
+                                                                   sizeof m.solid_angle) != 0
+            || !isinf(b.solid_angle))
+            unselected = 0;
+    }
+    for (int j = 0; j < NTOL; ++j) {
+        int need = tol_exp[j] <= 30 ? N : tol_exp[j] <= 40 ? N * 99 / 100 : 0;
+        CHECK(certified[j] >= need, "tol 2^-%d: certified %d of %d", tol_exp[j], certified[j], N);
+    }
+    CHECK(certified[NTOL - 1] == 0, "tol 2^-52 certified (impossible: K alone exceeds it)");
+    CHECK(within, "a certified bound above tol");
+    CHECK(covers, "a bound below the distance to the default result");
+    CHECK(monotone, "a looser tol cost more than 4 evaluations above a tighter one");
+    CHECK(identical, "below 2^-42 the values differ from ffe_front_facing's");
+    CHECK(unselected, "a field not selected was written");
+    /* the batch: bit for bit the single call, on 1 and 3 threads */
+    static ffe_cone bo[N];
+    static ffe_error_bound bb[N];
+    static ffe_status bs[N];
+    for (int threads = 1; threads <= 3; threads += 2) {
+        ffe_batch_options opt = {FFE_WANT_ALL, 0.0, threads};
+        CHECK(ffe_front_facing_batch_tol(N, cs, vxs, vys, lxs, lys, &opt, 0x1p-20, bo, bb, bs)
+              == FFE_OK, "batch status");
+        int same = 1;
+        for (int i = 0; i < N; ++i) {
+            ffe_front_facing_tol(cs + 3 * i, vxs + 3 * i, vys + 3 * i, lxs[i], lys[i], FFE_WANT_ALL,
+                                 0x1p-20, &o, &b);
+            if (bs[i] != FFE_OK || !same_selected(&o, &bo[i], FFE_WANT_ALL)
+                || b.certified != bb[i].certified || b.tan_major != bb[i].tan_major
+                || b.tan_minor != bb[i].tan_minor || b.solid_angle != bb[i].solid_angle)
+                same = 0;
+        }
+        CHECK(same, "batch_tol differs from the single call on %d threads", threads);
+    }
+    ffe_batch_options opt = {FFE_WANT_ALL, 0.0, 1};
+    CHECK(ffe_front_facing_batch_tol(N, cs, vxs, vys, lxs, lys, &opt, 0.0, bo, bb, bs)
+          == FFE_ERR_BAD_OPTION, "batch tol 0");
+    CHECK(ffe_front_facing_batch_tol(N, cs, vxs, vys, lxs, lys, &opt, 0x1p-20, bo, NULL, bs)
+          == FFE_ERR_NULL_POINTER, "batch bounds NULL");
+}
+
 int main(void)
 {
     test_closed_forms();
@@ -524,6 +653,7 @@ int main(void)
     test_bounds();
     test_batch();
     test_certify();
+    test_tolerance();
     test_vec3();
     printf("%d passed, %d failed\n", passed, failed);
     return failed != 0;
