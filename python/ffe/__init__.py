@@ -41,6 +41,8 @@ __all__ = [
     "ConeArrays",
     "KINDS",
     "WANT",
+    "TOL_MIN",
+    "TOL_MAX",
 ]
 
 Vec3 = Tuple[float, float, float]
@@ -286,8 +288,20 @@ def _ellipse_args(center, axis_x, axis_y, len_x, len_y):
     )
 
 
+TOL_MIN = 2.0 ** -52  # FFE_TOL_MIN, the range of tol= (ffe_front_facing_tol)
+TOL_MAX = 2.0 ** -3   # FFE_TOL_MAX
+
+
+def _tol(tol):
+    """tol= as a float in [TOL_MIN, TOL_MAX], else ValueError naming tol."""
+    v = _scalar("tol", tol)
+    if not TOL_MIN <= v <= TOL_MAX:
+        raise ValueError("tol: must be in [2^-52, 2^-3] (a relative tolerance), got %r" % (v,))
+    return v
+
+
 def front_facing(center, axis_x, axis_y, len_x, len_y, method="robust", want="all",
-                 tolerance=None) -> Cone:
+                 tolerance=None, tol=None) -> Cone:
     """Front-facing ellipse of the ellipse with center `center`, orthonormal
     axis directions axis_x, axis_y and half-lengths len_x, len_y >= 0.
 
@@ -299,6 +313,11 @@ def front_facing(center, axis_x, axis_y, len_x, len_y, method="robust", want="al
     baseline that is not robust (raises SeedBreakdown where it fails).
     want: "all" (default) or names of WANT ("tangents", "solid_angle", "dir",
     "axes"): only those are computed (robust method only); the others are None.
+    tol (robust method only): a relative tolerance in [2^-52, 2^-3]
+    (ffe_front_facing_tol): the cheapest evaluation proved within tol, as a
+    BoundedCone whose bounds are the ones proved for these values (certified:
+    every selected bound is <= tol; solid_angle_bound is inf when the solid
+    angle is not wanted; dir and the axes are not bounded).
     Bad input raises ValueError naming the field.
     """
     if not isinstance(method, str):
@@ -312,6 +331,19 @@ def front_facing(center, axis_x, axis_y, len_x, len_y, method="robust", want="al
         raise ValueError("tolerance: only for method='certified'")
     args = _ellipse_args(center, axis_x, axis_y, len_x, len_y)
     flags = _want_flags(want)
+    if tol is not None:
+        if method != "robust":
+            raise ValueError("tol: only for method='robust' (method='certified' takes tolerance=)")
+        tv = _tol(tol)
+        out = ffi.new("ffe_cone *")
+        bound = ffi.new("ffe_error_bound *")
+        st = lib.ffe_front_facing_tol(*args, flags, tv, out, bound)
+        if st != lib.FFE_OK:
+            _raise(st, _FIELDS_ELLIPSE, lib.ffe_check_ellipse, args)
+        base = _cone(out, flags)
+        return BoundedCone(**base.__dict__, certified=bool(bound.certified),
+                           tan_major_bound=bound.tan_major, tan_minor_bound=bound.tan_minor,
+                           solid_angle_bound=bound.solid_angle)
     out = ffi.new("ffe_cone *")
     if method == "robust":
         st = lib.ffe_front_facing_want(*args, flags, out)
@@ -385,6 +417,13 @@ _CONE_DTYPE = np.dtype({
                 ("kind", "dir", "major", "minor", "tan_major", "tan_minor", "solid_angle")],
     "itemsize": ffi.sizeof("ffe_cone"),
 })
+_BOUND_DTYPE = np.dtype({
+    "names": ["certified", "tan_major", "tan_minor", "solid_angle"],
+    "formats": [np.intc, np.float64, np.float64, np.float64],
+    "offsets": [ffi.offsetof("ffe_error_bound", f) for f in
+                ("certified", "tan_major", "tan_minor", "solid_angle")],
+    "itemsize": ffi.sizeof("ffe_error_bound"),
+})
 _STATUS_DTYPE = np.dtype(np.intc) if ffi.sizeof("ffe_status") == np.dtype(np.intc).itemsize \
     else np.dtype("i%d" % ffi.sizeof("ffe_status"))
 _FLOAT_FIELDS = ("dir", "major", "minor", "tan_major", "tan_minor", "solid_angle")
@@ -420,6 +459,12 @@ class ConeArrays:
     tan_major: Optional[np.ndarray]
     tan_minor: Optional[np.ndarray]
     solid_angle: Optional[np.ndarray]
+    # front_facing_many(..., tol=...) only (else None): the proved bounds, as
+    # BoundedCone's, bool (n,) and float64 (n,); NaN / False where status is not ok
+    certified: Optional[np.ndarray] = None
+    tan_major_bound: Optional[np.ndarray] = None
+    tan_minor_bound: Optional[np.ndarray] = None
+    solid_angle_bound: Optional[np.ndarray] = None
 
     @classmethod
     def empty(cls, n, want="all"):
@@ -558,7 +603,8 @@ def _check_out(out, n, wanted, inputs):
 
 
 def front_facing_many(centers, axes_x, axes_y, len_x, len_y, want="all",
-                      min_solid_angle=0.0, threads=1, errors="raise", out=None) -> ConeArrays:
+                      min_solid_angle=0.0, threads=1, errors="raise", out=None,
+                      tol=None) -> ConeArrays:
     """The robust path over arrays, in C calls of 2^15 x threads elements (no
     Python-level loop over elements; Ctrl-C interrupts between calls).
 
@@ -576,7 +622,10 @@ def front_facing_many(centers, axes_x, axes_y, len_x, len_y, want="all",
     an earlier result for the same n and want): status and kind int64 (n,),
     the wanted float fields float64 (n, 3) or (n,), writable, not overlapping
     the inputs; the results are identical to a call without out; it is
-    returned (with None for the fields not wanted).
+    returned (with None for the fields not wanted). tol: as in front_facing
+    (ffe_front_facing_batch_tol): each element at that tolerance, with the
+    proved bounds in the certified, tan_major_bound, tan_minor_bound and
+    solid_angle_bound arrays (fresh arrays, also with out=).
     """
     names = ("centers", "axes_x", "axes_y", "len_x", "len_y")
     arrays = _broadcast_inputs(names, (centers, axes_x, axes_y, len_x, len_y))
@@ -586,6 +635,7 @@ def front_facing_many(centers, axes_x, axes_y, len_x, len_y, want="all",
     if not msa >= 0.0:
         raise ValueError("min_solid_angle: must be >= 0, got %r" % (min_solid_angle,))
     nthreads = _threads(threads)
+    tv = None if tol is None else _tol(tol)
     if not isinstance(errors, str) or errors not in ("raise", "mark"):
         raise ValueError("errors: must be 'raise' or 'mark', got %s" % _brief(errors))
     wanted = _wanted(flags)
@@ -604,13 +654,23 @@ def front_facing_many(centers, axes_x, axes_y, len_x, len_y, want="all",
     opt = ffi.new("ffe_batch_options *", {"want": flags, "min_solid_angle": msa,
                                           "threads": nthreads})
     fields = [f for f, w in wanted.items() if w]
+    if tv is not None:
+        bounds = np.empty(m_max, dtype=_BOUND_DTYPE)
+        bounds_ptr = ffi.cast("ffe_error_bound *", ffi.from_buffer(bounds))
+        res["certified"] = np.zeros(n, dtype=bool)
+        for f in ("tan_major", "tan_minor", "solid_angle"):
+            res[f + "_bound"] = np.empty(n)
     n_bad, first_bad = 0, None
     for start in range(0, n, per_call):
         stop = min(n, start + per_call)
         m = stop - start
         chunk = [np.ascontiguousarray(a[start:stop], dtype=np.float64) for a in arrays]
         ptrs = [ffi.cast("const double *", ffi.from_buffer(a)) for a in chunk]
-        st = lib.ffe_front_facing_batch(m, *ptrs, opt, cones_ptr, status_ptr)
+        if tv is None:
+            st = lib.ffe_front_facing_batch(m, *ptrs, opt, cones_ptr, status_ptr)
+        else:
+            st = lib.ffe_front_facing_batch_tol(m, *ptrs, opt, tv, cones_ptr, bounds_ptr,
+                                                status_ptr)
         if st != lib.FFE_OK:  # the arguments were checked above
             raise ValueError("front_facing_many: %s" % _message(st))
         s = status[:m]
@@ -633,6 +693,13 @@ def front_facing_many(centers, axes_x, axes_y, len_x, len_y, want="all",
         res["kind"][start:stop] = c["kind"]
         for f in fields:
             res[f][start:stop] = c[f]
+        if tv is not None:
+            bd = bounds[:m]
+            res["certified"][start:stop] = (bd["certified"] != 0) & ~not_ok
+            for f in ("tan_major", "tan_minor", "solid_angle"):
+                col = bd[f].copy()
+                col[not_ok] = np.nan
+                res[f + "_bound"][start:stop] = col
     if errors == "raise" and first_bad is not None:
         i = first_bad
         args = [[float(t) for t in arrays[k][i]] for k in range(3)] + \
