@@ -11,7 +11,8 @@ import numpy.typing as npt
 __version__: str
 __all__ = ["Cone", "BoundedCone", "SeedBreakdown", "front_facing_bounded", "front_facing",
            "front_facing_conjugate", "solid_angle", "cone_solid_angle", "solid_angle_bounds",
-           "front_facing_many", "solid_angle_many", "status_message", "CULLED", "ConeArrays", "KINDS", "WANT"]
+           "front_facing_many", "solid_angle_many", "status_message", "CULLED", "ConeArrays", "KINDS", "WANT",
+           "TOL_MIN", "TOL_MAX"]
 
 ffi: Any
 lib: Any
