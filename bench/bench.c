@@ -193,6 +193,24 @@ static ffe_status bounds_only(const double *c, const double *x, const double *y,
     return ffe_solid_angle_bounds(c, x, y, a, b, &o->tan_minor, &o->solid_angle);
 }
 
+/* The tolerance entry (issue 19), full result, at tol = 2^-k: the points of
+ * the time-against-tolerance curve (bench/report.py). */
+#define TOL_METHOD(k)                                                                        \
+    static ffe_status tol_##k(const double *c, const double *x, const double *y, double a,  \
+                              double b, ffe_cone *o)                                         \
+    {                                                                                        \
+        ffe_error_bound bound;                                                               \
+        ffe_status st = ffe_front_facing_tol(c, x, y, a, b, FFE_WANT_ALL, 0x1p-##k, o, &bound); \
+        o->solid_angle += 0.0 * bound.solid_angle; /* consumed */                            \
+        return st;                                                                           \
+    }
+TOL_METHOD(3)
+TOL_METHOD(10)
+TOL_METHOD(20)
+TOL_METHOD(30)
+TOL_METHOD(40)
+TOL_METHOD(52)
+
 /* Methods timed per call; the batch rows are timed separately. "sample"
  * marks those whose outputs go to the error sample. */
 static const struct {
@@ -217,6 +235,12 @@ static const struct {
     {"tight_ltc_tangents_dir", bench_tight_ltc_tangents_dir, 1},
     {"tight_ltc_full", bench_tight_ltc_full, 1},
     {"exact", exact_path, 1},
+    {"tol_3", tol_3, 1},
+    {"tol_10", tol_10, 1},
+    {"tol_20", tol_20, 1},
+    {"tol_30", tol_30, 1},
+    {"tol_40", tol_40, 1},
+    {"tol_52", tol_52, 1},
 };
 /* the exact path is timed on the first EXACT_TIMED inputs only (about a
  * millisecond each), the certified path (which falls back to it) on the

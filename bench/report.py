@@ -45,8 +45,11 @@ SCENES = ["generic", "far", "near_edge_on", "disks", "near_circles", "thin"]
 SAMPLED_FULL = ["robust", "certified", "seed_analytic", "seed_jacobi", "seed_dsyevr", "ltc_blinn_guarded",
                 "tight_published_full", "tight_ltc_full", "exact"]
 SAMPLED_TD = ["robust_tangents_dir", "tight_published_tangents_dir", "tight_ltc_tangents_dir"]
-SAMPLED = SAMPLED_FULL + SAMPLED_TD
-OUTPUTS = {m: "full" for m in SAMPLED_FULL}
+# the tolerance entry (issue 19) at tol = 2^-k, full result: a curve per scene on the plot
+TOL_EXPONENTS = [3, 10, 20, 30, 40, 52]
+TOL_FULL = ["tol_%d" % k for k in TOL_EXPONENTS]
+SAMPLED = SAMPLED_FULL + SAMPLED_TD + TOL_FULL
+OUTPUTS = {m: "full" for m in SAMPLED_FULL + TOL_FULL}
 OUTPUTS.update({m: "tangents_dir" for m in SAMPLED_TD})
 OUTPUT_INDICES = {"full": [0, 1, 2], "tangents_dir": [0, 1]}
 # the outputs that must be finite for a result to count (sample fields: 0, 1
@@ -84,6 +87,7 @@ LABELS = {
     "control_1_thread": "control loop, 1 thread",
     "control_2_threads": "control loop, 2 threads",
 }
+LABELS.update({"tol_%d" % k: "ffe_front_facing_tol, tol = 2^-%d, full result" % k for k in TOL_EXPONENTS})
 
 
 def read_timing(path):
@@ -212,6 +216,7 @@ def plot(results, path):
     def _ns(v, _):
         return "%g ns" % v if v < 1e3 else ("%g µs" % (v / 1e3) if v < 1e6 else "%g ms" % (v / 1e6))
 
+    eindex = {(r["method"], r["scene"]): r for r in results["errors"]}
     fig, axes = plt.subplots(1, 2, figsize=(15, 6.8), gridspec_kw={"width_ratios": [1.6, 1.0]})
     for ax, oset, methods in ((axes[0], "full", SAMPLED_FULL), (axes[1], "tangents_dir", SAMPLED_TD)):
         ts = []
@@ -230,6 +235,15 @@ def plot(results, path):
                     markerfacecolor="none", markersize=6, linestyle="none")
             ax.plot([t, t], [max(r["median_ulp"], 0.3), max(r["max_ulp"], 0.3)], color=SCENE_COLORS[sc],
                     linewidth=0.5, alpha=0.6)
+        if oset == "full":
+            # the tolerance entry: time against its worst error, tol = 2^-3 .. 2^-52, per scene
+            for sc in SCENES:
+                pts = [(eindex[(m, sc)]["median_ns"], max(eindex[(m, sc)]["max_ulp"], 0.3))
+                       for m in TOL_FULL if (m, sc) in eindex]
+                if pts:
+                    ax.plot([p[0] for p in pts], [p[1] for p in pts], color=SCENE_COLORS[sc],
+                            linewidth=1.2, marker=".", markersize=5, alpha=0.9)
+                    ts += [p[0] for p in pts]
         ax.set_xscale("log")
         ax.set_yscale("log")
         lo, hi = min(ts), max(ts)
@@ -250,6 +264,9 @@ def plot(results, path):
                       "tangents_dir": "tangents + dir (errors: tangents)"}[oset], fontsize=10)
         handles = [Line2D([], [], marker=MARKERS[m], color="black", linestyle="none", label=LABELS[m])
                    for m in methods]
+        if oset == "full":
+            handles.append(Line2D([], [], marker=".", color="black", linestyle="-",
+                                  label="ffe_front_facing_tol, tol = 2^-3 .. 2^-52 (curve)"))
         ax.legend(handles=handles, fontsize=7.5, loc="center right" if oset == "tangents_dir" else "upper right",
                   bbox_to_anchor=None if oset == "tangents_dir" else (1.0, 0.93), framealpha=0.9,
                   title="marker: method", title_fontsize=8)
@@ -362,6 +379,8 @@ def main():
         "near_edge_on_over_generic": round_ratio([float(p[3]) for p in pairs], [float(p[1]) for p in pairs]),
     }
     for s in SCENES:
+        for m in TOL_FULL:
+            rr["%s_over_robust_%s" % (m, s)] = ratio((m, s), ("robust", s))
         rr["batch1_over_single_" + s] = ratio(("batch_1_thread", s), ("robust", s))
         rr["batch2_over_batch1_" + s] = ratio(("batch_2_threads", s), ("batch_1_thread", s))
         rr["threads_control_speedup_" + s] = ratio(("control_1_thread", s), ("control_2_threads", s))
@@ -409,6 +428,11 @@ def main():
         target("threads_control_speedup", control, 1.9, ">=",
                "control loop (fixed scalar work per element), 1 thread / 2 threads, in the generic rounds: "
                "the parallelism the machine gave (the condition of batch2_over_batch1_generic)"),
+        # issue 19 (accuracy on demand): the tolerance entry's full result / the default one
+        target("tol_10_over_robust_generic", rr["tol_10_over_robust_generic"], 0.4, "<=",
+               "ffe_front_facing_tol at tol = 2^-10, full result / ffe_front_facing, generic"),
+        target("tol_20_over_robust_generic", rr["tol_20_over_robust_generic"], 0.6, "<=",
+               "ffe_front_facing_tol at tol = 2^-20, full result / ffe_front_facing, generic"),
         # the earlier benchmark issue's targets
         target("robust_over_seed_generic", rr["robust_over_seed_generic"], 1.0, "<=",
                "robust full result / the library's guarded published-method seed, generic"),
@@ -492,7 +516,7 @@ def write_markdown(results, tindex, rounds, path):
     L.append("")
     extra = ["robust", "robust_tangents", "robust_tangents_solid_angle", "robust_tangents_dir",
              "robust_tangents_solid_angle_dir", "bounds_only", "bounded", "certified",
-             "batch_1_thread", "batch_2_threads"]
+             "batch_1_thread", "batch_2_threads"] + TOL_FULL
     L.append("| method | " + " | ".join(s.replace("_", " ") for s in SCENES) + " |")
     L.append("|---|" + "---|" * len(SCENES))
     for m in extra:

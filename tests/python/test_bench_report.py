@@ -28,6 +28,9 @@ REQUIRED = {
     "batch1_over_single_disks": ("<=", 0.5),
     "batch2_over_batch1_generic": ("<=", 0.55),
     "threads_control_speedup": (">=", 1.9),
+    # issue 19
+    "tol_10_over_robust_generic": ("<=", 0.4),
+    "tol_20_over_robust_generic": ("<=", 0.6),
     # the earlier benchmark issue
     "robust_over_seed_generic": ("<=", 1.0),
     "certified_over_robust_generic": ("<=", 1.5),
