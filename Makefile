@@ -35,7 +35,7 @@ SRC := src/ffe.c src/secular.c src/solid_angle.c src/seed.c src/bounds.c src/bat
 OBJ := $(SRC:src/%.c=build/obj/%.o)
 PIC_OBJ := $(SRC:src/%.c=build/pic/%.o)
 
-.PHONY: .deps-exact all lib python setup demo proofs test test-c test-python test-example test-thorough \
+.PHONY: .deps-exact all lib python setup demo proofs test test-c test-python test-example test-thorough bench-room \
         accuracy bench bench-batch bench-quick report stress coverage sanitize sanitize-python tsan fuzz fuzz-exact fuzz-regressions install uninstall clean help
 
 all: lib python
@@ -205,6 +205,17 @@ bench-batch: build/bench/bench_batch
 	./build/bench/bench_batch $(BENCH_BATCH_N) $(BENCH_BATCH_ROUNDS)
 
 # A small run of the same pipeline (a smoke test, not for figures).
+# The room scene at tol = 1e-3 against the LTC baselines (issue 19; examples/room.json).
+build/bench/bench_room: bench/bench_room.c bench/baselines.c bench/baselines.h $(SRC) src/internal.h src/ffe_constants.h include/ffe.h
+	@mkdir -p build/bench
+	bash scripts/setup-bench.sh
+	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Isrc -Ibench bench/bench_room.c bench/baselines.c $(SRC) \
+	    -llapacke -lm -pthread -o $@
+
+bench-room: build/bench/bench_room
+	$(PYTHON) bench/room_pairs.py examples/room.json build/bench/room-pairs.bin
+	./build/bench/bench_room build/bench/room-pairs.bin 7
+
 bench-quick: setup build/bench/bench_ffe
 	@mkdir -p build/bench-quick
 	./build/bench/bench_ffe build/bench-quick 2000 3
