@@ -105,7 +105,7 @@
 
 /* ---- the tolerance option (src/tolerance.c, src/secular.c) ---- */
 
-#define FFE_TOL_ENCLOSURE_SHARE 0x1p-2 /* proofs/certify.md C-7: the tol entry encloses each eigenvalue in [mu (1 - delta), mu (1 + delta)], delta = tol/4: the tangents' bound is then at most (1 + delta)^(3/2) / (1 - delta)^(3/2) - 1 + 2^-40 < 0.77 tol and the solid angle's 2 e + e^2 + K below tol for every tol in [2^-42, 2^-3] (exact rationals; C-2 holds for any delta, so this is tightness, not soundness). */
+#define FFE_TOL_ENCLOSURE_SHARE 0x1p-2 /* proofs/certify.md C-7: the tol entry encloses each eigenvalue in [mu (1 - delta), mu (1 + delta)], delta = tol/4: with the computed tangent at its interval's centre the tangents' bound is at most 3 delta / (2 (1 - delta)^2) + 2^-48 <= tol/2 and the solid angle's (K + 2 e + e^2)/(1 - e)^2 <= tol for K = agm_error(4), every tol = 2^-3 .. 2^-42 (exact rationals; C-2 holds for any delta: tightness, not soundness). */
 #define FFE_TOL_MIN_DELTA 0x1p-44 /* proofs/certify.md C-7: below this half-width (tol < 2^-42) the tol entry runs only the default evaluation, proved at half-width 2^-44: the solid angle's bound K + 2 eps + eps^2, with the kernel's K up to about 2^-45 (W-8), cannot be proved within tol below about 2^-42. */
 #define FFE_TOL_FAR_FIELD_SHARE 0x1p-4 /* proofs/certify.md C-9: the far-field closed form is tried when eta = alpha1/(d^2 - alpha1) <= delta/16 (S-11: the implied eigenvalues within about 5 eta < delta/3); tuning: the enclosure proves the result or the full evaluation runs. */
 #define FFE_TOL_CHECK_RATIO 0x1p-1 /* proofs/certify.md C-7: the secular iteration tests an enclosure once its last correction is at most delta/2 of the root; tuning: a failed test only costs time. */
