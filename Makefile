@@ -31,7 +31,7 @@ FFE_SO_LDFLAGS := -Wl,--version-script=ffe.map
 # transformations and the error bounds in proofs/ assume it). No -ffast-math.
 CFLAGS ?= -O2 -g
 FFE_CFLAGS := -std=c99 -Wall -Wextra -Wpedantic -ffp-contract=off -fvisibility=hidden -Iinclude
-SRC := src/ffe.c src/secular.c src/solid_angle.c src/seed.c src/bounds.c src/batch.c src/batch_simd.c src/certify.c src/tolerance.c
+SRC := src/ffe.c src/secular.c src/solid_angle.c src/seed.c src/bounds.c src/batch.c src/batch_simd.c src/certify.c src/tolerance.c src/sample.c
 OBJ := $(SRC:src/%.c=build/obj/%.o)
 PIC_OBJ := $(SRC:src/%.c=build/pic/%.o)
 

@@ -64,8 +64,14 @@ typedef enum ffe_status {
     FFE_ERR_BAD_OPTION = 10,       /* want has bits outside FFE_WANT_ALL, or a batch option is out of range */
     FFE_CULLED = 11,               /* not an error, batch item status only: skipped because its solid angle
                                       is provably below options.min_solid_angle; the item is not written */
-    FFE_ERR_EXACT_LIMIT = 12       /* exact path only (ffe_exact.h): the roundings were not decided within
+    FFE_ERR_EXACT_LIMIT = 12,      /* exact path only (ffe_exact.h): the roundings were not decided within
                                       the precision limit, or the exact numbers exceed the size limit */
+    FFE_ERR_SAMPLE_RANGE = 13,     /* sampling: a coordinate u is NaN or outside [0, 1) */
+    FFE_ERR_ZERO_SOLID_ANGLE = 14, /* sampling: the cone's kind has solid angle 0 (edge_on, segment, point) */
+    FFE_ERR_BAD_CONE = 15,         /* sampling: the ffe_cone's fields are invalid (unknown kind, vectors not
+                                      finite / unit / orthogonal, tangents not 0 < tan_minor <= tan_major
+                                      <= 2^250, circular with unequal tangents) */
+    FFE_ERR_OUTSIDE_CONE = 16      /* sampling (inverse): the direction is zero, not finite, or not in the cone */
 } ffe_status;
 
 /* Output selection (ffe_front_facing_want, ffe_front_facing_batch): any
@@ -232,6 +238,76 @@ FFE_API ffe_status ffe_cone_solid_angle(double tan_major, double tan_minor, doub
 FFE_API ffe_status ffe_front_facing_seed(const double center[3], const double axis_x[3],
                                  const double axis_y[3], double len_x, double len_y,
                                  ffe_cone *out);
+
+/*
+ * Sampling directions uniformly in the cone's solid angle (proofs/sampling.md).
+ *
+ * ffe_sampler_init sets up, once per cone, an area-preserving map from the
+ * unit square [0,1)^2 onto the directions inside the cone: a uniform (u1, u2)
+ * gives a direction of density 1/solid_angle (up to rounding), and
+ * ffe_sample_inverse maps a direction back to its (u1, u2) (for multiple
+ * importance sampling and QMC). Degenerate kinds:
+ *   generic:         the strip map (SA-2..SA-5): u1 picks the slab between
+ *                    half-planes through the minor axis (major coordinate
+ *                    increasing with u1), u2 the position across it (minor
+ *                    coordinate increasing with u2); u1 is found by a
+ *                    safeguarded Newton iteration on an incomplete Carlson R_J;
+ *   circular_cone:   the polar map in closed form (SA-8): azimuth 2 pi u1 from
+ *                    major toward minor, 1 - cos(theta) = u2 (1 - cos(half-angle));
+ *   observer_inside: the hemisphere around dir (SA-9), the limit of the strip
+ *                    map as both tangents grow;
+ *   observer_on_rim: the lune |minor coordinate| <= dir coordinate, solid
+ *                    angle pi (SA-9), the strip map's limit tan_major -> inf,
+ *                    tan_minor = 1; the cone's tangents are not read;
+ *   edge_on, segment, point: FFE_ERR_ZERO_SOLID_ANGLE (nothing to sample).
+ * The map changes between kinds (a cone within rounding of circular but of
+ * kind generic uses the strip map). The sampler holds no pointer; it may be
+ * copied and shared between threads (read only after init).
+ */
+typedef struct ffe_sampler {
+    ffe_kind kind;        /* the cone's kind */
+    int map;              /* 0 strip (generic), 1 polar (circular), 2 hemisphere, 3 lune */
+    double dir[3], major[3], minor[3]; /* the cone's frame, copied */
+    double tan_major;     /* a; for the hemisphere and the lune as given (not used) */
+    double tan_minor;     /* b */
+    double solid_angle;   /* Omega of the map's image: the pdf of a sample is 1/solid_angle */
+    double alpha, beta;   /* 1 + a^2, 1 + b^2 (strip map) */
+    double rj_center;     /* R_J(0, alpha, beta, 1): half the cone's measure is (2/3) a b rj_center */
+    double rj_center_error; /* the written relative rounding bound of rj_center (W-8) */
+    double edge_angle;    /* atan(a): the slab angle of the cone's edge (strip map) */
+    double cap_height;    /* circular: 1 - 1/sqrt(1 + a^2), written cancellation-free (SA-8) */
+} ffe_sampler;
+
+/* Validates the cone (FFE_ERR_BAD_CONE, FFE_ERR_ZERO_SOLID_ANGLE,
+ * FFE_ERR_NULL_POINTER) and fills the sampler. The frame vectors must be unit
+ * and orthogonal within FFE_AXIS_TOLERANCE (as ffe_front_facing returns
+ * them). No allocation; about one R_J evaluation. */
+FFE_API ffe_status ffe_sampler_init(const ffe_cone *cone, ffe_sampler *sampler);
+
+/* The direction (unit 3-vector, world frame) of (u1, u2) in [0,1)^2;
+ * FFE_ERR_SAMPLE_RANGE (nothing written) for u outside. dir may not alias
+ * the sampler. */
+FFE_API ffe_status ffe_sample(const ffe_sampler *sampler, double u1, double u2, double dir[3]);
+
+/* The inverse map: the (u1, u2) in [0,1)^2 of a direction in the cone (any
+ * nonzero finite length: it is normalized). A direction within rounding
+ * outside the cone (FFE_SAMPLE_INSIDE_SLACK of proofs/sampling.md SA-7: 2^-50
+ * relative to the cone's size plus 2^-50 absolute) is accepted and mapped to
+ * the boundary; beyond it, FFE_ERR_OUTSIDE_CONE (nothing written). */
+FFE_API ffe_status ffe_sample_inverse(const ffe_sampler *sampler, const double dir[3], double u[2]);
+
+/* n samples of one cone: u holds 2n doubles (u1, u2 of sample i at 2i), dirs
+ * receives 3n. Every u is checked first: if one is outside [0,1), returns
+ * FFE_ERR_SAMPLE_RANGE and writes nothing. dirs may not overlap u. Each
+ * direction is identical, bit for bit, to ffe_sample's. */
+FFE_API ffe_status ffe_sample_batch(const ffe_sampler *sampler, size_t n, const double *u, double *dirs);
+
+/* n inverses: dirs holds 3n doubles, u receives 2n; item_status[i] is
+ * ffe_sample_inverse's status for direction i (u[2i], u[2i+1] are written
+ * only for FFE_OK), one bad direction does not affect the others. Returns
+ * FFE_OK or FFE_ERR_NULL_POINTER. */
+FFE_API ffe_status ffe_sample_inverse_batch(const ffe_sampler *sampler, size_t n, const double *dirs,
+                                            double *u, ffe_status *item_status);
 
 /* Input checks used by every entry, exposed so callers (and the Python
  * binding) can name the offending argument: on error *bad_argument is its

@@ -110,4 +110,13 @@
 #define FFE_TOL_FAR_FIELD_SHARE 0x1p-4 /* proofs/certify.md C-9: the far-field closed form is tried when eta = alpha1/(d^2 - alpha1) <= delta/16 (S-11: the implied eigenvalues within about 5 eta < delta/3); tuning: the enclosure proves the result or the full evaluation runs. */
 #define FFE_TOL_CHECK_RATIO 0x1p-1 /* proofs/certify.md C-7: the secular iteration tests an enclosure once its last correction is at most delta/2 of the root; tuning: a failed test only costs time. */
 
+/* ---- sampling (src/sample.c) ---- */
+
+#define FFE_SAMPLE_MAX_TANGENT 0x1p+250 /* proofs/sampling.md SA-3: tan_major <= 2^250 keeps a^2, a^2 b^2 and the shifted R_J arguments finite (a^2 b^2 <= 2^1000). */
+#define FFE_SAMPLE_MIN_TANGENT 0x1p-960 /* proofs/sampling.md SA-3: tan_major >= 2^-960 keeps 1/a and the slope 3/(a R_J) finite and a normal (tan_minor may be smaller: it enters only through b^2 and b cos chi). */
+#define FFE_SAMPLE_MAX_STEPS 100 /* proofs/sampling.md SA-5: the Newton-bisection loop's bound; a bracket of width <= pi/2 halved 100 times is below an ulp of any slab angle above 2^-48 pi, and Newton steps inside it only shrink it faster. */
+#define FFE_SAMPLE_TAIL_ROUNDINGS 16 /* proofs/sampling.md SA-6: the roundings of omega, the shifted arguments and the quotient, in units of u, with the sensitivity |omega T'(omega)/T| <= 3/2 (sympy): the tail's noise is (carlson_error(m) + carlson_error(m0) + 16 u) T. */
+#define FFE_SAMPLE_STEP_RATIO 0x1p-52 /* proofs/sampling.md SA-5: the iteration stops once a Newton step moves the slab angle by at most 2^-52 of itself (one ulp): the residual is then at the evaluation's noise. */
+#define FFE_SAMPLE_INSIDE_SLACK 0x1p-50 /* proofs/sampling.md SA-7: the inverse accepts a direction whose normalized radius exceeds 1 by at most 2^-50 (1 + (1 + X^2 + y^2)/b): the rounding of a sample's unit vector (4 u per component) and of its frame, with margin. */
+
 #endif /* FFE_CONSTANTS_H */

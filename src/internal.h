@@ -124,6 +124,13 @@ FFEI_HIDDEN double ffei_rim_measure(double l1, double l2, double x, double y, do
  * to fl(2 pi). Defined in src/solid_angle.c (used by ffe_cone_solid_angle). */
 FFEI_HIDDEN double ffei_cone_omega(double tan_major, double tan_minor);
 
+/* Carlson's R_J(x, y, z, p) by duplication (x, y, z >= 0, at most one zero,
+ * p > 0), with delta = (p - x)(p - y)(p - z) supplied by the caller, formed
+ * without cancellation; *steps (may be NULL) is the number of duplication
+ * steps. The solid angle calls it with x = 0 (W-3); the sampler with the
+ * shifted arguments of proofs/sampling.md SA-3. Defined in src/solid_angle.c. */
+FFEI_HIDDEN double ffei_carlson_rj(double x, double y, double z, double p, double delta, int *steps);
+
 /* The solid angle the robust path reports for a result of the given kind:
  * ffei_cone_omega's value for the finite cones, with the written rounding
  * bound of its branch (W-8) in *rel_error (rel_error may be NULL; it is set

@@ -39,9 +39,8 @@ static double carlson_rc1(double t)
  */
 static const double rj_deviation_bound = FFE_RJ_DEVIATION_BOUND;
 
-static double carlson_rj0(double y, double z, double p, double delta, int *steps)
+double ffei_carlson_rj(double x, double y, double z, double p, double delta, int *steps)
 {
-    double x = 0.0;
     double a0 = (x + y + z + 2.0 * p) / 5.0;
     double a = a0;
     double dev = fmax(fmax(fabs(a0 - x), fabs(a0 - y)), fmax(fabs(a0 - z), fabs(a0 - p)));
@@ -227,7 +226,7 @@ static double cone_omega_unclamped(double A, double B, double *rel_error)
         /* not converged within the loop's bound: no written bound, use Carlson */
     }
     /* delta = (p - y)(p - z) with p = 1: (-B^2)(-A^2), formed without cancellation. */
-    double rj = carlson_rj0(1.0 + B * B, 1.0 + A * A, 1.0, (A * A) * (B * B), &steps);
+    double rj = ffei_carlson_rj(0.0, 1.0 + B * B, 1.0 + A * A, 1.0, (A * A) * (B * B), &steps);
     *rel_error = carlson_error(steps);
     return (4.0 / 3.0) * A * B * rj;
 }

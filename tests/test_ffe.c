@@ -642,6 +642,93 @@ static void test_tolerance(void)
           == FFE_ERR_NULL_POINTER, "batch bounds NULL");
 }
 
+/* ---- sampling (src/sample.c, proofs/sampling.md) ---- */
+
+static double sample_lcg_state = 0.0;
+static double sample_uniform(void)
+{
+    /* a fixed sequence in [0, 1): the golden-ratio Weyl sequence */
+    sample_lcg_state += 0.6180339887498949;
+    sample_lcg_state -= floor(sample_lcg_state);
+    return sample_lcg_state;
+}
+
+static void test_sampling(void)
+{
+    static const double C[3] = {0.3, -0.2, 2.0};
+    ffe_cone cone;
+    ffe_sampler s;
+    CHECK(ffe_front_facing(C, EX, EY, 1.0, 0.4, &cone) == FFE_OK, "cone");
+    CHECK(ffe_sampler_init(&cone, &s) == FFE_OK, "init");
+    CHECK(s.solid_angle == cone.solid_angle, "solid angle %.17g %.17g", s.solid_angle, cone.solid_angle);
+    /* statuses; nothing written on error */
+    double d[3] = {7, 7, 7}, u[2] = {7, 7};
+    CHECK(ffe_sample(&s, 1.0, 0.5, d) == FFE_ERR_SAMPLE_RANGE && d[0] == 7, "u1 = 1");
+    CHECK(ffe_sample(&s, 0.5, -0.0 - 1e-300, d) == FFE_ERR_SAMPLE_RANGE && d[0] == 7, "u2 < 0");
+    CHECK(ffe_sample(&s, NAN, 0.5, d) == FFE_ERR_SAMPLE_RANGE && d[0] == 7, "NaN");
+    CHECK(ffe_sample(NULL, 0.5, 0.5, d) == FFE_ERR_NULL_POINTER, "NULL");
+    double back[3] = {-cone.dir[0], -cone.dir[1], -cone.dir[2]};
+    CHECK(ffe_sample_inverse(&s, back, u) == FFE_ERR_OUTSIDE_CONE && u[0] == 7, "behind");
+    double zero[3] = {0, 0, 0};
+    CHECK(ffe_sample_inverse(&s, zero, u) == FFE_ERR_OUTSIDE_CONE && u[0] == 7, "zero");
+    ffe_cone bad = cone;
+    bad.tan_minor = NAN;
+    ffe_sampler untouched = s;
+    CHECK(ffe_sampler_init(&bad, &untouched) == FFE_ERR_BAD_CONE && untouched.map == s.map, "NaN tangent");
+    bad = cone;
+    bad.major[0] += 1e-3;
+    CHECK(ffe_sampler_init(&bad, &untouched) == FFE_ERR_BAD_CONE, "not unit");
+    bad = cone;
+    bad.kind = (ffe_kind)42;
+    CHECK(ffe_sampler_init(&bad, &untouched) == FFE_ERR_BAD_CONE, "kind");
+    bad = cone;
+    bad.kind = FFE_KIND_CIRCULAR_CONE;
+    CHECK(ffe_sampler_init(&bad, &untouched) == FFE_ERR_BAD_CONE, "circular with unequal tangents");
+    static const double FLAT[3] = {3.0, 0.0, 0.0};
+    ffe_cone flat;
+    CHECK(ffe_front_facing(FLAT, EX, EY, 1.0, 0.5, &flat) == FFE_OK && flat.kind == FFE_KIND_EDGE_ON, "edge on");
+    CHECK(ffe_sampler_init(&flat, &untouched) == FFE_ERR_ZERO_SOLID_ANGLE, "edge on: zero solid angle");
+    flat.kind = FFE_KIND_POINT;
+    CHECK(ffe_sampler_init(&flat, &untouched) == FFE_ERR_ZERO_SOLID_ANGLE, "point");
+    CHECK(ffe_strerror(FFE_ERR_OUTSIDE_CONE)[0] != 'u', "message");
+
+    /* round trip, inside, unit, batch bit-identical, on a few cones of every map */
+    static const double centers[][3] = {{0.3, -0.2, 2.0}, {0.0, 0.0, 2.0}, {1e12, 3e11, 2e12}, {5.0, 0.0, 1e-9},
+                                        {0.1, 0.05, 1e-3}, {0.2, 0.1, 0.0}, {1.0, 0.0, 0.0}};
+    static const double lengths[][2] = {{1.0, 0.4}, {1.0, 1.0}, {1.0, 0.6}, {1.0, 0.5}, {1.0, 0.7}, {1.0, 0.5},
+                                        {1.0, 0.5}};
+    static const ffe_kind kinds[] = {FFE_KIND_GENERIC, FFE_KIND_CIRCULAR_CONE, FFE_KIND_GENERIC, FFE_KIND_GENERIC,
+                                     FFE_KIND_GENERIC, FFE_KIND_OBSERVER_INSIDE, FFE_KIND_OBSERVER_ON_RIM};
+    for (int c = 0; c < 7; ++c) {
+        CHECK(ffe_front_facing(centers[c], EX, EY, lengths[c][0], lengths[c][1], &cone) == FFE_OK, "cone %d", c);
+        CHECK(cone.kind == kinds[c], "cone %d kind %s", c, ffe_kind_name(cone.kind));
+        CHECK(ffe_sampler_init(&cone, &s) == FFE_OK, "init %d", c);
+        double us[64], dirs[96];
+        for (int i = 0; i < 64; ++i)
+            us[i] = sample_uniform();
+        CHECK(ffe_sample_batch(&s, 32, us, dirs) == FFE_OK, "batch %d", c);
+        double worst = 0.0;
+        for (int i = 0; i < 32; ++i) {
+            double one[3], inv[2];
+            CHECK(ffe_sample(&s, us[2 * i], us[2 * i + 1], one) == FFE_OK, "sample");
+            CHECK(memcmp(one, dirs + 3 * i, sizeof one) == 0, "batch %d item %d differs", c, i);
+            CHECK(fabs(dot(one, one) - 1.0) < 8 * DBL_EPSILON, "unit %d %d", c, i);
+            CHECK(ffe_sample_inverse(&s, one, inv) == FFE_OK, "inverse %d %d", c, i);
+            worst = fmax(worst, fmax(fabs(inv[0] - us[2 * i]), fabs(inv[1] - us[2 * i + 1])));
+        }
+        /* the far cone (tangents 1e-13) is conditioned by the unit vector's rounding:
+           a world-frame direction holds only ~1e-16/1e-13 of the cone's size */
+        double tolerance = c == 2 ? 1e-2 : c == 3 ? 1e-6 : 1e-12;
+        CHECK(worst < tolerance, "round trip %d: %g", c, worst);
+    }
+    /* an inverse batch reports each item */
+    double two[6] = {cone.dir[0], cone.dir[1], cone.dir[2], -cone.dir[0], -cone.dir[1], -cone.dir[2]};
+    double uu[4] = {7, 7, 7, 7};
+    ffe_status st[2];
+    CHECK(ffe_sample_inverse_batch(&s, 2, two, uu, st) == FFE_OK && st[0] == FFE_OK
+              && st[1] == FFE_ERR_OUTSIDE_CONE && uu[2] == 7, "inverse batch %d %d", st[0], st[1]);
+}
+
 int main(void)
 {
     test_closed_forms();
@@ -655,6 +742,7 @@ int main(void)
     test_certify();
     test_tolerance();
     test_vec3();
+    test_sampling();
     printf("%d passed, %d failed\n", passed, failed);
     return failed != 0;
 }
