@@ -37,6 +37,8 @@ __all__ = [
     "front_facing_many",
     "solid_angle_many",
     "status_message",
+    "sample",
+    "sample_inverse",
     "CULLED",
     "ConeArrays",
     "KINDS",
@@ -720,3 +722,83 @@ def solid_angle_many(centers, axes_x, axes_y, len_x, len_y, min_solid_angle=0.0,
     return front_facing_many(centers, axes_x, axes_y, len_x, len_y, want="solid_angle",
                              min_solid_angle=min_solid_angle, threads=threads,
                              errors=errors).solid_angle
+
+
+# ---- sampling (src/sample.c, proofs/sampling.md) ----
+
+def _sampler(cone):
+    """An initialized ffe_sampler of a Cone; ValueError naming the field."""
+    if not isinstance(cone, Cone):
+        raise ValueError("cone: must be an ffe.Cone (from front_facing), got %s" % _what(cone))
+    missing = [f for f in ("dir", "major", "minor", "tan_major", "tan_minor")
+               if getattr(cone, f) is None]
+    if missing:
+        raise ValueError("cone.%s: not computed (use want='all')" % missing[0])
+    if cone.kind not in KINDS:
+        raise ValueError("cone.kind: unknown kind %r" % (cone.kind,))
+    c = ffi.new("ffe_cone *")
+    c.kind = KINDS.index(cone.kind)
+    for f in ("dir", "major", "minor"):
+        setattr(c, f, list(_vec3("cone." + f, getattr(cone, f))))
+    c.tan_major = _scalar("cone.tan_major", cone.tan_major)
+    c.tan_minor = _scalar("cone.tan_minor", cone.tan_minor)
+    c.solid_angle = _scalar("cone.solid_angle", cone.solid_angle) if cone.solid_angle is not None else 0.0
+    s = ffi.new("ffe_sampler *")
+    st = lib.ffe_sampler_init(c, s)
+    if st == lib.FFE_ERR_ZERO_SOLID_ANGLE:
+        raise ValueError("cone.kind: %s: %s" % (cone.kind, _message(st)))
+    if st != lib.FFE_OK:
+        raise ValueError("cone: %s" % _message(st))
+    return s
+
+
+def _rows(name, v, width):
+    v = _array(name, v)
+    single = v.ndim == 1
+    if single:
+        v = v.reshape(1, -1)
+    if v.ndim != 2 or v.shape[1] != width:
+        raise ValueError("%s: must have shape (n, %d) or (%d,), got %s" % (name, width, width, v.shape))
+    return np.ascontiguousarray(v, dtype=np.float64), single
+
+
+def sample(cone, u):
+    """Directions uniformly distributed in the cone's solid angle: u of shape
+    (n, 2) in [0, 1) (or (2,)) -> unit directions (n, 3) (or (3,)), world
+    frame; the density of a direction is 1/cone.solid_angle. The map is
+    area-preserving and monotone in each coordinate (README, "Sampling"); one
+    C call per array. Kinds edge_on, segment and point have no solid angle:
+    ValueError naming cone.kind; u outside [0, 1): ValueError naming the
+    element."""
+    s = _sampler(cone)
+    u, single = _rows("u", u, 2)
+    bad = ~((u >= 0.0) & (u < 1.0))
+    if bad.any():
+        i, j = map(int, np.argwhere(bad)[0])
+        raise ValueError("u[%d, %d]: must be in [0, 1), got %r" % (i, j, float(u[i, j])))
+    n = u.shape[0]
+    out = np.empty((n, 3), dtype=np.float64)
+    st = lib.ffe_sample_batch(s, n, ffi.cast("const double *", ffi.from_buffer(u)),
+                              ffi.cast("double *", ffi.from_buffer(out)))
+    if st != lib.FFE_OK:  # pragma: no cover (checked above)
+        raise ValueError("u: %s" % _message(st))
+    return out[0] if single else out
+
+
+def sample_inverse(cone, dirs):
+    """The inverse of sample: directions (n, 3) (any nonzero length; or (3,))
+    inside the cone -> their (u1, u2), shape (n, 2) (or (2,)), in [0, 1). A
+    direction outside the cone (beyond rounding) is a ValueError naming it."""
+    s = _sampler(cone)
+    d, single = _rows("dirs", dirs, 3)
+    n = d.shape[0]
+    out = np.empty((n, 2), dtype=np.float64)
+    status = np.empty(n, dtype=_STATUS_DTYPE)
+    lib.ffe_sample_inverse_batch(s, n, ffi.cast("const double *", ffi.from_buffer(d)),
+                                 ffi.cast("double *", ffi.from_buffer(out)),
+                                 ffi.cast("ffe_status *", ffi.from_buffer(status)))
+    bad = np.flatnonzero(status != lib.FFE_OK)
+    if bad.size:
+        i = int(bad[0])
+        raise ValueError("dirs[%d]: %s (%d of %d directions)" % (i, _message(int(status[i])), bad.size, n))
+    return out[0] if single else out

@@ -11,8 +11,8 @@ import numpy.typing as npt
 __version__: str
 __all__ = ["Cone", "BoundedCone", "SeedBreakdown", "front_facing_bounded", "front_facing",
            "front_facing_conjugate", "solid_angle", "cone_solid_angle", "solid_angle_bounds",
-           "front_facing_many", "solid_angle_many", "status_message", "CULLED", "ConeArrays", "KINDS", "WANT",
-           "TOL_MIN", "TOL_MAX"]
+           "front_facing_many", "solid_angle_many", "status_message", "sample", "sample_inverse", "CULLED",
+           "ConeArrays", "KINDS", "WANT", "TOL_MIN", "TOL_MAX"]
 
 ffi: Any
 lib: Any
@@ -94,3 +94,5 @@ def front_facing_many(centers: npt.ArrayLike, axes_x: npt.ArrayLike, axes_y: npt
 def solid_angle_many(centers: npt.ArrayLike, axes_x: npt.ArrayLike, axes_y: npt.ArrayLike,
                      len_x: npt.ArrayLike, len_y: npt.ArrayLike, min_solid_angle: _Scalar = 0.0,
                      threads: int = 1, errors: str = "raise") -> npt.NDArray[np.float64]: ...
+def sample(cone: Cone, u: npt.ArrayLike) -> npt.NDArray[np.float64]: ...
+def sample_inverse(cone: Cone, dirs: npt.ArrayLike) -> npt.NDArray[np.float64]: ...
