@@ -262,7 +262,8 @@ static void sample_local(const ffe_sampler *s, double u1, double u2, double d[3]
         double w = u1 < 0.5 ? 2.0 * u1 : 2.0 * (1.0 - u1);
         double xi = strip_solve(s, w);
         double sx = sin(xi), cx = cos(xi), cos_chi;
-        double q = strip_q(s, tan(xi), cx, &cos_chi);
+        /* the edge slab (w = 0) is the cone's tip: q = 0 exactly, whatever the rounding of atan */
+        double q = w > 0.0 ? strip_q(s, tan(xi), cx, &cos_chi) : 0.0;
         slab_direction(u1 < 0.5 ? -sx : sx, cx, q, u2, d);
         break;
     }
