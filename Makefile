@@ -36,7 +36,7 @@ OBJ := $(SRC:src/%.c=build/obj/%.o)
 PIC_OBJ := $(SRC:src/%.c=build/pic/%.o)
 
 .PHONY: .deps-exact all lib python setup demo proofs test test-c test-python test-example test-thorough bench-room \
-        accuracy bench bench-batch bench-quick report stress coverage sanitize sanitize-python tsan fuzz fuzz-exact fuzz-regressions install uninstall clean help
+        accuracy bench bench-batch bench-quick bench-sampling report stress coverage sanitize sanitize-python tsan fuzz fuzz-exact fuzz-regressions install uninstall clean help
 
 all: lib python
 
@@ -190,9 +190,11 @@ build/bench/bench_ffe: bench/bench.c bench/baselines.c bench/baselines.h tests/r
 	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Isrc -Itests -Ibench bench/bench.c bench/baselines.c $(SRC) \
 	    -Lbuild -lffe_exact -Wl,-rpath,$(CURDIR)/build -llapacke -lm -pthread -o $@
 
-bench: setup build/bench/bench_ffe
+bench: setup build/bench/bench_ffe build/bench/bench_sampling
 	./build/bench/bench_ffe build/bench $(BENCH_N) $(BENCH_REPS)
 	$(PYTHON) bench/report.py build/bench --command "make bench BENCH_N=$(BENCH_N) BENCH_REPS=$(BENCH_REPS)"
+	./build/bench/bench_sampling build/bench/sampling.tsv $(BENCH_SAMPLING_REPS)
+	$(PYTHON) bench/sampling.py build/bench --command "make bench (or make bench-sampling)"
 
 # The batch entry against the single call per scene, ISA and thread count (issue 15).
 BENCH_BATCH_N ?= 20000
@@ -204,7 +206,6 @@ build/bench/bench_batch: bench/bench_batch.c tests/random_frame.h build/libffe.a
 bench-batch: build/bench/bench_batch
 	./build/bench/bench_batch $(BENCH_BATCH_N) $(BENCH_BATCH_ROUNDS)
 
-# A small run of the same pipeline (a smoke test, not for figures).
 # The room scene at tol = 1e-3 against the LTC baselines (issue 19; examples/room.json).
 build/bench/bench_room: bench/bench_room.c bench/baselines.c bench/baselines.h $(SRC) src/internal.h src/ffe_constants.h include/ffe.h
 	@mkdir -p build/bench
@@ -216,6 +217,19 @@ bench-room: build/bench/bench_room
 	$(PYTHON) bench/room_pairs.py examples/room.json build/bench/room-pairs.bin
 	./build/bench/bench_room build/bench/room-pairs.bin 7
 
+# The sampling benchmark (issue 21): ns per sample against area and cap
+# sampling, and the irradiance MSE sweep; build/bench/sampling.{md,png}.
+BENCH_SAMPLING_REPS ?= 200
+build/bench/bench_sampling: bench/bench_sampling.c build/libffe.a
+	@mkdir -p build/bench
+	$(CC) $(CFLAGS) -std=c99 -Wall -Wextra -D_POSIX_C_SOURCE=199309L -ffp-contract=off -Iinclude \
+	  bench/bench_sampling.c build/libffe.a -lm -pthread -o $@
+
+bench-sampling: setup build/bench/bench_sampling
+	./build/bench/bench_sampling build/bench/sampling.tsv $(BENCH_SAMPLING_REPS)
+	$(PYTHON) bench/sampling.py build/bench --command "make bench-sampling BENCH_SAMPLING_REPS=$(BENCH_SAMPLING_REPS)"
+
+# A small run of the same pipeline (a smoke test, not for figures).
 bench-quick: setup build/bench/bench_ffe
 	@mkdir -p build/bench-quick
 	./build/bench/bench_ffe build/bench-quick 2000 3

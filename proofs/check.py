@@ -1130,11 +1130,94 @@ def coq_checks(tighten=False):
                     "all theorems proved", "make setup installs coq and libcoq-flocq")
 
 
+def sampling_checks(tail_claim=None):
+    """proofs/sampling.md SA-1..SA-9: the strip map's measure, its tail in
+    Carlson's shifted form, the slope, the in-slab and closed-form maps, the
+    lune's law, and the ranges of the sampling constants."""
+    xi, g, X, Y, A, B, q, u2, t = sp.symbols("xi g X Y A B q u2 t", positive=True)
+    d = sp.Matrix([sp.cos(g) * sp.sin(xi), sp.sin(g), sp.cos(g) * sp.cos(xi)])
+    n = d.diff(xi).cross(d.diff(g))
+    check("SA-2", "slab coordinates: |d_xi d x d_g d|^2 = cos^2 g (the measure d(sin g) dxi)",
+          sp.simplify(n.dot(n) - sp.cos(g) ** 2))
+    Xs = sp.tan(xi)
+    check("SA-2", "sin g_Y = Y/sqrt(1 + X^2 + Y^2) = q/sqrt(1 + q^2) with X = tan xi, q = Y cos xi",
+          sp.simplify((Y / sp.sqrt(1 + Xs ** 2 + Y ** 2)) ** 2 - ((Y * sp.cos(xi)) ** 2 / (1 + (Y * sp.cos(xi)) ** 2))))
+    yy = sp.symbols("y", real=True)
+    pr = sp.Matrix([X, yy, 1]) / sp.sqrt(1 + X ** 2 + yy ** 2)
+    npr = pr.diff(X).cross(pr.diff(yy))
+    check("SA-1", "the tangent-plane measure: |d_X d x d_y d|^2 = (1 + X^2 + y^2)^-3 for d = (X, y, 1)/norm",
+          sp.simplify(npr.dot(npr) - (1 + X ** 2 + yy ** 2) ** -3))
+    sg = (2 * u2 - 1) * q / sp.sqrt(1 + q ** 2)
+    check("SA-4", "cos^2 g = (1 + 4 u2 (1 - u2) q^2)/(1 + q^2) = 1 - sin^2 g",
+          sp.simplify(1 - sg ** 2 - (1 + 4 * u2 * (1 - u2) * q ** 2) / (1 + q ** 2)))
+    s_ = sp.sqrt(1 + A ** 2)
+    check("SA-8", "cap height 1 - 1/sqrt(1 + a^2) = a^2/(s (1 + s))", sp.simplify(1 - 1 / s_ - A ** 2 / (s_ * (1 + s_))))
+    lune = 2 * sp.asin(sp.sin(xi) / sp.sqrt(2))
+    check("SA-9", "the lune's slab law: d/dxi 2 asin(sin xi/sqrt 2) = 2 cos xi/sqrt(1 + cos^2 xi)",
+          sp.simplify(sp.diff(lune, xi) ** 2 - (2 * sp.cos(xi) / sp.sqrt(1 + sp.cos(xi) ** 2)) ** 2))
+
+    # SA-3, SA-5, SA-6 numerically (mpmath, 40 digits): the tail against the quadrature of
+    # SA-2, the slope against the derivative, and the sensitivity bound
+    tail = tail_claim or (lambda a, b, om: mp.mpf(2) / 3 * a * b * mp.elliprj(om, 1 + a * a + om, 1 + b * b + om, 1 + om))
+    worst_tail = worst_slope = worst_sens = mp.mpf(0)
+    with mp.workdps(40):
+        for a, b in ((mp.mpf("0.5"), mp.mpf("0.2")), (mp.mpf("1e-12"), mp.mpf("3e-13")),
+                     (mp.mpf("0.3"), mp.mpf("3e-13")), (mp.mpf("1e12"), mp.mpf("4e11")), (mp.mpf(3), mp.mpf(3) / 2)):
+            alpha = 1 + a * a
+
+            def S(x):  # sin g_Y at slab angle x, integrated in chi (X = a sin chi), scaled by 1/(a b)
+                return 2 * mp.cos(x) ** 2 / (mp.sqrt(1 + (a * mp.sin(x)) ** 2 + (b * mp.cos(x)) ** 2)
+                                             * (1 + (a * mp.sin(x)) ** 2))
+            for sigma in (mp.mpf(0), mp.mpf("0.1"), mp.mpf("0.5"), mp.mpf("0.9"), mp.mpf("0.999")):
+                om = alpha * sigma ** 2 / (1 - sigma ** 2)
+                chi0 = mp.asin(sigma)
+                pts = [chi0] + [mp.asin(mp.mpf(10) ** k / a) for k in range(-3, 14)
+                                if chi0 < mp.asin(min(1, mp.mpf(10) ** k / a)) < mp.pi / 2] + [mp.pi / 2]
+                s0 = S(chi0)  # scale to O(1): quad's accuracy is absolute
+                ref = a * b * s0 * mp.quad(lambda x: S(x) / s0, pts)
+                worst_tail = max(worst_tail, abs(tail(a, b, om) / ref - 1))
+                # sensitivity |omega dT/domega / T|
+                if sigma > 0:
+                    der = mp.diff(lambda o: tail(a, b, o), om)
+                    worst_sens = max(worst_sens, abs(om * der / tail(a, b, om)))
+                # the slope dT/dxi of SA-5 against the derivative of the tail in xi
+                xi0 = mp.atan(a * sigma)
+                T = lambda x: tail(a, b, alpha * (mp.tan(x) / a) ** 2 / (1 - (mp.tan(x) / a) ** 2)) / tail(a, b, 0)
+                cchi, cx = mp.sqrt(1 - sigma ** 2), mp.cos(xi0)
+                qq = b * cchi * cx
+                slope = -3 * cchi * cx / (a * mp.elliprj(0, alpha, 1 + b * b, 1) * mp.sqrt(1 + qq * qq))
+                if 0 < sigma < mp.mpf("0.99"):
+                    worst_slope = max(worst_slope, abs(mp.diff(T, xi0) / slope - 1))
+    check("SA-3", "Tail = (2/3) a b R_J(omega, alpha + omega, beta + omega, 1 + omega) equals the slab "
+          "quadrature of SA-2 (25 points from a = 1e-12 to 1e12, b/a to 3e-13): worst %.1e" % worst_tail,
+          bool(worst_tail < mp.mpf("1e-30")), "mpmath")
+    check("SA-5", "the slope dT/dxi = -3 cos chi cos xi/(a R_J(0, alpha, beta, 1) sqrt(1 + q^2)): worst %.1e"
+          % worst_slope, bool(worst_slope < mp.mpf("1e-20")), "mpmath")
+    check("SA-6", "sensitivity |omega T'(omega)/T| <= 3/2 on the grid (worst %.4f)" % worst_sens,
+          bool(worst_sens <= mp.mpf(3) / 2), "mpmath")
+    u = sp.Rational(1, 2 ** 53)
+    check("SA-6", "FFE_SAMPLE_TAIL_ROUNDINGS = %s >= 8 (omega) x 3/2 (sensitivity) + 4 (tan, quotient)"
+          % K.q("FFE_SAMPLE_TAIL_ROUNDINGS"), bool(K.q("FFE_SAMPLE_TAIL_ROUNDINGS") >= 16))
+    amax = K.q("FFE_SAMPLE_MAX_TANGENT")
+    check("SA-3", "FFE_SAMPLE_MAX_TANGENT: a^2 b^2 <= a^4 <= 2^1000 and alpha + omega finite",
+          bool(amax ** 4 <= sp.Integer(2) ** 1000))
+    amin = K.q("FFE_SAMPLE_MIN_TANGENT")
+    check("SA-3", "FFE_SAMPLE_MIN_TANGENT: 3/(a R_J) finite: 1/a <= 2^960 < 2^1020",
+          bool(1 / amin <= sp.Integer(2) ** 960))
+    steps = K["FFE_SAMPLE_MAX_STEPS"]
+    check("SA-5", "FFE_SAMPLE_MAX_STEPS = %d halvings of pi/2 reach an ulp (2^-52 x) of any x >= 2^-48 pi" % steps,
+          bool(sp.pi / 2 / sp.Integer(2) ** steps <= sp.Rational(1, 2 ** 52) * sp.pi / 2 ** 48))
+    check("SA-5", "FFE_SAMPLE_STEP_RATIO = 2^-52: one ulp of the slab angle",
+          K.q("FFE_SAMPLE_STEP_RATIO") == sp.Rational(1, 2 ** 52))
+    check("SA-7", "FFE_SAMPLE_INSIDE_SLACK = %s >= 8 u (a unit vector's rounding in the tangent plane)"
+          % K.q("FFE_SAMPLE_INSIDE_SLACK"), bool(K.q("FFE_SAMPLE_INSIDE_SLACK") >= 8 * u))
+
+
 CHECKS = (symbolic_checks, derivation_checks, circle_checks, deflation_scale_checks, rim_sign_checks, thin_checks,
           exact_truncation_checks,
           same_cone_checks, numeric_checks, bounds_checks,
           far_field_checks, certify_checks, tolerance_checks, shipped_constant_checks, agm_rounding_checks,
-          carlson_rounding_checks, rounding_count_checks, eft5_model_checks, gappa_checks, coq_checks)
+          carlson_rounding_checks, rounding_count_checks, eft5_model_checks, sampling_checks, gappa_checks, coq_checks)
 
 # For the self-test: changes of *shipped* values, each written into a copy of
 # src/ffe_constants.h; the checks that read the constant run against the copy and at
@@ -1228,6 +1311,9 @@ def main():
         carlson_rounding_checks(claim=lambda m: (10 * m + 20) * U + Fraction(1, 2 ** 58))
         rounding_count_checks(claimed=4)
         eft5_model_checks(dot_claim=sp.Rational(69, 10), det_claim=sp.Rational(211, 10))
+        # SA-3 without the shift of p: R_J(omega, alpha + omega, beta + omega, 1)
+        sampling_checks(tail_claim=lambda a, b, om: mp.mpf(2) / 3 * a * b * mp.elliprj(om, 1 + a * a + om,
+                                                                                       1 + b * b + om, 1))
         gappa_checks(tighten=True)
         coq_checks(tighten=True)
         failed = [r for r in results if not r[2]]
