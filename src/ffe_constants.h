@@ -117,6 +117,8 @@
 #define FFE_SAMPLE_MAX_STEPS 100 /* proofs/sampling.md SA-5: the Newton-bisection loop's bound; a bracket of width <= pi/2 halved 100 times is below an ulp of any slab angle above 2^-48 pi, and Newton steps inside it only shrink it faster. */
 #define FFE_SAMPLE_TAIL_ROUNDINGS 16 /* proofs/sampling.md SA-6: the roundings of omega, the shifted arguments and the quotient, in units of u, with the sensitivity |omega T'(omega)/T| <= 3/2 (sympy): the tail's noise is (carlson_error(m) + carlson_error(m0) + 16 u) T. */
 #define FFE_SAMPLE_STEP_RATIO 0x1p-52 /* proofs/sampling.md SA-5: the iteration stops once a Newton step moves the slab angle by at most 2^-52 of itself (one ulp): the residual is then at the evaluation's noise. */
+#define FFE_SAMPLE_LOCAL_STEP 0x1p-16 /* proofs/sampling.md SA-5: the local stopping model is used only for a last step below 2^-16 of the slab angle, where T'' varies by a negligible fraction over the step (a tuning bound, measured: test_sampling.py). */
+#define FFE_SAMPLE_LOCAL_RESIDUAL 0x1p-55 /* proofs/sampling.md SA-5: stop without a further evaluation once Newton's remainder |T''| step^2 / 2 is below 2^-55 w (u/4 of the target). */
 #define FFE_SAMPLE_INSIDE_SLACK 0x1p-50 /* proofs/sampling.md SA-7: the inverse accepts a direction whose normalized radius exceeds 1 by at most 2^-50 (1 + (1 + X^2 + y^2)/b): the rounding of a sample's unit vector (4 u per component) and of its frame, with margin. */
 
 #endif /* FFE_CONSTANTS_H */

@@ -152,12 +152,17 @@ static double strip_q(const ffe_sampler *s, double X, double cx, double *cos_chi
     return s->tan_minor * *cos_chi * cx;
 }
 
-/* |dT/dxi| = 3 cos(chi) cos(xi)/(a R_J(0, alpha, beta, 1) sqrt(1 + q^2)) (SA-2, SA-3) */
-static double strip_slope(const ffe_sampler *s, double X, double cx)
+/* |dT/dxi| = 3 cos(chi) cos(xi)/(a R_J(0, alpha, beta, 1) sqrt(1 + q^2)) (SA-2, SA-3),
+ * and in *curvature the logarithmic derivative d ln|dT/dxi| / dxi =
+ * L/(1 + q^2), L = -X (1 + X^2)/(a^2 cos^2 chi) - X (SA-5). */
+static double strip_slope(const ffe_sampler *s, double X, double cx, double *curvature)
 {
     double cos_chi;
     double q = strip_q(s, X, cx, &cos_chi);
-    return 3.0 * cos_chi * cx / (s->tan_major * s->rj_center * sqrt(1.0 + q * q));
+    double a = s->tan_major, q2 = 1.0 + q * q;
+    double ca = a * cos_chi;
+    *curvature = (-X * (1.0 + X * X) / (ca * ca) - X) / q2;
+    return 3.0 * cos_chi * cx / (a * s->rj_center * sqrt(q2));
 }
 
 /* The starting slab angle for T = w (SA-5): the tiny-cone law
@@ -215,8 +220,15 @@ static double strip_solve(const ffe_sampler *s, double w)
             lo = xi;
         else if (r < -noise)
             hi = xi;
-        double next = xi + r / strip_slope(s, X, cx);
-        if (!(next > lo && next < hi))
+        /* Halley's step (T' = -slope, T'' = -slope curvature), Newton's if
+           its denominator is not safely positive, bisection outside the bracket */
+        double curvature;
+        double slope = strip_slope(s, X, cx, &curvature);
+        double newton = r / slope;
+        double denominator = 1.0 + 0.5 * newton * curvature;
+        double next = xi + (denominator > 0.5 ? newton / denominator : newton);
+        int bisected = !(next > lo && next < hi);
+        if (bisected)
             next = 0.5 * (lo + hi);
         double step = fabs(next - xi);
 #ifdef FFE_SAMPLE_TRACE
@@ -224,9 +236,19 @@ static double strip_solve(const ffe_sampler *s, double w)
                 noise, next, lo, hi);
 #endif
         /* stop on a step of one ulp, or once the residual is within the noise
-           bound and the steps no longer halve (the noise floor, SA-5) */
+           bound and the steps no longer halve (the noise floor), or when the
+           local model says the step just taken lands within the resolution:
+           Newton's remainder |T''| step^2 / 2 <= u w / 4 for a step below
+           2^-16 of xi (SA-5) */
         if (step <= FFE_SAMPLE_STEP_RATIO * xi || (fabs(r) <= noise && step > 0.5 * last_step))
             break;
+        if (!bisected && step <= FFE_SAMPLE_LOCAL_STEP * xi
+            && 0.5 * slope * fabs(curvature) * step * step <= FFE_SAMPLE_LOCAL_RESIDUAL * w) {
+            best = next;
+            best_r = 0.0;
+            xi = next;
+            break;
+        }
         last_step = step;
         xi = next;
     }
