@@ -1209,6 +1209,8 @@ def sampling_checks(tail_claim=None):
           bool(sp.pi / 2 / sp.Integer(2) ** steps <= sp.Rational(1, 2 ** 52) * sp.pi / 2 ** 48))
     check("SA-5", "FFE_SAMPLE_STEP_RATIO = 2^-52: one ulp of the slab angle",
           K.q("FFE_SAMPLE_STEP_RATIO") == sp.Rational(1, 2 ** 52))
+    check("SA-5", "FFE_SAMPLE_LOCAL_RESIDUAL = 2^-55 = u/4: the local stop's remainder is below a quarter ulp of w in [1/2, 1]",
+          K.q("FFE_SAMPLE_LOCAL_RESIDUAL") == u / 4)
     check("SA-7", "FFE_SAMPLE_INSIDE_SLACK = %s >= 8 u (a unit vector's rounding in the tangent plane)"
           % K.q("FFE_SAMPLE_INSIDE_SLACK"), bool(K.q("FFE_SAMPLE_INSIDE_SLACK") >= 8 * u))
 

@@ -36,7 +36,8 @@
 
 enum { MAP_STRIP = 0, MAP_POLAR = 1, MAP_HEMISPHERE = 2, MAP_LUNE = 3 };
 
-/* The largest double below 1: inverse coordinates are clamped to [0, 1). */
+/* The largest double below 1, 1 - u: inverse coordinates are clamped to [0, 1)
+ * (proofs/sampling.md SA-7: directions in the slack map to the boundary). */
 static const double below_one = 1.0 - FFE_UNIT_ROUNDOFF;
 
 static int unit_vector_ok(const double v[3])
