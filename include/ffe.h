@@ -251,7 +251,7 @@ FFE_API ffe_status ffe_front_facing_seed(const double center[3], const double ax
  *                    half-planes through the minor axis (major coordinate
  *                    increasing with u1), u2 the position across it (minor
  *                    coordinate increasing with u2); u1 is found by a
- *                    safeguarded Newton iteration on an incomplete Carlson R_J;
+ *                    safeguarded Halley/Newton iteration on a shifted R_J;
  *   circular_cone:   the polar map in closed form (SA-8): azimuth 2 pi u1 from
  *                    major toward minor, 1 - cos(theta) = u2 (1 - cos(half-angle));
  *   observer_inside: the hemisphere around dir (SA-9), the limit of the strip

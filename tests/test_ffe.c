@@ -178,7 +178,7 @@ static void test_errors(void)
     CHECK(ffe_cone_solid_angle(1, 2, &om) == FFE_ERR_BAD_TANGENT, "order");
     CHECK(ffe_cone_solid_angle(NAN, 0, &om) == FFE_ERR_BAD_TANGENT, "nan tangent");
     CHECK(ffe_cone_solid_angle(1, -0.5, &om) == FFE_ERR_BAD_TANGENT, "negative tangent");
-    for (int s = 0; s <= 9; ++s)
+    for (int s = 0; s <= (int)FFE_ERR_OUTSIDE_CONE; ++s)
         CHECK(strcmp(ffe_strerror((ffe_status)s), "unknown status") != 0, "status %d named", s);
     CHECK(strcmp(ffe_strerror((ffe_status)42), "unknown status") == 0, "unknown status");
 }
