@@ -1147,6 +1147,15 @@ def sampling_checks(tail_claim=None):
     npr = pr.diff(X).cross(pr.diff(yy))
     check("SA-1", "the tangent-plane measure: |d_X d x d_y d|^2 = (1 + X^2 + y^2)^-3 for d = (X, y, 1)/norm",
           sp.simplify(npr.dot(npr) - (1 + X ** 2 + yy ** 2) ** -3))
+    # SA-5: the logarithmic derivative of the slope cos chi cos xi / sqrt(1 + q^2)
+    Xt = sp.tan(xi)
+    cchi = sp.sqrt(1 - Xt ** 2 / A ** 2)
+    qq = B * cchi * sp.cos(xi)
+    slope = cchi * sp.cos(xi) / sp.sqrt(1 + qq ** 2)
+    L = -Xt * (1 + Xt ** 2) / (A ** 2 * cchi ** 2) - Xt
+    check("SA-5", "Halley's curvature: d ln(cos chi cos xi / sqrt(1 + q^2))/dxi = L/(1 + q^2), "
+          "L = -X (1 + X^2)/(a^2 cos^2 chi) - X",
+          sp.simplify(sp.diff(sp.log(slope), xi) - L / (1 + qq ** 2)))
     sg = (2 * u2 - 1) * q / sp.sqrt(1 + q ** 2)
     check("SA-4", "cos^2 g = (1 + 4 u2 (1 - u2) q^2)/(1 + q^2) = 1 - sin^2 g",
           sp.simplify(1 - sg ** 2 - (1 + 4 * u2 * (1 - u2) * q ** 2) / (1 + q ** 2)))
