@@ -30,9 +30,6 @@
 #include <math.h>
 #include "internal.h"
 #include "vec3.h"
-#ifdef FFE_SAMPLE_TRACE
-#include <stdio.h>
-#endif
 
 enum { MAP_STRIP = 0, MAP_POLAR = 1, MAP_HEMISPHERE = 2, MAP_LUNE = 3 };
 
@@ -232,10 +229,6 @@ static double strip_solve(const ffe_sampler *s, double w)
         if (bisected)
             next = 0.5 * (lo + hi);
         double step = fabs(next - xi);
-#ifdef FFE_SAMPLE_TRACE
-        fprintf(stderr, "it %d xi %.17g T %.17g w %.17g r %g noise %g next %.17g lo %g hi %g\n", it, xi, T, w, r,
-                noise, next, lo, hi);
-#endif
         /* stop on a step of one ulp, or once the residual is within the noise
            bound and the steps no longer halve (the noise floor), or when the
            local model says the step just taken lands within the resolution:
