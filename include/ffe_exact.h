@@ -112,6 +112,54 @@ FFE_API ffe_status ffe_front_facing_certified(const double center[3], const doub
                                       const double axis_y[3], double len_x, double len_y,
                                       double tolerance, ffe_cone *out, ffe_certified_info *info);
 
+
+/* Correctly rounded results in stages (Ziv; proofs/cr.md): tan_major,
+ * tan_minor and solid_angle are the exact values (the inputs read as exact
+ * rationals, as above) rounded to nearest, the kind is the exact kind, and
+ * dir, major, minor are the exact path's correctly rounded components (X-5)
+ * where it defines them (info->directions: 2 for dir, major, minor; 1 for dir
+ * only, a circular cone; 0 for none: then they are the robust path's, not
+ * correctly rounded). Every value is bit-identical to ffe_exact_front_facing's
+ * at FFE_EXACT_DEFAULT_MAX_BITS; only the stage that decides it differs:
+ *   FFE_CR_STAGE_FLOAT  the robust float result and its a-posteriori
+ *                       enclosure (ffe_front_facing_bounded), accepted when
+ *                       both ends of the enclosure round to the same double;
+ *   FFE_CR_STAGE_DD     a double-double evaluation of the local problem with a
+ *                       proved bound (proofs/cr.md), accepted likewise;
+ *   FFE_CR_STAGE_EXACT  the exact path (ffe_exact_front_facing).
+ * info (may be NULL) says which stage decided each output (0: not computed, or
+ * for the directions not correctly rounded). FFE_ERR_EXACT_LIMIT as
+ * ffe_exact_front_facing (exact stage only). Same inputs, checks and statuses
+ * as ffe_front_facing otherwise; out may overlap the inputs. */
+typedef enum ffe_cr_stage {
+    FFE_CR_STAGE_NONE = 0,
+    FFE_CR_STAGE_FLOAT = 1,
+    FFE_CR_STAGE_DD = 2,
+    FFE_CR_STAGE_EXACT = 3
+} ffe_cr_stage;
+
+typedef struct ffe_cr_info {
+    int kind;         /* the stage that proved the kind (ffe_cr_stage) */
+    int tan_major;    /* the stage that decided the rounding of tan_major */
+    int tan_minor;
+    int solid_angle;
+    int dir;          /* the stage that decided dir, major, minor (0: not correctly rounded) */
+    int directions;   /* 2: dir, major, minor correctly rounded; 1: dir only; 0: none */
+} ffe_cr_info;
+
+FFE_API ffe_status ffe_front_facing_correctly_rounded(const double center[3], const double axis_x[3],
+                                              const double axis_y[3], double len_x, double len_y,
+                                              ffe_cone *out, ffe_cr_info *info);
+
+/* The same, computing and writing only the fields selected by want (FFE_WANT_*;
+ * kind always): a caller that needs no directions never pays the exact stage
+ * for them. The values written are those of ffe_front_facing_correctly_rounded;
+ * fields not selected are left untouched. FFE_ERR_BAD_OPTION for bits outside
+ * FFE_WANT_ALL. */
+FFE_API ffe_status ffe_front_facing_correctly_rounded_want(const double center[3], const double axis_x[3],
+                                                   const double axis_y[3], double len_x, double len_y,
+                                                   unsigned want, ffe_cone *out, ffe_cr_info *info);
+
 #ifdef __cplusplus
 }
 #endif

@@ -311,10 +311,15 @@ def front_facing(center, axis_x, axis_y, len_x, len_y, method="robust", want="al
     BoundedCone whose kind is the exact kind and whose tangents and solid angle
     are proved within `tolerance` (relative; default 2^-40) of the exact values:
     the robust result when its certificate proves it, else the exact path
-    (needs libffe_exact; see ffe.exact). method="seed": the published method, a
+    (needs libffe_exact; see ffe.exact). method="correctly_rounded": a
+    RoundedCone (ffe.exact.correctly_rounded): tangents and solid angle
+    correctly rounded, the exact kind, directions correctly rounded where the
+    exact path defines them; want is honoured (needs libffe_exact).
+    method="seed": the published method, a
     baseline that is not robust (raises SeedBreakdown where it fails).
     want: "all" (default) or names of WANT ("tangents", "solid_angle", "dir",
-    "axes"): only those are computed (robust method only); the others are None.
+    "axes"): only those are computed (robust and correctly_rounded methods);
+    the others are None.
     tol (robust method only): a relative tolerance in [2^-52, 2^-3]
     (ffe_front_facing_tol): the cheapest evaluation proved within tol, as a
     BoundedCone whose bounds are the ones proved for these values (certified:
@@ -323,7 +328,15 @@ def front_facing(center, axis_x, axis_y, len_x, len_y, method="robust", want="al
     Bad input raises ValueError naming the field.
     """
     if not isinstance(method, str):
-        raise ValueError("method: must be 'robust', 'certified' or 'seed', got %s" % _brief(method))
+        raise ValueError("method: must be 'robust', 'certified', 'correctly_rounded' or 'seed', got %s"
+                         % _brief(method))
+    if method == "correctly_rounded":
+        if tolerance is not None:
+            raise ValueError("tolerance: only for method='certified'")
+        if tol is not None:
+            raise ValueError("tol: only for method='robust' (method='correctly_rounded' is exact to the ulp)")
+        from .exact import correctly_rounded
+        return correctly_rounded(center, axis_x, axis_y, len_x, len_y, want=want)
     if method == "certified":
         if want != "all":
             raise ValueError("want: method 'certified' computes everything; use want='all'")
@@ -354,7 +367,8 @@ def front_facing(center, axis_x, axis_y, len_x, len_y, method="robust", want="al
             raise ValueError("want: method 'seed' computes everything; use want='all'")
         st = lib.ffe_front_facing_seed(*args, out)
     else:
-        raise ValueError("method: must be 'robust', 'certified' or 'seed', got %r" % (method,))
+        raise ValueError("method: must be 'robust', 'certified', 'correctly_rounded' or 'seed', got %r"
+                         % (method,))
     if st == lib.FFE_ERR_SEED_BREAKDOWN:
         raise SeedBreakdown(_message(st))
     if st != lib.FFE_OK:

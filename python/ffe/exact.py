@@ -6,6 +6,10 @@ classify(...)      the certified kind, deciding stage by stage (interval
 certified(...)     the certified path: the float result when its a-posteriori
                    bound proves the tolerance, else the exact path (a
                    BoundedCone; fallback says which).
+correctly_rounded(...)  the correctly rounded front-facing ellipse in
+                   stages (float, double-double, exact: ffe_front_facing_correctly_rounded),
+                   as a RoundedCone saying which stage decided each output;
+                   also ffe.front_facing(..., method="correctly_rounded").
 front_facing(...)  correctly rounded tangents, solid angle (with their
                    enclosures) and directions, as an ExactCone (the fields of
                    Cone; dir, major, minor are None where the exact path gives
@@ -20,7 +24,8 @@ import math
 from dataclasses import dataclass
 from typing import Optional, Tuple
 
-from . import Cone, _bounded_cone, _ellipse_args, _FIELDS_ELLIPSE, _message, _raise, _scalar
+from . import (Cone, _bounded_cone, _cone, _ellipse_args, _FIELDS_ELLIPSE, _message, _raise, _scalar,
+               _want_flags)
 from . import lib as _core
 try:
     from ._ffe_exact_cffi import ffi, lib
@@ -36,8 +41,8 @@ except ImportError as _e:  # the extension is optional (setup.py builds it when 
         "(pip install --force-reinstall --no-cache-dir --no-binary ffe 'ffe[exact]'). Missing at build time: %s"
         % "; ".join(_missing), name="ffe.exact") from _e
 
-__all__ = ["classify", "front_facing", "certified", "ExactCone", "ExactLimit", "STAGES",
-           "DEFAULT_TOLERANCE"]
+__all__ = ["classify", "front_facing", "certified", "correctly_rounded", "ExactCone", "RoundedCone",
+           "ExactLimit", "STAGES", "CR_STAGES", "DEFAULT_TOLERANCE"]
 
 # from include/ffe_exact.h (the one home of these numbers), through the extension
 DEFAULT_TOLERANCE = lib.FFE_CERTIFIED_DEFAULT_TOLERANCE
@@ -45,6 +50,9 @@ _MIN_BITS, _MAX_BITS = lib.FFE_EXACT_MIN_BITS, lib.FFE_EXACT_MAX_BITS_LIMIT
 _MIN_TOLERANCE, _MAX_TOLERANCE = lib.FFE_CERTIFIED_MIN_TOLERANCE, lib.FFE_CERTIFIED_MAX_TOLERANCE
 
 STAGES = {1: "interval", 2: "exact"}
+# the stages of ffe_front_facing_correctly_rounded (ffe_cr_stage); 0: not computed / not correctly rounded
+CR_STAGES = {lib.FFE_CR_STAGE_FLOAT: "float", lib.FFE_CR_STAGE_DD: "double_double",
+             lib.FFE_CR_STAGE_EXACT: "exact"}
 
 
 class ExactLimit(ArithmeticError):
@@ -136,3 +144,41 @@ def certified(center, axis_x, axis_y, len_x, len_y, tolerance=None):
     info = ffi.new("ffe_certified_info *")
     _check(lib.ffe_front_facing_certified(*args, tol, out, info), args)
     return _bounded_cone(out, info.bound, fallback=info.fallback)
+
+
+@dataclass(frozen=True)
+class RoundedCone(Cone):
+    """Cone whose tan_major, tan_minor and solid_angle are the exact values
+    rounded to nearest and whose kind is the exact kind; dir, major, minor are
+    correctly rounded per component where the exact path defines them
+    (directions: 2 for all three, 1 for dir only, 0 for none: then they are
+    the robust path's). The *_stage fields name the stage that decided each
+    output: "float", "double_double" or "exact" (None: not computed, or for
+    dir_stage not correctly rounded)."""
+
+    kind_stage: Optional[str] = None
+    tan_major_stage: Optional[str] = None
+    tan_minor_stage: Optional[str] = None
+    solid_angle_stage: Optional[str] = None
+    dir_stage: Optional[str] = None
+    directions: int = 0
+
+
+def correctly_rounded(center, axis_x, axis_y, len_x, len_y, want="all") -> RoundedCone:
+    """ffe_front_facing_correctly_rounded (want="all") or its _want variant:
+    the correctly rounded front-facing ellipse, decided by the cheapest of
+    Ziv's three stages that can (include/ffe_exact.h, README). Fields not
+    selected by want are None; a caller that needs no directions should say
+    so (want=("tangents", "solid_angle")): the directions are decided by the
+    exact stage only."""
+    args = _ellipse_args(center, axis_x, axis_y, len_x, len_y)
+    flags = _want_flags(want)
+    out = ffi.new("ffe_cone *")
+    info = ffi.new("ffe_cr_info *")
+    _check(lib.ffe_front_facing_correctly_rounded_want(*args, flags, out, info), args)
+    base = _cone(out, flags)
+    return RoundedCone(**base.__dict__, kind_stage=CR_STAGES.get(info.kind),
+                       tan_major_stage=CR_STAGES.get(info.tan_major),
+                       tan_minor_stage=CR_STAGES.get(info.tan_minor),
+                       solid_angle_stage=CR_STAGES.get(info.solid_angle),
+                       dir_stage=CR_STAGES.get(info.dir), directions=info.directions)

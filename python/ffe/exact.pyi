@@ -3,14 +3,15 @@
 from dataclasses import dataclass
 from typing import Any, Dict, Optional, Tuple
 
-from . import BoundedCone, Cone, _Scalar, _Vector
+from . import BoundedCone, Cone, _Scalar, _Vector, _Want
 
-__all__ = ["classify", "front_facing", "certified", "ExactCone", "ExactLimit", "STAGES",
-           "DEFAULT_TOLERANCE"]
+__all__ = ["classify", "front_facing", "certified", "correctly_rounded", "ExactCone", "RoundedCone",
+           "ExactLimit", "STAGES", "CR_STAGES", "DEFAULT_TOLERANCE"]
 ffi: Any
 lib: Any
 DEFAULT_TOLERANCE: float
 STAGES: Dict[int, str]
+CR_STAGES: Dict[int, str]
 
 class ExactLimit(ArithmeticError): ...
 
@@ -30,3 +31,15 @@ def front_facing(center: _Vector, axis_x: _Vector, axis_y: _Vector, len_x: _Scal
                  max_bits: Optional[int] = None) -> ExactCone: ...
 def certified(center: _Vector, axis_x: _Vector, axis_y: _Vector, len_x: _Scalar, len_y: _Scalar,
               tolerance: Optional[_Scalar] = None) -> BoundedCone: ...
+
+@dataclass(frozen=True)
+class RoundedCone(Cone):
+    kind_stage: Optional[str] = None
+    tan_major_stage: Optional[str] = None
+    tan_minor_stage: Optional[str] = None
+    solid_angle_stage: Optional[str] = None
+    dir_stage: Optional[str] = None
+    directions: int = 0
+
+def correctly_rounded(center: _Vector, axis_x: _Vector, axis_y: _Vector, len_x: _Scalar, len_y: _Scalar,
+                      want: _Want = "all") -> RoundedCone: ...

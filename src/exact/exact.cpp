@@ -870,3 +870,121 @@ extern "C" FFE_API ffe_status ffe_front_facing_certified(const double center[3],
     *out = cone;
     return FFE_OK;
 }
+
+// ---- Correctly rounded results in stages (include/ffe_exact.h; proofs/cr.md) ----
+
+namespace {
+
+// CR-1: an enclosure [lo, hi] of an exact value decides its rounding to
+// nearest when both ends round to the same double; the set of reals that
+// round to a given double is an interval, so every value between them does
+// too. For double ends (stage a) that means lo == hi.
+bool float_decides(double lo, double hi) { return lo == hi; }
+
+// CR-1 for stage (a): |t - t*| <= e t* (ffe_front_facing_bounded) gives
+// t* in [t / (1 + e), t / (1 - e)]; the ends are rounded outward by two ulps
+// (each of the two roundings of the quotients moves by at most half an ulp).
+bool float_stage_decides(double t, double e)
+{
+    if (!(e < 0.5) || !(t > 0.0) || !(t < INFINITY))
+        return false;
+    double lo = std::nextafter(std::nextafter(t / (1.0 + e), 0.0), 0.0);
+    double hi = std::nextafter(std::nextafter(t / (1.0 - e), INFINITY), INFINITY);
+    return float_decides(lo, hi);
+}
+
+}  // namespace
+
+extern "C" FFE_API ffe_status ffe_front_facing_correctly_rounded_want(
+    const double center[3], const double axis_x[3], const double axis_y[3], double len_x,
+    double len_y, unsigned want, ffe_cone *out, ffe_cr_info *info)
+{
+    // the bounded entry validates the inputs and out first (the statuses of
+    // every entry, in the same order); want comes after them
+    ffe_cone cone;
+    ffe_error_bound b;
+    ffe_status st = ffe_front_facing_bounded(center, axis_x, axis_y, len_x, len_y,
+                                             out ? &cone : nullptr, &b);
+    if (st != FFE_OK)
+        return st;
+    if (want & ~FFE_WANT_ALL)
+        return FFE_ERR_BAD_OPTION;
+    ffe_cr_info in = {FFE_CR_STAGE_NONE, FFE_CR_STAGE_NONE, FFE_CR_STAGE_NONE,
+                      FFE_CR_STAGE_NONE, FFE_CR_STAGE_NONE, 0};
+    const bool tangents = want & FFE_WANT_TANGENTS, omega = want & FFE_WANT_SOLID_ANGLE,
+               vectors = want & (FFE_WANT_DIR | FFE_WANT_AXES);
+    // stage (a): the certificate proves the kind generic (C-6) and bounds the values
+    if (b.certified) {
+        in.kind = FFE_CR_STAGE_FLOAT;
+        if (tangents && float_stage_decides(cone.tan_major, b.tan_major))
+            in.tan_major = FFE_CR_STAGE_FLOAT;
+        if (tangents && float_stage_decides(cone.tan_minor, b.tan_minor))
+            in.tan_minor = FFE_CR_STAGE_FLOAT;
+        if (omega && float_stage_decides(cone.solid_angle, b.solid_angle))
+            in.solid_angle = FFE_CR_STAGE_FLOAT;
+    }
+    // stage (c): the exact path, for the kind and for whatever is left
+    bool left = !in.kind || (tangents && (!in.tan_major || !in.tan_minor)) ||
+                (omega && !in.solid_angle) || vectors;
+    if (left) {
+        ffe_exact_cone e;
+        st = ffe_exact_front_facing(center, axis_x, axis_y, len_x, len_y,
+                                    FFE_EXACT_DEFAULT_MAX_BITS, &e);
+        if (st != FFE_OK)
+            return st;
+        if (!in.kind) {
+            cone.kind = e.kind;
+            in.kind = FFE_CR_STAGE_EXACT;
+        }
+        if (tangents && !in.tan_major) {
+            cone.tan_major = e.tan_major;
+            in.tan_major = FFE_CR_STAGE_EXACT;
+        }
+        if (tangents && !in.tan_minor) {
+            cone.tan_minor = e.tan_minor;
+            in.tan_minor = FFE_CR_STAGE_EXACT;
+        }
+        if (omega && !in.solid_angle) {
+            cone.solid_angle = e.solid_angle;
+            in.solid_angle = FFE_CR_STAGE_EXACT;
+        }
+        if (vectors && e.directions >= 1) {
+            in.dir = FFE_CR_STAGE_EXACT;
+            in.directions = e.directions;
+            for (int j = 0; j < 3; ++j) {
+                cone.dir[j] = e.dir[j];
+                if (e.directions >= 2) {
+                    cone.major[j] = e.major[j];
+                    cone.minor[j] = e.minor[j];
+                }
+            }
+        }
+    }
+    // write only what was selected (kind always), after every input was read
+    out->kind = cone.kind;
+    if (tangents) {
+        out->tan_major = cone.tan_major;
+        out->tan_minor = cone.tan_minor;
+    }
+    if (omega)
+        out->solid_angle = cone.solid_angle;
+    for (int j = 0; j < 3; ++j) {
+        if (want & FFE_WANT_DIR)
+            out->dir[j] = cone.dir[j];
+        if (want & FFE_WANT_AXES) {
+            out->major[j] = cone.major[j];
+            out->minor[j] = cone.minor[j];
+        }
+    }
+    if (info)
+        *info = in;
+    return FFE_OK;
+}
+
+extern "C" FFE_API ffe_status ffe_front_facing_correctly_rounded(const double center[3], const double axis_x[3],
+                                                          const double axis_y[3], double len_x,
+                                                          double len_y, ffe_cone *out, ffe_cr_info *info)
+{
+    return ffe_front_facing_correctly_rounded_want(center, axis_x, axis_y, len_x, len_y,
+                                                   FFE_WANT_ALL, out, info);
+}

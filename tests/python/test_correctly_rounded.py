@@ -1,0 +1,80 @@
+# SPDX-License-Identifier: MIT
+"""The correctly rounded path (issue 20): ffe_front_facing_correctly_rounded
+against the exact path's correctly rounded values (ffe_exact_front_facing, the
+independent oracle: CGAL root isolation and MPFR, src/exact/exact.cpp), bit
+for bit, on every family of ffe.testing, whatever stage decided."""
+import struct
+
+import pytest
+
+import ffe
+import ffe.exact as exact
+from cases import sample
+from ffe.testing import FAMILY_NAMES
+
+EX, EY = (1.0, 0.0, 0.0), (0.0, 1.0, 0.0)
+STAGE_NAMES = {None, "float", "double_double", "exact"}
+FAMILIES = [f for f in FAMILY_NAMES if f != "bad input"]
+PER_FAMILY = 25
+
+
+def bits(v):
+    """The bit pattern of a double (so that -0.0 != 0.0 and NaN == NaN)."""
+    return struct.pack("<d", v)
+
+
+def same_vec(a, b):
+    return a is not None and b is not None and all(bits(x) == bits(y) for x, y in zip(a, b))
+
+
+def check_against_exact(case):
+    got = exact.correctly_rounded(*case)
+    ref = exact.front_facing(*case)
+    assert got.kind == ref.kind, (case, got, ref)
+    for field in ("tan_major", "tan_minor", "solid_angle"):
+        assert bits(getattr(got, field)) == bits(getattr(ref, field)), (field, case, got, ref)
+    assert got.directions == (0 if ref.dir is None else 1 if ref.major is None else 2)
+    if ref.dir is not None:
+        assert same_vec(got.dir, ref.dir), (case, got.dir, ref.dir)
+        assert got.dir_stage is not None
+    else:
+        assert got.dir_stage is None
+    if ref.major is not None:
+        assert same_vec(got.major, ref.major) and same_vec(got.minor, ref.minor), (case, got, ref)
+    for stage in (got.kind_stage, got.tan_major_stage, got.tan_minor_stage, got.solid_angle_stage,
+                  got.dir_stage):
+        assert stage in STAGE_NAMES
+    assert None not in (got.kind_stage, got.tan_major_stage, got.tan_minor_stage, got.solid_angle_stage)
+    return got
+
+
+@pytest.mark.parametrize("family", FAMILIES)
+def test_bit_equal_to_the_exact_path(family):
+    """Every output equals the exact path's, bit for bit, on every family."""
+    for case in sample(family, PER_FAMILY, seed=20):
+        check_against_exact(case)
+
+
+def test_method_argument_and_want():
+    """method="correctly_rounded" is ffe.exact.correctly_rounded; want selects
+    fields (the others None) without changing the values."""
+    case = ((0.3, 0.2, 2.0), EX, EY, 1.0, 0.5)
+    full = ffe.front_facing(*case, method="correctly_rounded")
+    assert full == exact.correctly_rounded(*case)
+    part = ffe.front_facing(*case, method="correctly_rounded", want=("tangents", "solid_angle"))
+    assert part.dir is None and part.major is None and part.dir_stage is None
+    assert (part.tan_major, part.tan_minor, part.solid_angle) == (full.tan_major, full.tan_minor,
+                                                                  full.solid_angle)
+    only_dir = exact.correctly_rounded(*case, want="dir")
+    assert only_dir.tan_major is None and only_dir.dir == full.dir and only_dir.major is None
+
+
+def test_bad_input_names_the_field():
+    with pytest.raises(ValueError, match="^len_x"):
+        exact.correctly_rounded((0.3, 0.2, 2.0), EX, EY, -1.0, 0.5)
+    with pytest.raises(ValueError, match="^axis_y"):
+        ffe.front_facing((0.3, 0.2, 2.0), EX, (0.0, 2.0, 0.0), 1.0, 0.5, method="correctly_rounded")
+    with pytest.raises(ValueError, match="^want"):
+        exact.correctly_rounded((0.3, 0.2, 2.0), EX, EY, 1.0, 0.5, want="everything")
+    with pytest.raises(ValueError, match="^tolerance"):
+        ffe.front_facing((0.3, 0.2, 2.0), EX, EY, 1.0, 0.5, method="correctly_rounded", tolerance=1e-3)
