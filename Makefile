@@ -31,12 +31,12 @@ FFE_SO_LDFLAGS := -Wl,--version-script=ffe.map
 # transformations and the error bounds in proofs/ assume it). No -ffast-math.
 CFLAGS ?= -O2 -g
 FFE_CFLAGS := -std=c99 -Wall -Wextra -Wpedantic -ffp-contract=off -fvisibility=hidden -Iinclude
-SRC := src/ffe.c src/secular.c src/solid_angle.c src/seed.c src/bounds.c src/batch.c src/batch_simd.c src/certify.c src/tolerance.c src/sample.c
+SRC := src/ffe.c src/secular.c src/solid_angle.c src/seed.c src/bounds.c src/batch.c src/batch_simd.c src/certify.c src/tolerance.c src/sample.c src/cr_stage.c
 OBJ := $(SRC:src/%.c=build/obj/%.o)
 PIC_OBJ := $(SRC:src/%.c=build/pic/%.o)
 
 .PHONY: .deps-exact all lib python setup demo proofs test test-c test-python test-example test-thorough bench-room \
-        accuracy bench bench-batch bench-quick bench-sampling report stress coverage sanitize sanitize-python tsan fuzz fuzz-exact fuzz-regressions install uninstall clean help
+        accuracy bench bench-batch bench-cr bench-quick bench-sampling report stress coverage sanitize sanitize-python tsan fuzz fuzz-exact fuzz-regressions install uninstall clean help
 
 all: lib python
 
@@ -66,7 +66,7 @@ lib: build/libffe.a build/libffe.so build/ffe.pc $(EXACT_LIB)
 
 # The exact path (C++17 on CGAL, GMP, MPFR; only this library links C++).
 CXX ?= g++
-build/exact/exact.o: src/exact/exact.cpp src/ffe_constants.h include/ffe_exact.h include/ffe.h | .deps-exact
+build/exact/exact.o: src/exact/exact.cpp src/ffe_constants.h src/internal.h include/ffe_exact.h include/ffe.h | .deps-exact
 	@mkdir -p build/exact
 	$(CXX) -std=c++17 -O2 -fPIC -fvisibility=hidden -Wall -Iinclude -Isrc -c $< -o $@
 
@@ -74,8 +74,12 @@ build/exact/exact.o: src/exact/exact.cpp src/ffe_constants.h include/ffe_exact.h
 .deps-exact:
 	bash scripts/setup-exact.sh
 
-build/libffe_exact.so.$(VERSION): build/exact/exact.o build/libffe.so | ffe.map
-	$(CXX) -shared -Wl,-soname,libffe_exact.so.$(SOVERSION) -o $@ build/exact/exact.o \
+# stage (b) of the correctly rounded path (src/cr_stage.c, hidden ffei_* in
+# libffe) is linked into libffe_exact as well: the exact library sees only
+# libffe's public ffe_* symbols
+EXACT_CORE_OBJ := build/pic/cr_stage.o
+build/libffe_exact.so.$(VERSION): build/exact/exact.o $(EXACT_CORE_OBJ) build/libffe.so | ffe.map
+	$(CXX) -shared -Wl,-soname,libffe_exact.so.$(SOVERSION) -o $@ build/exact/exact.o $(EXACT_CORE_OBJ) \
 	    -Lbuild -lffe -lmpfr -lgmp -lm -Wl,-rpath,'$$ORIGIN' $(FFE_SO_LDFLAGS)
 
 build/libffe_exact.so: build/libffe_exact.so.$(VERSION)
@@ -85,11 +89,11 @@ build/libffe_exact.so: build/libffe_exact.so.$(VERSION)
 PC_SED = sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@LIBDIR@|$(LIBDIR)|g' \
 	     -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|g' -e 's|@VERSION@|$(VERSION)|g'
 
-build/obj/%.o: src/%.c src/internal.h src/ffe_constants.h src/eft.h src/vec3.h src/batch_lanes.h include/ffe.h
+build/obj/%.o: src/%.c src/internal.h src/ffe_constants.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h include/ffe.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $(FFE_CFLAGS) -c $< -o $@
 
-build/pic/%.o: src/%.c src/internal.h src/ffe_constants.h src/eft.h src/vec3.h src/batch_lanes.h include/ffe.h
+build/pic/%.o: src/%.c src/internal.h src/ffe_constants.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h include/ffe.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $(FFE_CFLAGS) -fPIC -c $< -o $@
 
@@ -109,7 +113,7 @@ build/ffe.pc: ffe.pc.in Makefile
 
 # The cffi extension (API mode) is compiled from the same sources.
 python: setup python/ffe/.built $(EXACT_PY)
-python/ffe/.built: .venv/.requirements-installed $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/vec3.h src/batch_lanes.h include/ffe.h python/ffe/_build_cffi.py
+python/ffe/.built: .venv/.requirements-installed $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h include/ffe.h python/ffe/_build_cffi.py
 	$(PYTHON) python/ffe/_build_cffi.py
 	@touch $@
 python/ffe/.built-exact: .venv/.requirements-installed build/libffe_exact.so include/ffe_exact.h include/ffe.h python/ffe/_build_exact_cffi.py
@@ -184,7 +188,7 @@ clean:
 # writes build/bench/results.{json,md} and build/bench/pareto.png.
 BENCH_N ?= 100000
 BENCH_REPS ?= 7
-build/bench/bench_ffe: bench/bench.c bench/baselines.c bench/baselines.h tests/random_frame.h $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/vec3.h src/batch_lanes.h include/ffe.h build/libffe_exact.so
+build/bench/bench_ffe: bench/bench.c bench/scenes.h bench/baselines.c bench/baselines.h tests/random_frame.h $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h include/ffe.h build/libffe_exact.so
 	@mkdir -p build/bench
 	bash scripts/setup-bench.sh
 	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Isrc -Itests -Ibench bench/bench.c bench/baselines.c $(SRC) \
@@ -229,6 +233,18 @@ bench-sampling: setup build/bench/bench_sampling
 	./build/bench/bench_sampling build/bench/sampling.tsv $(BENCH_SAMPLING_REPS)
 	$(PYTHON) bench/sampling.py build/bench --command "make bench-sampling BENCH_SAMPLING_REPS=$(BENCH_SAMPLING_REPS)"
 
+
+# The correctly rounded path (issue 20): the fraction of inputs decided at
+# each stage on every scene, and its time against the robust single call in
+# the same run (build/bench/cr_stages.tsv, cr_timing.tsv; about a minute)
+BENCH_CR_N ?= 20000
+BENCH_CR_ROUNDS ?= 7
+build/bench/bench_cr: bench/bench_cr.c bench/scenes.h tests/random_frame.h build/libffe.so build/libffe_exact.so
+	@mkdir -p build/bench
+	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Itests -Ibench $< -Lbuild -lffe_exact -lffe -Wl,-rpath,$(CURDIR)/build -lm -o $@
+bench-cr: setup build/bench/bench_cr
+	./build/bench/bench_cr build/bench $(BENCH_CR_N) $(BENCH_CR_ROUNDS)
+
 # A small run of the same pipeline (a smoke test, not for figures).
 bench-quick: setup build/bench/bench_ffe
 	@mkdir -p build/bench-quick
@@ -237,12 +253,12 @@ bench-quick: setup build/bench/bench_ffe
 
 # The C tests against an AddressSanitizer + UndefinedBehaviorSanitizer build
 # of the library sources (part of `make test`).
-build/test_ffe_sanitized: tests/test_ffe.c tests/same_cone.h $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/vec3.h src/batch_lanes.h include/ffe.h
+build/test_ffe_sanitized: tests/test_ffe.c tests/same_cone.h $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h include/ffe.h
 	@mkdir -p build
 	$(CC) -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer \
 	    $(FFE_CFLAGS) -Isrc -Itests tests/test_ffe.c $(SRC) -lm -pthread -o $@
 
-build/test_batch_simd_sanitized: tests/test_batch_simd.c tests/random_frame.h $(SRC) src/internal.h src/eft.h src/vec3.h src/batch_lanes.h include/ffe.h
+build/test_batch_simd_sanitized: tests/test_batch_simd.c tests/random_frame.h $(SRC) src/internal.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h include/ffe.h
 	@mkdir -p build
 	$(CC) -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer \
 	    $(FFE_CFLAGS) -Isrc -Itests tests/test_batch_simd.c $(SRC) -lm -pthread -o $@
@@ -254,7 +270,7 @@ sanitize: build/test_ffe_sanitized build/test_batch_simd_sanitized sanitize-pyth
 # The pytest suite against the extension built with ASan + UBSan (the Python
 # interpreter itself is not instrumented: the ASan runtime is preloaded, leak
 # detection is off because CPython keeps its objects alive at exit).
-build/asan-python/ffe/.built: .venv/.requirements-installed python/ffe/.built-exact $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/vec3.h src/batch_lanes.h include/ffe.h python/ffe/_build_cffi.py python/ffe/*.py
+build/asan-python/ffe/.built: .venv/.requirements-installed python/ffe/.built-exact $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h include/ffe.h python/ffe/_build_cffi.py python/ffe/*.py
 	$(PYTHON) python/ffe/_build_cffi.py --sanitize --outdir build/asan-python
 	@touch $@
 
@@ -269,7 +285,7 @@ sanitize-python: build/asan-python/ffe/.built
 # libFuzzer harness (clang from Debian) over every public entry; a bounded
 # run, FUZZ_SECONDS (default 60). Findings become regression tests.
 FUZZ_SECONDS ?= 60
-build/fuzz_ffe: tests/fuzz/fuzz_ffe.c tests/same_cone.h $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/vec3.h src/batch_lanes.h include/ffe.h
+build/fuzz_ffe: tests/fuzz/fuzz_ffe.c tests/same_cone.h $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h include/ffe.h
 	@mkdir -p build
 	bash scripts/setup-fuzz.sh
 	clang -g -O1 -std=c99 -ffp-contract=off -fsanitize=fuzzer,address,undefined \
@@ -277,7 +293,7 @@ build/fuzz_ffe: tests/fuzz/fuzz_ffe.c tests/same_cone.h $(SRC) src/internal.h sr
 
 # The exact path has its own target: under the sanitizers it runs about 20
 # inputs per second (CGAL and GMP arithmetic), far too slow to share the main one.
-build/fuzz_exact: tests/fuzz/fuzz_ffe.c $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/vec3.h src/batch_lanes.h include/ffe.h src/exact/exact.cpp include/ffe_exact.h
+build/fuzz_exact: tests/fuzz/fuzz_ffe.c $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h include/ffe.h src/exact/exact.cpp include/ffe_exact.h
 	@mkdir -p build/fuzzobj
 	bash scripts/setup-fuzz.sh
 	bash scripts/setup-exact.sh
@@ -299,7 +315,7 @@ fuzz-exact: build/fuzz_exact
 	  || { tail -n 40 build/fuzz-exact.log; echo "fuzz-exact: FAILED, the input is in build/exact-crash-*"; exit 1; }
 	@grep -E '^(stat::number_of_executed_units|Done)' build/fuzz-exact.log; grep -E ' DONE ' build/fuzz-exact.log | tail -n 1
 
-build/fuzz_replay: tests/fuzz/replay.c tests/fuzz/fuzz_ffe.c tests/same_cone.h $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/vec3.h src/batch_lanes.h include/ffe.h
+build/fuzz_replay: tests/fuzz/replay.c tests/fuzz/fuzz_ffe.c tests/same_cone.h $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h include/ffe.h
 	@mkdir -p build
 	$(CC) -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all $(FFE_CFLAGS) -Isrc \
 	    tests/fuzz/replay.c tests/fuzz/fuzz_ffe.c $(SRC) -lm -pthread -o $@
@@ -343,11 +359,11 @@ coverage:
 	  && gcov -n $(notdir $(SRC:.c=.o)) | grep -A1 "^File '../../src" | grep -v "^--"
 
 # Concurrent calls under ThreadSanitizer, compared bit for bit (part of `make test`).
-build/test_threads: tests/test_threads.c tests/random_frame.h $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/vec3.h src/batch_lanes.h include/ffe.h
+build/test_threads: tests/test_threads.c tests/random_frame.h $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h include/ffe.h
 	@mkdir -p build
 	$(CC) -O1 -g -fsanitize=thread $(FFE_CFLAGS) -Isrc -Itests tests/test_threads.c $(SRC) -lm -lpthread -o $@
 
-build/test_batch_simd_tsan: tests/test_batch_simd.c tests/random_frame.h $(SRC) src/internal.h src/eft.h src/vec3.h src/batch_lanes.h include/ffe.h
+build/test_batch_simd_tsan: tests/test_batch_simd.c tests/random_frame.h $(SRC) src/internal.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h include/ffe.h
 	@mkdir -p build
 	$(CC) -O1 -g -fsanitize=thread $(FFE_CFLAGS) -Isrc -Itests tests/test_batch_simd.c $(SRC) -lm -lpthread -o $@
 
@@ -392,7 +408,7 @@ print-version:
 	@echo $(VERSION)
 
 # The exact path as a static library, and its pkg-config file.
-build/libffe_exact.a: build/exact/exact.o
+build/libffe_exact.a: build/exact/exact.o $(EXACT_CORE_OBJ:build/pic/%=build/obj/%)
 	ar rcs $@ $^
 build/ffe_exact.pc: ffe_exact.pc.in Makefile
 	$(PC_SED) $< > $@

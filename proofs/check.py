@@ -953,6 +953,150 @@ def certify_checks(rule_shift=0, widen=None, power=2):
           worst <= 0, tool="mpmath")
 
 
+def cr_checks(op_claim=None, half_gap=Fraction(1, 2), data_claim=4):
+    """CR-1, CR-2, CR-5 (proofs/cr.md). op_claim, half_gap and data_claim make
+    the statements wrong for the self-test: an operation bound of 2u^2, the
+    decision rule with the whole gap instead of half of it, the second-order
+    coefficient 0."""
+    import random
+    rng = random.Random(20)
+    eps = K["FFE_DD_OP_ERROR"]
+    measured = Fraction(16, 2 ** 106) if op_claim is None else op_claim  # 16 u^2, half of eps
+    U2 = Fraction(1, 2 ** 106)
+
+    def fma(a, b, c_):
+        return float(Fraction(a) * Fraction(b) + Fraction(c_))  # exact, rounded once
+
+    def two_sum(a, b):
+        s_ = a + b
+        bb = s_ - a
+        return s_, (a - (s_ - bb)) + (b - bb)
+
+    def fast(a, b):
+        h = a + b
+        return h, b - (h - a)
+
+    def two_prod(a, b):
+        p_ = a * b
+        return p_, fma(a, b, -p_)
+
+    # src/dd.h, operation by operation
+    def add(x_, y_):
+        s_, e = two_sum(x_[0], y_[0])
+        t, f = two_sum(x_[1], y_[1])
+        v = fast(s_, e + t)
+        return fast(v[0], f + v[1])
+
+    def add_d(x_, y_):
+        s_, e = two_sum(x_[0], y_)
+        return fast(s_, x_[1] + e)
+
+    def mul(x_, y_):
+        p_, e = two_prod(x_[0], y_[0])
+        t = fma(x_[1], y_[0], x_[0] * y_[1])
+        return fast(p_, e + t)
+
+    def div(x_, y_):
+        q_ = x_[0] / y_[0]
+        r = mul(y_, (q_, 0.0))
+        d_ = (x_[0] - r[0]) + (x_[1] - r[1])
+        return fast(q_, d_ / y_[0])
+
+    def sqrt_(x_):
+        s_ = math.sqrt(x_[0])
+        p_, e = two_prod(s_, s_)
+        r = (x_[0] - p_) - e + x_[1]
+        return fast(s_, r / (2.0 * s_))
+
+    def rand_dd(scale=0):
+        h = rng.uniform(1, 2) * 2.0 ** rng.randint(-60 + scale, 60 + scale) * rng.choice([1, -1])
+        lo = float(Fraction(h) * Fraction(rng.randint(-2 ** 52, 2 ** 52), 2 ** 106))
+        return fast(h, lo)
+
+    def val(v):
+        return Fraction(v[0]) + Fraction(v[1])
+
+    worst = {"add": 0, "add_d": 0, "mul": 0, "div": 0, "sqrt": 0}
+    normalized = True
+    for k in range(4000):
+        x_, y_ = rand_dd(), rand_dd()
+        if k % 3 == 0:  # cancellation: y close to -x
+            y_ = fast(-x_[0] * (1 + rng.choice([0, 2.0 ** -52, 2.0 ** -30, 2.0 ** -10])),
+                      float(Fraction(x_[0]) * Fraction(rng.randint(-2 ** 52, 2 ** 52), 2 ** 106)))
+        cases = (("add", add(x_, y_), val(x_) + val(y_)),
+                 ("add_d", add_d(x_, y_[0]), val(x_) + Fraction(y_[0])),
+                 ("mul", mul(x_, y_), val(x_) * val(y_)),
+                 ("div", div(x_, y_), val(x_) / val(y_)))
+        xs = (abs(x_[0]), abs(x_[1]) if abs(x_[1]) <= math.ulp(abs(x_[0])) / 2 else 0.0)
+        xs = fast(*xs)
+        r = sqrt_(xs)
+        for name, got, exact in cases:
+            if exact != 0:
+                worst[name] = max(worst[name], abs(val(got) - exact) / abs(exact))
+            normalized &= got[0] == got[0] + got[1]
+        # sqrt: |r^2 - x| / x relative error of r is about half of it; bounded exactly:
+        # |r - sqrt(x)| / sqrt(x) <= |r^2 - x| / (x (1 + r/sqrt(x))) <= |r^2 - x| / x
+        vx = val(xs)
+        worst["sqrt"] = max(worst["sqrt"], abs(val(r) ** 2 - vx) / vx)
+        normalized &= r[0] == r[0] + r[1]
+    check("CR-2", "dd sum, sum with a double, product, quotient, square root of src/dd.h within "
+          "16 u^2 on 4000 random and cancelling operands (max %s u^2), results normalized; "
+          "FFE_DD_OP_ERROR = %s >= 2 x 16 u^2"
+          % (", ".join("%s %.2f" % (n, float(w / U2)) for n, w in sorted(worst.items())), p2(eps)),
+          all(w <= measured for w in worst.values()) and normalized and eps >= 2 * Fraction(16, 2 ** 106),
+          tool="fractions")
+
+    # CR-2's range: a product or quotient of up to three magnitudes in
+    # [min, max] has error terms (>= 2^-106 of it) in the normal range, and
+    # does not overflow
+    lo_mag, hi_mag = K["FFE_DD_MIN_MAGNITUDE"], K["FFE_DD_MAX_MAGNITUDE"]
+    check("CR-2", "range: (%s)^3 * 2^-106 >= 2^-1022 (error terms normal), (%s)^3 <= 2^900"
+          % (p2(lo_mag), p2(hi_mag)),
+          lo_mag ** 3 * Fraction(1, 2 ** 106) >= Fraction(1, 2 ** 1022) and hi_mag ** 3 <= 2 ** 900,
+          tool="fractions")
+
+    # CR-1: rounds_to_hi's rule, on dd values near midpoints: when it accepts,
+    # both ends v - R, v + R round to hi (exact rationals, round to nearest even)
+    def rounds_to_hi(v, rad):
+        hi, lo = v
+        up_half = float(half_gap * Fraction(math.nextafter(hi, math.inf) - hi))
+        down_half = float(half_gap * Fraction(hi - math.nextafter(hi, 0.0)))
+        r = rad * (1.0 + 2.0 ** -50)
+        return lo + r < up_half * (1.0 - 2.0 ** -50) and r - lo < down_half * (1.0 - 2.0 ** -50)
+
+    bad = accepted = 0
+    for k in range(20000):
+        hi = rng.uniform(1, 2) * 2.0 ** rng.randint(-30, 30)
+        if k % 4 == 0:
+            hi = 2.0 ** rng.randint(-30, 30)  # a power of two: unequal gaps
+        ulp_ = Fraction(math.ulp(hi))
+        lo = float(ulp_ * Fraction(rng.randint(-2 ** 20, 2 ** 20), 2 ** 21))
+        v = fast(hi, lo)
+        rad = float(ulp_ * Fraction(rng.randint(0, 2 ** 20), 2 ** 22))
+        if rounds_to_hi(v, rad):
+            accepted += 1
+            for end in (val(v) - Fraction(rad), val(v) + Fraction(rad)):
+                bad += float(end) != v[0]
+    check("CR-1", "a dd ball accepted by rounds_to_hi rounds to its hi part at both ends "
+          "(%d of 20000 near-midpoint cases accepted, exact rationals)" % accepted, bad == 0 and accepted > 0,
+          tool="fractions")
+
+    # CR-5: (1 + l)^(3/2)/(1 - r) - 1 and 1 - (1 - l)^(3/2)/(1 + r) below
+    # 1.5 l + r + 4 (l + r)^2 for l, r in [0, 1/4] (mpmath on a grid, 30 digits)
+    worst5 = mp.mpf(-1)
+    with mp.workdps(30):
+        for i in range(41):
+            for j in range(41):
+                l_ = mp.mpf(i) / 160 if i < 40 else mp.mpf(2) ** -60
+                r_ = mp.mpf(j) / 160 if j < 40 else mp.mpf(2) ** -60
+                bound = 1.5 * l_ + r_ + data_claim * (l_ + r_) ** 2
+                up_ = (1 + l_) ** 1.5 / (1 - r_) - 1
+                dn_ = 1 - (1 - l_) ** 1.5 / (1 + r_)
+                worst5 = max(worst5, up_ - bound, dn_ - bound)
+    check("CR-5", "|(1 +- l)^(3/2)/(1 -+ r) - 1| <= 1.5 l + r + 4 (l + r)^2 for l, r in [0, 1/4] "
+          "(1681 grid points)", worst5 <= 0, tool="mpmath")
+
+
 def shipped_constant_checks():
     """The remaining constants of src/ffe_constants.h against the statements of
     their lemmas, in exact rationals (each value as the header ships it; the
@@ -1227,7 +1371,7 @@ def sampling_checks(tail_claim=None):
 CHECKS = (symbolic_checks, derivation_checks, circle_checks, deflation_scale_checks, rim_sign_checks, thin_checks,
           exact_truncation_checks,
           same_cone_checks, numeric_checks, bounds_checks,
-          far_field_checks, certify_checks, tolerance_checks, shipped_constant_checks, agm_rounding_checks,
+          far_field_checks, certify_checks, tolerance_checks, cr_checks, shipped_constant_checks, agm_rounding_checks,
           carlson_rounding_checks, rounding_count_checks, eft5_model_checks, sampling_checks, gappa_checks, coq_checks)
 
 # For the self-test: changes of *shipped* values, each written into a copy of
@@ -1240,6 +1384,7 @@ SHIPPED_MUTATIONS = (
     ("FFE_OUTWARD_REL", "0x1p-60"),             # outward rounding too small (C-3)
     ("FFE_NEGLIGIBLE_SQUARE", "0x1p-1100"),     # weights into the subnormal range (S-6, Gappa)
     ("FFE_EXACT_MAX_RATIONAL_BITS", "4000"),    # below the exact path's products (X-4)
+    ("FFE_DD_OP_ERROR", "0x1p-106"),            # below the dd operations' measured errors (CR-2)
 )
 
 
@@ -1318,6 +1463,7 @@ def main():
         exact_truncation_checks(extra_bits=5)
         certify_checks(rule_shift=1, widen=2.0 ** -60, power=1)
         tolerance_checks(k_omega=sp.Rational(1, 2 ** 40), far_share=sp.Rational(1, 2))
+        cr_checks(op_claim=Fraction(2, 2 ** 106), half_gap=Fraction(1), data_claim=0)
         agm_rounding_checks(claim=lambda n: (n * n + 5 * n + 10) * U + Fraction(1, 2 ** 56))
         carlson_rounding_checks(claim=lambda m: (10 * m + 20) * U + Fraction(1, 2 ** 58))
         rounding_count_checks(claimed=4)

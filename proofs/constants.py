@@ -21,7 +21,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # the headers that hold constants, relative to the checkout (the first is the home of the
 # internal ones; the public header holds the few that the API documents)
 HEADERS = ("src/ffe_constants.h", "include/ffe_exact.h")
-LABEL = r"(?:S|W|EFT|B|X|C|SA)-\d+[a-z]?"
+LABEL = r"(?:S|W|EFT|B|X|CR|C|SA)-\d+[a-z]?"
 ENTRY = re.compile(r"^#define (FFE_\w+) (\S+) /\* (proofs/[\w.]+) (%s): (.*?) \*/$" % LABEL, re.M)
 
 

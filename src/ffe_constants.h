@@ -90,6 +90,12 @@
 #define FFE_CERTIFY_SUM_ROUNDINGS 0x1.8147ae147ae14p+1 /* proofs/certify.md C-3: the summation and the final subtraction 1 - sum, three roundings of results at most 1 + sum |t_i|: the constant coefficient of u is below 3.01. */
 #define FFE_CERTIFY_MAX_EPS 0x1p-10 /* proofs/certify.md C-5: the solid-angle bound (K + 2 eps + eps^2)/(1 - eps)^2 is used only for eps < 2^-10. */
 
+/* ---- stage (b) of the correctly rounded path (src/cr_stage.c, src/dd.h) ---- */
+
+#define FFE_DD_OP_ERROR 0x1p-101 /* proofs/cr.md CR-2: each double-double operation of src/dd.h (sum, product, quotient, square root of normalized operands in the normal range) is within 32 u^2 = 2^-101 of the exact result, relatively: twice the largest published bound (15 u^2 + 56 u^3, the quotient; measured in exact rationals by proofs/check.py). */
+#define FFE_DD_MIN_MAGNITUDE 0x1p-300 /* proofs/cr.md CR-2: the dd operands of src/cr_stage.c are checked to be 0 or of magnitude >= 2^-300, so that a product or quotient of up to three is >= 2^-900 and its error terms (>= 2^-106 of it) are normal. */
+#define FFE_DD_MAX_MAGNITUDE 0x1p+300 /* proofs/cr.md CR-2: and <= 2^300, so that a product of up to three stays below 2^900 (no overflow). */
+
 /* ---- the exact path (src/exact/exact.cpp); its range of max_bits is public: FFE_EXACT_MIN_BITS in include/ffe_exact.h ---- */
 
 #define FFE_EXACT_MAX_RATIONAL_BITS 40000 /* proofs/exact.md X-4: the size limit of an exact rational (bits of a numerator or denominator), far above ~2 (2 1074 + 53) 4 bits of any finite input's products. */

@@ -923,6 +923,23 @@ extern "C" FFE_API ffe_status ffe_front_facing_correctly_rounded_want(
         if (omega && float_stage_decides(cone.solid_angle, b.solid_angle))
             in.solid_angle = FFE_CR_STAGE_FLOAT;
     }
+    // stage (b): the local problem in double-double (src/cr_stage.c, proofs/cr.md)
+    // when the robust kind is generic and the kind or a tangent is still open
+    if (cone.kind == FFE_KIND_GENERIC &&
+        (!in.kind || (tangents && (!in.tan_major || !in.tan_minor)))) {
+        ffei_cr_values v;
+        ffei_cr_tangents_dd(center, axis_x, axis_y, len_x, len_y, cone.tan_major, cone.tan_minor, &v);
+        if (v.kind_generic && !in.kind)
+            in.kind = FFE_CR_STAGE_DD;
+        if (v.kind_generic && tangents && v.tan_major_decided && !in.tan_major) {
+            cone.tan_major = v.tan_major;
+            in.tan_major = FFE_CR_STAGE_DD;
+        }
+        if (v.kind_generic && tangents && v.tan_minor_decided && !in.tan_minor) {
+            cone.tan_minor = v.tan_minor;
+            in.tan_minor = FFE_CR_STAGE_DD;
+        }
+    }
     // stage (c): the exact path, for the kind and for whatever is left
     bool left = !in.kind || (tangents && (!in.tan_major || !in.tan_minor)) ||
                 (omega && !in.solid_angle) || vectors;

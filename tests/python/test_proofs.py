@@ -8,7 +8,7 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 # a lemma label as the sources cite it (S-7, S-7a, EFT-5, ...)
-LABEL = re.compile(r"\b((?:S|W|EFT|B|X|C|SA)-\d+[a-z]?)\b")
+LABEL = re.compile(r"\b((?:S|W|EFT|B|X|CR|C|SA)-\d+[a-z]?)\b")
 
 
 sys.path.insert(0, os.path.join(ROOT, "proofs"))

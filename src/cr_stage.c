@@ -1,0 +1,441 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * Stage (b) of the correctly rounded path (include/ffe_exact.h,
+ * ffe_front_facing_correctly_rounded; proofs/cr.md CR-1..CR-6): the local
+ * problem in double-double with proved radii, the secular roots refined by
+ * Newton's method and enclosed by sign tests of the secular function (the
+ * method of src/certify.c at about 2^-100 instead of 2^-43), the tangents
+ * from the enclosed roots, and the rounding decided when the enclosure of an
+ * exact tangent holds no rounding midpoint (CR-1).
+ *
+ * Nothing here changes a default result: the values are either proved to be
+ * the correctly rounded ones or not returned (decided = 0), and the exact
+ * stage then answers. No allocation, no global state.
+ */
+#include <math.h>
+#include "dd.h"
+#include "internal.h"
+
+/* proofs/cr.md CR-2: the relative error of one double-double operation (src/dd.h). */
+static const double dd_op_error = FFE_DD_OP_ERROR;
+/* proofs/cr.md CR-2: the magnitudes inside which the dd bounds hold (no underflow of a lo
+ * part, no overflow); a quantity outside them sends the input to the exact stage. */
+static const double dd_min_magnitude = FFE_DD_MIN_MAGNITUDE;
+static const double dd_max_magnitude = FFE_DD_MAX_MAGNITUDE;
+/* proofs/certify.md C-3: the inflation of a radius for the roundings of its own evaluation. */
+static const double radius_inflation = FFE_RADIUS_INFLATION;
+
+/* A dd midpoint with an absolute radius: the exact value lies within rad of
+ * mid.hi + mid.lo. */
+typedef struct dd_ball { dd mid; double rad; } dd_ball;
+
+static int in_range(double v)
+{
+    double a = fabs(v);
+    return a >= dd_min_magnitude && a <= dd_max_magnitude;
+}
+
+/* |x| rounded up, for a normalized dd (|lo| <= u |hi|). */
+static double dd_abs_up(dd x) { return fabs(x.hi) * (1.0 + 0x1p-52); /* proofs/cr.md CR-2: |lo| <= u |hi| */ }
+
+/*
+ * CR-3: the exact sum of n doubles t[] (an exact expansion of a coordinate)
+ * as a dd ball. Two error-free VecSum passes (EFT-4's distillation) move the
+ * sum into t[n-1] without changing it, then the sequential dd sum adds at most
+ * n * FFE_DD_OP_ERROR * sum |t_i| (each partial sum is at most sum |t_i| in
+ * magnitude). slack: the underflow of the products that formed t[].
+ */
+static dd_ball expansion_sum(double *t, int n, double slack)
+{
+    for (int pass = 0; pass < 2; ++pass)
+        for (int i = 1; i < n; ++i) {
+            double e;
+            double s = eft_two_sum(t[i - 1], t[i], &e);
+            t[i] = s;
+            t[i - 1] = e;
+        }
+    dd s = dd_from(t[n - 1]);
+    double abs_sum = fabs(t[n - 1]);
+    for (int i = n - 2; i >= 0; --i) {
+        s = dd_add_d(s, t[i]);
+        abs_sum += fabs(t[i]);
+    }
+    dd_ball b;
+    b.mid = s;
+    /* an add whose partial sum underflows errs by at most 2^-1074 more (n of
+     * them); none when every term is zero */
+    if (abs_sum != 0.0)
+        slack += (double)n * 0x1p-1074; /* proofs/cr.md CR-3 */
+    b.rad = ((double)n * dd_op_error * abs_sum * (1.0 + 0x1p-50) + slack) * radius_inflation; /* proofs/cr.md CR-3: abs_sum's own n roundings */
+    return b;
+}
+
+/* x = C.E: three exact products (EFT-2), 6 doubles. The slack of a product
+ * is 0 when it is exact: a factor is 0, or |c e| >= 2^-900 (its error term is
+ * then normal: CR-3), so an exactly zero x has radius 0. */
+static dd_ball dot_ball(const double c[3], const double e[3])
+{
+    double t[6]; /* proofs/cr.md CR-3: the 6 products of x = C.E */
+    int inexact = 0;
+    for (int i = 0; i < 3; ++i) {
+        t[2 * i] = eft_two_prod(c[i], e[i], &t[2 * i + 1]);
+        inexact += c[i] != 0.0 && e[i] != 0.0 && !(fabs(t[2 * i]) >= dd_min_magnitude);
+    }
+    dd_ball b = expansion_sum(t, 6, inexact * 0x1p-1074); /* proofs/cr.md CR-3: one underflow per product */
+    return b; /* radius 0 exactly when every product is exact and zero (CR-3) */
+}
+
+/* z = det[C, E1, E2] = C.(E1 x E2): each component of E1 x E2 as four
+ * doubles (EFT-3), each times C_k exactly (EFT-2): 24 doubles. */
+static dd_ball det_ball(const double c[3], const double e1[3], const double e2[3])
+{
+    double t[24], n[4]; /* proofs/cr.md CR-3: 24 products, E1 x E2 by EFT-3 in 4 doubles */
+    int k = 0;
+    for (int i = 0; i < 3; ++i) {
+        int a = (i + 1) % 3, b = (i + 2) % 3;
+        eft_det2(e1[a], e2[b], e1[b], e2[a], n);
+        for (int j = 0; j < 4; ++j) { /* proofs/cr.md CR-3 (EFT-3: four doubles) */
+            t[k] = eft_two_prod(c[i], n[j], &t[k + 1]);
+            k += 2;
+        }
+    }
+    return expansion_sum(t, 24, 36 * 0x1p-1074); /* proofs/cr.md CR-3: 12 products in EFT-3, 24 here */
+}
+
+/* The secular data in dd after deflation (CR-4): n terms with weights w_i
+ * within w_rad[i] and exact poles d_i (distinct; the last is the height's
+ * pole 0). */
+typedef struct secular_dd {
+    int n;
+    dd w[3], d[3];
+    double w_rad[3];
+} secular_dd;
+
+/* den = d - mu in dd, exact for the pole 0 */
+static dd pole_distance(dd d, dd mu) { return d.hi == 0.0 ? dd_neg(mu) : dd_sub(d, mu); }
+
+/* f(mu) = 1 - sum w_i / (d_i - mu) in dd (no bound: Newton's iterate). */
+static dd secular_value(const secular_dd *s, dd mu, double *slope)
+{
+    dd f = dd_from(1.0);
+    double df = 0.0;
+    for (int i = 0; i < s->n; ++i) {
+        dd den = pole_distance(s->d[i], mu);
+        dd t = dd_div(s->w[i], den);
+        f = dd_sub(f, t);
+        df -= t.hi / den.hi;
+    }
+    *slope = df;
+    return f;
+}
+
+/* Newton's method on f from a float root (the iterates need no analysis:
+ * CR-4 encloses whatever they give). 0 if it left the finite range. */
+static int refine_root(const secular_dd *s, double start, dd *root)
+{
+    dd mu = dd_from(start);
+    for (int it = 0; it < 4; ++it) { /* proofs/cr.md CR-4: a cap; the iterates need no analysis */
+        double slope;
+        dd f = secular_value(s, mu, &slope);
+        if (!(slope < 0.0) || !(fabs(f.hi) < INFINITY))
+            return 0;
+        dd step = dd_div(f, dd_from(slope));
+        mu = dd_sub(mu, step);
+        if (!(fabs(mu.hi) < INFINITY))
+            return 0;
+        if (fabs(step.hi) <= 0x1p-90 * fabs(mu.hi)) /* proofs/cr.md CR-4: the next step would be below 2^-140 (tuning only) */
+            break;
+    }
+    *root = mu;
+    return 1;
+}
+
+/*
+ * CR-4 (C-1 in dd): is the number of eigenvalues below the test point mu at
+ * most (at_most = 1) or at least (at_most = 0) bound? 1 if proved. Each dd
+ * operation contributes FFE_DD_OP_ERROR of its result; the data radii are
+ * propagated as in C-3.
+ */
+static int count_test_dd(const secular_dd *s, dd mu, int bound, int at_most)
+{
+    dd den[3];
+    double den_abs[3], den_rad[3];
+    int poles = 0;
+    for (int i = 0; i < s->n; ++i) {
+        den[i] = pole_distance(s->d[i], mu);
+        den_abs[i] = fabs(den[i].hi) * (1.0 - 0x1p-52); /* proofs/cr.md CR-2: a lower bound of |den| */
+        den_rad[i] = s->d[i].hi != 0.0 ? dd_op_error * dd_abs_up(den[i]) * radius_inflation : 0.0;
+        if (!(den_rad[i] < 0.5 * den_abs[i]) || !in_range(den[i].hi))
+            return 0; /* a pole may be too close to mu */
+        poles += den[i].hi < 0.0;
+    }
+    if (at_most) {
+        if (poles + 1 <= bound)
+            return 1;
+        if (poles > bound)
+            return 0;
+    } else {
+        if (poles >= bound)
+            return 1;
+        if (poles + 1 < bound)
+            return 0;
+    }
+    dd f = dd_from(1.0);
+    double rad = 0.0, abs_sum = 0.0;
+    for (int i = 0; i < s->n; ++i) {
+        if (s->w[i].hi == 0.0 && s->w_rad[i] == 0.0)
+            continue; /* an exactly zero weight: the term is 0 */
+        dd t = dd_div(s->w[i], den[i]);
+        double at = dd_abs_up(t);
+        double rel_den = den_rad[i] / den_abs[i];
+        /* the exact term minus w/den: (w_rad + |w| rel_den) / (|den| (1 - rel_den)) (C-3),
+         * plus the division's own error */
+        rad += (s->w_rad[i] + dd_abs_up(s->w[i]) * rel_den) / (den_abs[i] * (1.0 - rel_den)) +
+               dd_op_error * at;
+        abs_sum += at;
+        f = dd_sub(f, t);
+    }
+    /* the three subtractions: each within FFE_DD_OP_ERROR of a result at most 1 + sum |t_i| */
+    rad = (rad + 3.0 * dd_op_error * (1.0 + abs_sum) * (1.0 + 0x1p-50)) * radius_inflation; /* proofs/cr.md CR-4 */
+    double f_low = fabs(f.hi) * (1.0 - 0x1p-52); /* proofs/cr.md CR-2: |f| >= |f.hi| (1 - u) */
+    if (!(rad < INFINITY) || !(f_low > rad))
+        return 0;
+    if (at_most)
+        return f.hi > 0.0 && poles <= bound;
+    return f.hi < 0.0 && poles + 1 >= bound;
+}
+
+/* proofs/cr.md CR-4: the relative half-widths of the test brackets (any width is sound). */
+static const double bracket_widths[] = {0x1p-96, 0x1p-88, 0x1p-80, 0x1p-72, 0x1p-64};
+
+/* The enclosure of an eigenvalue around the refined root mu: mu (1 -+ delta)
+ * computed in dd (any dd is a valid test point); *rel: a bound of
+ * |lambda - mu| / |mu| (CR-4: delta (1 + 2^-50) + 2 FFE_DD_OP_ERROR). */
+static dd test_point(dd mu, double delta, int side)
+{
+    dd step = {mu.hi * delta, mu.lo * delta}; /* exact: delta is a power of two */
+    return side > 0 ? dd_add(mu, step) : dd_sub(mu, step);
+}
+
+/*
+ * CR-1 for a dd ball: the exact value within rad of v (normalized, v.hi
+ * positive and normal) rounds to v.hi when v.lo + rad is below half the gap
+ * to the successor of v.hi and -v.lo + rad below half the gap to its
+ * predecessor (the midpoints), with a relative margin of 2^-50 for the
+ * roundings of the test.
+ */
+static int rounds_to_hi(dd v, double rad)
+{
+    if (!(v.hi > 0.0) || !in_range(v.hi) || !(rad >= 0.0) || !(rad < INFINITY))
+        return 0;
+    double up_half = 0.5 * (nextafter(v.hi, INFINITY) - v.hi);
+    double down_half = 0.5 * (v.hi - nextafter(v.hi, 0.0));
+    double r = rad * (1.0 + 0x1p-50); /* proofs/cr.md CR-1: the margin for the two additions below */
+    return v.lo + r < up_half * (1.0 - 0x1p-50) && r - v.lo < down_half * (1.0 - 0x1p-50);
+}
+
+void ffei_cr_tangents_dd(const double center[3], const double axis_x[3], const double axis_y[3],
+                         double len_x, double len_y, double tan_major, double tan_minor,
+                         ffei_cr_values *out)
+{
+    out->kind_generic = 0;
+    out->tan_major_decided = out->tan_minor_decided = 0;
+    out->tan_major = out->tan_minor = 0.0;
+    if (!(len_x > 0.0) || !(len_y > 0.0) || !(tan_minor > 0.0) || !(tan_major >= tan_minor) ||
+        !(tan_major < INFINITY))
+        return;
+    /* the reading of the exact path (internal.h): the principal frame of the
+     * inputs as given, the coordinates of the center scaled by a power of two
+     * (exact: every scaled value is checked to stay normal below) */
+    ffei_principal_frame fr = ffei_principal_frame_of(axis_x, axis_y, len_x, len_y);
+    double m = fmax(fmax(fabs(center[0]), fabs(center[1])), fmax(fabs(center[2]), fr.l1));
+    int e;
+    frexp(m, &e);
+    double c[3];
+    for (int i = 0; i < 3; ++i) {
+        c[i] = ldexp(center[i], -e);
+        if (c[i] != 0.0 && !in_range(c[i]))
+            return;
+    }
+    double l1 = ldexp(fr.l1, -e), l2 = ldexp(fr.l2, -e);
+    if (!in_range(l2) || !in_range(l1))
+        return;
+    dd_ball coord[3];
+    coord[0] = dot_ball(c, fr.e1);
+    coord[1] = dot_ball(c, fr.e2);
+    coord[2] = det_ball(c, fr.e1, fr.e2);
+    /* CR-3: the height must be proved nonzero, with a small relative radius */
+    double abs_z = fabs(coord[2].mid.hi);
+    if (!in_range(abs_z) || !(coord[2].rad < 0x1p-60 * abs_z)) /* proofs/cr.md CR-5: rho <= 2^-60 */
+        return;
+    double rho = coord[2].rad / (abs_z * (1.0 - 0x1p-52)) * radius_inflation; /* |z*| >= |z| - rad */
+
+    /* the weights: c_i^2 in dd with their radii (CR-3); exact: an exactly zero
+     * coordinate (radius 0, see dot_ball), whose weight is exactly 0 */
+    dd w[3];
+    double w_rad[3];
+    int zero[3];
+    for (int i = 0; i < 3; ++i) {
+        dd x = coord[i].mid;
+        double r = coord[i].rad, ax = dd_abs_up(x);
+        zero[i] = x.hi == 0.0 && r == 0.0;
+        if (zero[i]) {
+            w[i] = dd_from(0.0);
+            w_rad[i] = 0.0;
+            continue;
+        }
+        if (ax < 0x1p-400) { /* proofs/cr.md CR-3: a tiny coordinate, weight 0 */
+            /* tiny: w* in [0, (|x| + r)^2], taken as 0 with that radius */
+            if (!(r < 0x1p-400)) /* proofs/cr.md CR-3: keeps the square normal or zero */
+                return;
+            double b = (ax + r) * (1.0 + 0x1p-52); /* proofs/cr.md CR-2 */
+            w[i] = dd_from(0.0);
+            w_rad[i] = b * b * (1.0 + 0x1p-50) + 0x1p-1074; /* proofs/cr.md CR-3 */
+            continue;
+        }
+        w[i] = dd_mul(x, x);
+        /* |x*^2 - w| <= r (2|x| + r) + FFE_DD_OP_ERROR |w| (CR-3) */
+        w_rad[i] = (r * (2.0 * ax + r) + dd_op_error * dd_abs_up(w[i])) * radius_inflation;
+    }
+    if (zero[2])
+        return;
+    dd pole[2];
+    double pl1, pl2;
+    pole[0].hi = eft_two_prod(l1, l1, &pl1);
+    pole[0].lo = pl1;
+    pole[1].hi = eft_two_prod(l2, l2, &pl2);
+    pole[1].lo = pl2;
+
+    /* CR-4, deflation: a pole of exactly zero weight is an eigenvalue (its
+     * axis is an eigenvector of P); equal poles l1 == l2 give the eigenvalue
+     * l1^2 (the direction of the plane orthogonal to (x, y)) and one pole of
+     * weight w1 + w2. The positive eigenvalues: exact[] and the positive
+     * roots of what is left. */
+    secular_dd s;
+    s.n = 0;
+    dd exact[2];
+    int n_exact = 0;
+    if (l1 == l2) {
+        if (zero[0] && zero[1])
+            return; /* lambda1 = lambda2 = l1^2: a circular cone, for the exact stage */
+        exact[n_exact++] = pole[0];
+        s.w[0] = dd_add(w[0], w[1]);
+        s.w_rad[0] = (w_rad[0] + w_rad[1] + dd_op_error * dd_abs_up(s.w[0])) * radius_inflation;
+        s.d[0] = pole[0];
+        s.n = 1;
+    } else {
+        for (int i = 0; i < 2; ++i) {
+            if (zero[i]) {
+                exact[n_exact++] = pole[i];
+                continue;
+            }
+            s.w[s.n] = w[i];
+            s.w_rad[s.n] = w_rad[i];
+            s.d[s.n] = pole[i];
+            ++s.n;
+        }
+    }
+    s.w[s.n] = w[2];
+    s.w_rad[s.n] = w_rad[2];
+    s.d[s.n] = dd_from(0.0);
+    ++s.n;
+    int n_roots = s.n - 1; /* the positive roots of the deflated problem */
+
+    /* the float roots implied by the float tangents (C-2): -lambda3 = m3 =
+     * (l1 l2 |z| / (t1 t2))^(2/3), lambda_i = t_i^2 m3; ascending, and with one
+     * root left, the start farther (relatively) from the deflated eigenvalue */
+    double q = (l1 / tan_major) * (l2 / tan_minor) * abs_z;
+    double cq = cbrt(q), m3 = cq * cq;
+    double start[2] = {tan_minor * tan_minor * m3, tan_major * tan_major * m3};
+    if (!(m3 > 0.0) || !in_range(start[0]) || !in_range(start[1]))
+        return;
+    if (n_roots == 1) {
+        double e0 = exact[0].hi;
+        if (fabs(start[1] - e0) > fabs(start[0] - e0))
+            start[0] = start[1];
+    }
+    /* interlacing (C-1): the j-th positive root lies between the (j-1)-th and
+     * the j-th nonzero pole of the deflated problem, ascending (the 0-th is 0) */
+    dd pole_up[2];
+    for (int j = 0; j < n_roots; ++j)
+        pole_up[j] = s.d[n_roots - 1 - j];
+    dd root[2];
+    for (int j = 0; j < n_roots; ++j) {
+        /* a root that Newton cannot separate from its pole is the pole
+         * (within dd precision): enclosed below it, the pole above (tuning only) */
+        if (!refine_root(&s, start[j], &root[j]) || !(dd_sub(pole_up[j], root[j]).hi > 0.0))
+            root[j] = pole_up[j];
+        if (!in_range(root[j].hi) || !(root[j].hi > 0.0))
+            return;
+    }
+    /* CR-4: the j-th positive root (ascending, j = 1, 2) in [a, b): N(a) <= j
+     * and N(b) >= j + 1 (the negative eigenvalue is the first); a test point
+     * beyond the poles around the root is replaced by that pole (interlacing) */
+    double delta = 0.0;
+    int found = n_roots == 0;
+    dd lo[2], hi[2];
+    for (size_t i = 0; i < sizeof bracket_widths / sizeof bracket_widths[0] && !found; ++i) {
+        delta = bracket_widths[i];
+        found = 1;
+        for (int j = 0; j < n_roots && found; ++j) {
+            dd pole_down = j == 0 ? dd_from(0.0) : pole_up[j - 1];
+            lo[j] = test_point(root[j], delta, -1);
+            hi[j] = test_point(root[j], delta, 1);
+            if (dd_sub(lo[j], pole_down).hi <= 0.0)
+                lo[j] = pole_down;
+            else
+                found = count_test_dd(&s, lo[j], j + 1, 1);
+            if (dd_sub(pole_up[j], hi[j]).hi <= 0.0)
+                hi[j] = pole_up[j];
+            else
+                found = found && count_test_dd(&s, hi[j], j + 2, 0);
+        }
+    }
+    if (!found)
+        return;
+    double lam_rel = (delta * (1.0 + 0x1p-50) + 2.0 * dd_op_error) * radius_inflation; /* proofs/cr.md CR-4 */
+    /* the two positive eigenvalues, each a point (deflated) or an enclosure */
+    dd mid[2], low[2], high[2];
+    for (int j = 0; j < n_exact; ++j)
+        mid[j] = low[j] = high[j] = exact[j];
+    for (int j = 0; j < n_roots; ++j) {
+        mid[n_exact + j] = root[j];
+        low[n_exact + j] = lo[j];
+        high[n_exact + j] = hi[j];
+    }
+    int big = dd_sub(mid[0], mid[1]).hi > 0.0 ? 0 : 1;
+    /* lambda1 >= low[big] > high[other] >= lambda2 proves lambda1 != lambda2: with
+     * z != 0 and l1, l2 > 0, the exact kind is generic (X-1, C-2) */
+    if (!(dd_sub(low[big], high[1 - big]).hi > 0.0))
+        return;
+    out->kind_generic = 1;
+    dd lambda1 = mid[big], lambda2 = mid[1 - big];
+    root[0] = lambda1;
+    root[1] = lambda2;
+
+    /* CR-5: tan_major = lambda1 sqrt(lambda2) / (l1 l2 |z|), tan_minor =
+     * lambda2 sqrt(lambda1) / (l1 l2 |z|), evaluated at the refined roots in
+     * five dd operations (the product l1 l2 is exact by EFT-2) */
+    double pl;
+    dd l12;
+    l12.hi = eft_two_prod(l1, l2, &pl);
+    l12.lo = pl;
+    dd zabs = coord[2].mid.hi > 0.0 ? coord[2].mid : dd_neg(coord[2].mid);
+    dd denom = dd_mul(l12, zabs);
+    dd sq1 = dd_sqrt(root[0]), sq2 = dd_sqrt(root[1]); /* root[0] = lambda1, root[1] = lambda2 */
+    dd tmaj = dd_div(dd_mul(root[0], sq2), denom);
+    dd tmin = dd_div(dd_mul(root[1], sq1), denom);
+    /* relative radius: the data (1.5 lam_rel + rho + 2^-110, CR-5) and the
+     * five operations (5.01 FFE_DD_OP_ERROR), with their product term */
+    double data = (1.5 * lam_rel + rho) * (1.0 + 0x1p-50) + 0x1p-110; /* proofs/cr.md CR-5 */
+    double ops = 5.01 * dd_op_error; /* proofs/cr.md CR-5: (1 + eps)^5 / (1 - eps) - 1 < 6.01 eps; 5 ops, division by (1 - ops) below */
+    double rel = (data + ops + data * ops) / (1.0 - 6.01 * dd_op_error) * radius_inflation; /* proofs/cr.md CR-5 */
+    if (rounds_to_hi(tmaj, rel * dd_abs_up(tmaj))) {
+        out->tan_major = tmaj.hi;
+        out->tan_major_decided = 1;
+    }
+    if (rounds_to_hi(tmin, rel * dd_abs_up(tmin))) {
+        out->tan_minor = tmin.hi;
+        out->tan_minor_decided = 1;
+    }
+}
