@@ -45,8 +45,30 @@ static double dd_abs_up(dd x) { return fabs(x.hi) * (1.0 + 0x1p-52); /* proofs/c
  * n * FFE_DD_OP_ERROR * sum |t_i| (each partial sum is at most sum |t_i| in
  * magnitude). slack: the underflow of the products that formed t[].
  */
+static dd_ball dd_sum_ball(const double *t, int n, double slack)
+{
+    dd s = dd_from(t[n - 1]);
+    double abs_sum = fabs(t[n - 1]);
+    for (int i = n - 2; i >= 0; --i) {
+        s = dd_add_d(s, t[i]);
+        abs_sum += fabs(t[i]);
+    }
+    /* an add whose partial sum underflows errs by at most 2^-1074 more (n of
+     * them); none when every term is zero */
+    if (abs_sum != 0.0)
+        slack += (double)n * 0x1p-1074; /* proofs/cr.md CR-3 */
+    dd_ball b;
+    b.mid = s;
+    b.rad = ((double)n * dd_op_error * abs_sum * (1.0 + 0x1p-50) + slack) * radius_inflation; /* proofs/cr.md CR-3: abs_sum's own n roundings */
+    return b;
+}
+
 static dd_ball expansion_sum(double *t, int n, double slack)
 {
+    /* without cancellation the plain sum is enough (tuning: either ball is proved) */
+    dd_ball b = dd_sum_ball(t, n, slack);
+    if (b.rad <= 0x1p-80 * fabs(b.mid.hi)) /* proofs/cr.md CR-3: tuning only */
+        return b;
     for (int pass = 0; pass < 2; ++pass)
         for (int i = 1; i < n; ++i) {
             double e;
@@ -54,20 +76,7 @@ static dd_ball expansion_sum(double *t, int n, double slack)
             t[i] = s;
             t[i - 1] = e;
         }
-    dd s = dd_from(t[n - 1]);
-    double abs_sum = fabs(t[n - 1]);
-    for (int i = n - 2; i >= 0; --i) {
-        s = dd_add_d(s, t[i]);
-        abs_sum += fabs(t[i]);
-    }
-    dd_ball b;
-    b.mid = s;
-    /* an add whose partial sum underflows errs by at most 2^-1074 more (n of
-     * them); none when every term is zero */
-    if (abs_sum != 0.0)
-        slack += (double)n * 0x1p-1074; /* proofs/cr.md CR-3 */
-    b.rad = ((double)n * dd_op_error * abs_sum * (1.0 + 0x1p-50) + slack) * radius_inflation; /* proofs/cr.md CR-3: abs_sum's own n roundings */
-    return b;
+    return dd_sum_ball(t, n, slack);
 }
 
 /* x = C.E: three exact products (EFT-2), 6 doubles. The slack of a product
@@ -143,7 +152,7 @@ static int refine_root(const secular_dd *s, double start, dd *root)
         mu = dd_sub(mu, step);
         if (!(fabs(mu.hi) < INFINITY))
             return 0;
-        if (fabs(step.hi) <= 0x1p-90 * fabs(mu.hi)) /* proofs/cr.md CR-4: the next step would be below 2^-140 (tuning only) */
+        if (fabs(step.hi) <= 0x1p-50 * fabs(mu.hi)) /* proofs/cr.md CR-4: quadratic convergence leaves about 2^-100 (tuning only) */
             break;
     }
     *root = mu;

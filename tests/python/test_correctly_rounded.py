@@ -3,14 +3,16 @@
 against the exact path's correctly rounded values (ffe_exact_front_facing, the
 independent oracle: CGAL root isolation and MPFR, src/exact/exact.cpp), bit
 for bit, on every family of ffe.testing, whatever stage decided."""
+import os
 import struct
 
 import pytest
+from hypothesis import given
 
 import ffe
 import ffe.exact as exact
 from cases import sample
-from ffe.testing import FAMILY_NAMES
+from ffe.testing import FAMILY_NAMES, ellipses
 
 EX, EY = (1.0, 0.0, 0.0), (0.0, 1.0, 0.0)
 STAGE_NAMES = {None, "float", "double_double", "exact"}
@@ -55,6 +57,12 @@ def test_bit_equal_to_the_exact_path(family):
         check_against_exact(case)
 
 
+@given(ellipses())
+def test_bit_equal_to_the_exact_path_property(case):
+    """The same on Hypothesis' mix of every family (the suite's profile)."""
+    check_against_exact(case)
+
+
 def test_method_argument_and_want():
     """method="correctly_rounded" is ffe.exact.correctly_rounded; want selects
     fields (the others None) without changing the values."""
@@ -78,3 +86,29 @@ def test_bad_input_names_the_field():
         exact.correctly_rounded((0.3, 0.2, 2.0), EX, EY, 1.0, 0.5, want="everything")
     with pytest.raises(ValueError, match="^tolerance"):
         ffe.front_facing((0.3, 0.2, 2.0), EX, EY, 1.0, 0.5, method="correctly_rounded", tolerance=1e-3)
+
+
+WORST = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "cr_worst.wc")
+
+
+def worst_cases():
+    """tests/cr_worst.wc: 11 hex floats per line and a comment."""
+    cases = []
+    for line in open(WORST):
+        data = line.split("#", 1)[0].split()
+        if not data:
+            continue
+        v = [float.fromhex(t) for t in data]
+        assert len(v) == 11, line
+        cases.append(((v[0], v[1], v[2]), (v[3], v[4], v[5]), (v[6], v[7], v[8]), v[9], v[10]))
+    return cases
+
+
+def test_worst_cases_replay():
+    """The exact tangents closest to a rounding midpoint found by
+    tests/python/cr_search.py (mpmath oracle): still bit-equal to the exact
+    path, whatever stage decides them."""
+    cases = worst_cases()
+    assert len(cases) >= 20
+    for case in cases:
+        check_against_exact(case)
