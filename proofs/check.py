@@ -1055,6 +1055,13 @@ def cr_checks(op_claim=None, half_gap=Fraction(1, 2), data_claim=4):
           lo_mag ** 3 * Fraction(1, 2 ** 106) >= Fraction(1, 2 ** 1022) and hi_mag ** 3 <= 2 ** 900,
           tool="fractions")
 
+    # CR-6: pi as a double-double
+    with mp.workdps(60):
+        pi_err = abs(mp.pi - mp.mpf(K["FFE_PI"].numerator) / K["FFE_PI"].denominator
+                     - mp.mpf(K["FFE_PI_LO"].numerator) / K["FFE_PI_LO"].denominator) / mp.pi
+        check("CR-6", "|pi - (FFE_PI + FFE_PI_LO)| / pi = 2^%.2f < 2^-109" % float(mp.log(pi_err, 2)),
+              pi_err < mp.mpf(2) ** -109, tool="mpmath")
+
     # CR-1: rounds_to_hi's rule, on dd values near midpoints: when it accepts,
     # both ends v - R, v + R round to hi (exact rationals, round to nearest even)
     def rounds_to_hi(v, rad):

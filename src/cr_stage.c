@@ -243,13 +243,43 @@ static int rounds_to_hi(dd v, double rad)
     return v.lo + r < up_half * (1.0 - 0x1p-50) && r - v.lo < down_half * (1.0 - 0x1p-50);
 }
 
+/* proofs/solid_angle.md W-6: the small cones, and the series' truncation there. */
+static const double small_cone_threshold = FFE_SMALL_CONE_THRESHOLD;
+static const double small_cone_truncation = FFE_SMALL_CONE_TRUNCATION;
+
+/*
+ * CR-6: the solid angle of a small cone, A* <= 2^-26, from the tangents' dd
+ * values A, B (each within rel of the exact one, relatively): the series
+ * Omega = pi A B (1 - 3 (A^2 + B^2)/8) within 2^-100 (W-6), evaluated in eight
+ * dd operations with pi as a dd (FFE_PI + FFE_PI_LO).
+ */
+static void small_cone_solid_angle(dd A, dd B, double rel, ffei_cr_values *out)
+{
+    if (!(A.hi * (1.0 + 0x1p-50) < small_cone_threshold) || !(B.hi > 0.0) || !in_range(B.hi) || /* proofs/cr.md CR-6: A* < 2^-26 */
+        !(rel < 0x1p-60)) /* proofs/cr.md CR-6 */
+        return;
+    dd pi = {FFE_PI, FFE_PI_LO};
+    dd pab = dd_mul(pi, dd_mul(A, B));
+    dd s = dd_mul_d(dd_add(dd_mul(A, A), dd_mul(B, B)), 3.0);
+    dd q = {0.125 * s.hi, 0.125 * s.lo}; /* proofs/cr.md CR-6: 3 (A^2 + B^2)/8, the division by 8 exact */
+    dd om = dd_mul(pab, dd_add_d(dd_neg(q), 1.0));
+    /* the operations (6.01 eps with pi's 2^-109), the data (2.01 rel) and the
+     * truncation, with their products absorbed by the inflation */
+    double rad = (6.01 * dd_op_error + 2.01 * rel + small_cone_truncation) * (1.0 + 0x1p-40) * /* proofs/cr.md CR-6 */
+                 radius_inflation;
+    if (rounds_to_hi(om, rad * dd_abs_up(om))) {
+        out->solid_angle = om.hi;
+        out->solid_angle_decided = 1;
+    }
+}
+
 void ffei_cr_tangents_dd(const double center[3], const double axis_x[3], const double axis_y[3],
                          double len_x, double len_y, double tan_major, double tan_minor,
                          ffei_cr_values *out)
 {
     out->kind_generic = 0;
-    out->tan_major_decided = out->tan_minor_decided = 0;
-    out->tan_major = out->tan_minor = 0.0;
+    out->tan_major_decided = out->tan_minor_decided = out->solid_angle_decided = 0;
+    out->tan_major = out->tan_minor = out->solid_angle = 0.0;
     if (!(len_x > 0.0) || !(len_y > 0.0) || !(tan_minor > 0.0) || !(tan_major >= tan_minor) ||
         !(tan_major < INFINITY))
         return;
@@ -447,4 +477,5 @@ void ffei_cr_tangents_dd(const double center[3], const double axis_x[3], const d
         out->tan_minor = tmin.hi;
         out->tan_minor_decided = 1;
     }
+    small_cone_solid_angle(tmaj, tmin, rel, out);
 }

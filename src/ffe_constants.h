@@ -94,6 +94,8 @@
 
 #define FFE_DD_OP_ERROR 0x1p-101 /* proofs/cr.md CR-2: each double-double operation of src/dd.h (sum, product, quotient, square root of normalized operands in the normal range) is within 32 u^2 = 2^-101 of the exact result, relatively: twice the largest published bound (15 u^2 + 56 u^3, the quotient; measured in exact rationals by proofs/check.py). */
 #define FFE_DD_MIN_MAGNITUDE 0x1p-300 /* proofs/cr.md CR-2: the dd operands of src/cr_stage.c are checked to be 0 or of magnitude >= 2^-300, so that a product or quotient of up to three is >= 2^-900 and its error terms (>= 2^-106 of it) are normal. */
+#define FFE_PI_LO 0x1.1a62633145c07p-53 /* proofs/cr.md CR-6: pi - (FFE_PI + FFE_PI_LO) is below 2^-109 pi (mpmath): pi as a double-double. */
+#define FFE_SMALL_CONE_TRUNCATION 0x1p-100 /* proofs/solid_angle.md W-6: for A <= 2^-26 the series pi A B (1 - 3 (A^2 + B^2)/8) is within 2^-100 of Omega, relatively (mpmath at the threshold): the truncation term of stage (b)'s solid angle (proofs/cr.md CR-6). */
 #define FFE_DD_MAX_MAGNITUDE 0x1p+300 /* proofs/cr.md CR-2: and <= 2^300, so that a product of up to three stays below 2^900 (no overflow). */
 
 /* ---- the exact path (src/exact/exact.cpp); its range of max_bits is public: FFE_EXACT_MIN_BITS in include/ffe_exact.h ---- */

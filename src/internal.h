@@ -229,12 +229,13 @@ FFEI_HIDDEN ffe_status ffei_front_facing_tol_work(const double center[3], const 
  * as given (already checked) and the robust tangents (the start of Newton's
  * method): kind_generic = 1 if the exact kind is proved generic, and
  * tan_*_decided = 1 with tan_* the exact value rounded to nearest where that
- * rounding is proved (CR-1); 0 leaves the decision to the exact stage.
+ * rounding is proved (CR-1), and the same for the solid angle of small cones
+ * (CR-6); 0 leaves the decision to the exact stage.
  * Defined in src/cr_stage.c (used by src/exact/exact.cpp). */
 typedef struct ffei_cr_values {
     int kind_generic;
-    int tan_major_decided, tan_minor_decided;
-    double tan_major, tan_minor;
+    int tan_major_decided, tan_minor_decided, solid_angle_decided;
+    double tan_major, tan_minor, solid_angle;
 } ffei_cr_values;
 FFEI_HIDDEN void ffei_cr_tangents_dd(const double center[3], const double axis_x[3],
                                      const double axis_y[3], double len_x, double len_y,

@@ -926,7 +926,7 @@ extern "C" FFE_API ffe_status ffe_front_facing_correctly_rounded_want(
     // stage (b): the local problem in double-double (src/cr_stage.c, proofs/cr.md)
     // when the robust kind is generic and the kind or a tangent is still open
     if (cone.kind == FFE_KIND_GENERIC &&
-        (!in.kind || (tangents && (!in.tan_major || !in.tan_minor)))) {
+        (!in.kind || (tangents && (!in.tan_major || !in.tan_minor)) || (omega && !in.solid_angle))) {
         ffei_cr_values v;
         ffei_cr_tangents_dd(center, axis_x, axis_y, len_x, len_y, cone.tan_major, cone.tan_minor, &v);
         if (v.kind_generic && !in.kind)
@@ -938,6 +938,10 @@ extern "C" FFE_API ffe_status ffe_front_facing_correctly_rounded_want(
         if (v.kind_generic && tangents && v.tan_minor_decided && !in.tan_minor) {
             cone.tan_minor = v.tan_minor;
             in.tan_minor = FFE_CR_STAGE_DD;
+        }
+        if (v.kind_generic && omega && v.solid_angle_decided && !in.solid_angle) {
+            cone.solid_angle = v.solid_angle;
+            in.solid_angle = FFE_CR_STAGE_DD;
         }
     }
     // stage (c): the exact path, for the kind and for whatever is left

@@ -112,3 +112,20 @@ def test_worst_cases_replay():
     assert len(cases) >= 20
     for case in cases:
         check_against_exact(case)
+
+
+def test_small_cones_at_the_series_threshold():
+    """Cones just below A = 2^-26, where stage (b) uses the series
+    pi A B (1 - 3 (A^2 + B^2)/8) (CR-6): there the correction term is about an
+    ulp, so leaving it out (or getting it wrong) changes the rounding of many
+    of these; every value must still equal the exact path's."""
+    import random
+    rng = random.Random(26)
+    decided = 0
+    for _ in range(60):
+        lx = 2.0 ** -26 * rng.uniform(0.6, 0.99)
+        ly = lx * rng.uniform(0.3, 1.0)
+        center = (rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01), 1.0)
+        got = check_against_exact((center, EX, EY, lx, ly))
+        decided += got.solid_angle_stage == "double_double"
+    assert decided >= 30
