@@ -140,10 +140,10 @@ static dd secular_value(const secular_dd *s, dd mu, double *slope)
 
 /* Newton's method on f from a float root (the iterates need no analysis:
  * CR-4 encloses whatever they give). 0 if it left the finite range. */
-static int refine_root(const secular_dd *s, double start, dd *root)
+static int refine_root(const secular_dd *s, dd start, int iterations, double tolerance, dd *root)
 {
-    dd mu = dd_from(start);
-    for (int it = 0; it < 4; ++it) { /* proofs/cr.md CR-4: a cap; the iterates need no analysis */
+    dd mu = start;
+    for (int it = 0; it < iterations; ++it) {
         double slope;
         dd f = secular_value(s, mu, &slope);
         if (!(slope < 0.0) || !(fabs(f.hi) < INFINITY))
@@ -152,7 +152,7 @@ static int refine_root(const secular_dd *s, double start, dd *root)
         mu = dd_sub(mu, step);
         if (!(fabs(mu.hi) < INFINITY))
             return 0;
-        if (fabs(step.hi) <= 0x1p-50 * fabs(mu.hi)) /* proofs/cr.md CR-4: quadratic convergence leaves about 2^-100 (tuning only) */
+        if (fabs(step.hi) <= tolerance * fabs(mu.hi))
             break;
     }
     *root = mu;
@@ -398,36 +398,45 @@ void ffei_cr_tangents_dd(const double center[3], const double axis_x[3], const d
     dd pole_up[2];
     for (int j = 0; j < n_roots; ++j)
         pole_up[j] = s.d[n_roots - 1 - j];
-    dd root[2];
-    for (int j = 0; j < n_roots; ++j) {
-        /* a root that Newton cannot separate from its pole is the pole
-         * (within dd precision): enclosed below it, the pole above (tuning only) */
-        if (!refine_root(&s, start[j], &root[j]) || !(dd_sub(pole_up[j], root[j]).hi > 0.0))
-            root[j] = pole_up[j];
-        if (!in_range(root[j].hi) || !(root[j].hi > 0.0))
-            return;
-    }
     /* CR-4: the j-th positive root (ascending, j = 1, 2) in [a, b): N(a) <= j
      * and N(b) >= j + 1 (the negative eigenvalue is the first); a test point
-     * beyond the poles around the root is replaced by that pole (interlacing) */
+     * beyond the poles around the root is replaced by that pole (interlacing).
+     * Two attempts (tuning only: the iterates need no analysis): Newton until
+     * its step is below 2^-50 (quadratic convergence then leaves about 2^-100
+     * when the roots are well separated from the poles), then, if no bracket
+     * is proved, up to 8 more steps down to 2^-100. */
+    static const int newton_steps[2] = {4, 8};                 /* proofs/cr.md CR-4: caps (tuning) */
+    static const double newton_tolerance[2] = {0x1p-50, 0x1p-100}; /* proofs/cr.md CR-4: tuning */
+    dd root[2], lo[2], hi[2];
     double delta = 0.0;
     int found = n_roots == 0;
-    dd lo[2], hi[2];
-    for (size_t i = 0; i < sizeof bracket_widths / sizeof bracket_widths[0] && !found; ++i) {
-        delta = bracket_widths[i];
-        found = 1;
-        for (int j = 0; j < n_roots && found; ++j) {
-            dd pole_down = j == 0 ? dd_from(0.0) : pole_up[j - 1];
-            lo[j] = test_point(root[j], delta, -1);
-            hi[j] = test_point(root[j], delta, 1);
-            if (dd_sub(lo[j], pole_down).hi <= 0.0)
-                lo[j] = pole_down;
-            else
-                found = count_test_dd(&s, lo[j], j + 1, 1);
-            if (dd_sub(pole_up[j], hi[j]).hi <= 0.0)
-                hi[j] = pole_up[j];
-            else
-                found = found && count_test_dd(&s, hi[j], j + 2, 0);
+    for (int attempt = 0; attempt < 2 && !found; ++attempt) {
+        for (int j = 0; j < n_roots; ++j) {
+            /* a root that Newton cannot separate from its pole is the pole
+             * (within dd precision): enclosed below it, the pole above */
+            dd from = attempt == 0 ? dd_from(start[j]) : root[j];
+            if (!refine_root(&s, from, newton_steps[attempt], newton_tolerance[attempt], &root[j]) ||
+                !(dd_sub(pole_up[j], root[j]).hi > 0.0))
+                root[j] = pole_up[j];
+            if (!in_range(root[j].hi) || !(root[j].hi > 0.0))
+                return;
+        }
+        for (size_t i = 0; i < sizeof bracket_widths / sizeof bracket_widths[0] && !found; ++i) {
+            delta = bracket_widths[i];
+            found = 1;
+            for (int j = 0; j < n_roots && found; ++j) {
+                dd pole_down = j == 0 ? dd_from(0.0) : pole_up[j - 1];
+                lo[j] = test_point(root[j], delta, -1);
+                hi[j] = test_point(root[j], delta, 1);
+                if (dd_sub(lo[j], pole_down).hi <= 0.0)
+                    lo[j] = pole_down;
+                else
+                    found = count_test_dd(&s, lo[j], j + 1, 1);
+                if (dd_sub(pole_up[j], hi[j]).hi <= 0.0)
+                    hi[j] = pole_up[j];
+                else
+                    found = found && count_test_dd(&s, hi[j], j + 2, 0);
+            }
         }
     }
     if (!found)
