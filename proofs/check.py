@@ -392,8 +392,10 @@ def numeric_checks(formula=None):
             Bv = A * mp.mpf(2) ** e
             series = mp.pi * A * Bv * (1 - mp.mpf(3) / 8 * (A ** 2 + Bv ** 2))
             worst = max(worst, abs(series / formula(A, Bv) - 1))
-        check("W-6", "small cones: |pi A B (1 - 3(A^2+B^2)/8) / Omega - 1| < 2^-100 for A <= FFE_SMALL_CONE_THRESHOLD: %s"
-              % mp.nstr(worst, 3), worst < mp.mpf(2) ** -100, tool="mpmath")
+        check("W-6", "small cones: |pi A B (1 - 3(A^2+B^2)/8) / Omega - 1| < FFE_SMALL_CONE_TRUNCATION = %s "
+              "for A <= FFE_SMALL_CONE_THRESHOLD: %s"
+              % (p2(K["FFE_SMALL_CONE_TRUNCATION"]), mp.nstr(worst, 3)),
+              worst < K.mp("FFE_SMALL_CONE_TRUNCATION"), tool="mpmath")
         # W-7: the AGM form on the region (1+A^2)(1+B^2) <= 9, with the sequences scaled by
         # sqrt(1 + A^2) as in the code, and the stopping rule: at the first step n whose
         # exact values pass the code's three tests, the neglected tail sum_{k > n+1} Q_k is

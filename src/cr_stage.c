@@ -138,18 +138,33 @@ static dd secular_value(const secular_dd *s, dd mu, double *slope)
     return f;
 }
 
-/* Newton's method on f from a float root (the iterates need no analysis:
- * CR-4 encloses whatever they give). 0 if it left the finite range. */
-static int refine_root(const secular_dd *s, dd start, int iterations, double tolerance, dd *root)
+/* Newton's method on f from a float root, safeguarded by the bracket
+ * (below, above) of the root that interlacing gives (f decreases from +inf to
+ * -inf between consecutive poles): an iterate outside the bracket is replaced
+ * by its midpoint, and each evaluated sign shrinks it (the iterates need no
+ * analysis: CR-4 encloses whatever they give). 0 if it left the finite range. */
+static int refine_root(const secular_dd *s, dd start, dd below, dd above, int iterations,
+                       double tolerance, dd *root)
 {
     dd mu = start;
     for (int it = 0; it < iterations; ++it) {
+        if (!(dd_sub(mu, below).hi > 0.0) || !(dd_sub(above, mu).hi > 0.0)) {
+            dd sum = dd_add(below, above);
+            mu.hi = 0.5 * sum.hi; /* the midpoint (exact halving) */
+            mu.lo = 0.5 * sum.lo;
+        }
         double slope;
         dd f = secular_value(s, mu, &slope);
         if (!(slope < 0.0) || !(fabs(f.hi) < INFINITY))
             return 0;
+        if (f.hi > 0.0)
+            below = mu;
+        else if (f.hi < 0.0)
+            above = mu;
         dd step = dd_div(f, dd_from(slope));
         mu = dd_sub(mu, step);
+        if (!(dd_sub(mu, below).hi > 0.0) || !(dd_sub(above, mu).hi > 0.0))
+            continue; /* outside the bracket: its midpoint next */
         if (!(fabs(mu.hi) < INFINITY))
             return 0;
         if (fabs(step.hi) <= tolerance * fabs(mu.hi))
@@ -404,8 +419,8 @@ void ffei_cr_tangents_dd(const double center[3], const double axis_x[3], const d
      * Two attempts (tuning only: the iterates need no analysis): Newton until
      * its step is below 2^-50 (quadratic convergence then leaves about 2^-100
      * when the roots are well separated from the poles), then, if no bracket
-     * is proved, up to 8 more steps down to 2^-100. */
-    static const int newton_steps[2] = {4, 8};                 /* proofs/cr.md CR-4: caps (tuning) */
+     * is proved, up to 16 more (safeguarded) steps down to 2^-100. */
+    static const int newton_steps[2] = {4, 16};                /* proofs/cr.md CR-4: caps (tuning) */
     static const double newton_tolerance[2] = {0x1p-50, 0x1p-100}; /* proofs/cr.md CR-4: tuning */
     dd root[2], lo[2], hi[2];
     double delta = 0.0;
@@ -415,7 +430,9 @@ void ffei_cr_tangents_dd(const double center[3], const double axis_x[3], const d
             /* a root that Newton cannot separate from its pole is the pole
              * (within dd precision): enclosed below it, the pole above */
             dd from = attempt == 0 ? dd_from(start[j]) : root[j];
-            if (!refine_root(&s, from, newton_steps[attempt], newton_tolerance[attempt], &root[j]) ||
+            dd below = j == 0 ? dd_from(0.0) : pole_up[j - 1];
+            if (!refine_root(&s, from, below, pole_up[j], newton_steps[attempt], newton_tolerance[attempt],
+                             &root[j]) ||
                 !(dd_sub(pole_up[j], root[j]).hi > 0.0))
                 root[j] = pole_up[j];
             if (!in_range(root[j].hi) || !(root[j].hi > 0.0))
