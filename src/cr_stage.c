@@ -162,13 +162,14 @@ static int refine_root(const secular_dd *s, dd start, dd below, dd above, int it
         else if (f.hi < 0.0)
             above = mu;
         dd step = dd_div(f, dd_from(slope));
+        int converged = fabs(step.hi) <= tolerance * fabs(mu.hi);
         mu = dd_sub(mu, step);
-        if (!(dd_sub(mu, below).hi > 0.0) || !(dd_sub(above, mu).hi > 0.0))
-            continue; /* outside the bracket: its midpoint next */
         if (!(fabs(mu.hi) < INFINITY))
             return 0;
-        if (fabs(step.hi) <= tolerance * fabs(mu.hi))
-            break;
+        if (converged)
+            break; /* (a converged iterate may sit on the end of the bracket it just set) */
+        if (!(dd_sub(mu, below).hi > 0.0) || !(dd_sub(above, mu).hi > 0.0))
+            continue; /* outside the bracket: its midpoint next */
     }
     *root = mu;
     return 1;
