@@ -59,6 +59,7 @@ help:
 	@echo "make stress     the stress driver (STRESS_N inputs), its worst cases against the oracle, and test-thorough"
 	@echo "make report     the degenerate-case report (sweeps) in build/report"
 	@echo "make bench      the benchmark: build/bench/results.md, results.json, pareto.png (about 4 min)"
+	@echo "make bench-cr   the correctly rounded path: fraction of inputs per stage and time against the robust call (about a minute)"
 	@echo "make install    install headers, libraries and ffe.pc (PREFIX, DESTDIR)"
 	@echo "make clean      remove build/ and the Python extension"
 
