@@ -128,12 +128,17 @@ build/test_ffe: tests/test_ffe.c tests/random_frame.h tests/same_cone.h build/li
 build/test_aliasing: tests/test_aliasing.c tests/same_cone.h build/libffe.a
 	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Itests $< build/libffe.a -lm -pthread -o $@
 
+# The correctly rounded entry's C contract (libffe_exact: statuses, want, aliasing, the exact path's values).
+build/test_cr: tests/test_cr.c build/libffe.so build/libffe_exact.so include/ffe_exact.h
+	$(CC) $(CFLAGS) $(FFE_CFLAGS) $< -Lbuild -lffe_exact -lffe -Wl,-rpath,$(CURDIR)/build -lm -o $@
+
 build/test_batch_simd: tests/test_batch_simd.c tests/random_frame.h build/libffe.a
 	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Isrc -Itests $< build/libffe.a -lm -pthread -o $@
 
-test-c: build/test_ffe build/test_aliasing build/test_batch_simd build/stress/stress
+test-c: build/test_ffe build/test_aliasing build/test_batch_simd build/test_cr build/stress/stress
 	./build/test_ffe
 	./build/test_aliasing
+	./build/test_cr
 	@# the batch (every ISA here, want, thread count) against the single call, bit for bit
 	./build/test_batch_simd
 	@# a short stress run: consistency, the bounded entry, and the certified path against the exact path

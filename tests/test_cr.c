@@ -1,0 +1,107 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * The C contract of ffe_front_facing_correctly_rounded (include/ffe_exact.h)
+ * that the Python tests do not reach: statuses and their order, info may be
+ * NULL, want writes only what it selects, out placed over each input, and
+ * the values bit-equal to ffe_exact_front_facing's (the oracle) on a small
+ * random sample. Exit status 1 on the first failure, with the reason.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "ffe.h"
+#include "ffe_exact.h"
+
+static int failures;
+
+static void expect(int ok, const char *what)
+{
+    if (!ok) {
+        fprintf(stderr, "test_cr: FAILED: %s\n", what);
+        ++failures;
+    }
+}
+
+static int same(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
+
+static int same_values(const ffe_cone *a, const ffe_cone *b)
+{
+    int ok = a->kind == b->kind && same(a->tan_major, b->tan_major) && same(a->tan_minor, b->tan_minor) &&
+             same(a->solid_angle, b->solid_angle);
+    for (int j = 0; j < 3; ++j)
+        ok = ok && same(a->dir[j], b->dir[j]) && same(a->major[j], b->major[j]) && same(a->minor[j], b->minor[j]);
+    return ok;
+}
+
+int main(void)
+{
+    const double c[3] = {0.3, 0.2, 2.0}, ex[3] = {1, 0, 0}, ey[3] = {0, 1, 0};
+    ffe_cone ref, got;
+    ffe_cr_info info;
+
+    /* statuses: inputs first, then out, then want */
+    expect(ffe_front_facing_correctly_rounded(c, ex, ey, -1.0, 0.5, &got, &info) == FFE_ERR_NEGATIVE_LENGTH,
+           "negative length");
+    expect(ffe_front_facing_correctly_rounded(c, ex, ey, 1.0, 0.5, NULL, &info) == FFE_ERR_NULL_POINTER,
+           "NULL out");
+    expect(ffe_front_facing_correctly_rounded_want(c, ex, ey, 1.0, 0.5, 16u, &got, &info) == FFE_ERR_BAD_OPTION,
+           "want outside FFE_WANT_ALL");
+    expect(ffe_front_facing_correctly_rounded(c, ex, ey, 1.0, 0.5, &ref, NULL) == FFE_OK, "info NULL");
+
+    /* the oracle: the exact path */
+    ffe_exact_cone e;
+    expect(ffe_exact_front_facing(c, ex, ey, 1.0, 0.5, FFE_EXACT_DEFAULT_MAX_BITS, &e) == FFE_OK, "exact path");
+    expect(same(ref.tan_major, e.tan_major) && same(ref.tan_minor, e.tan_minor) &&
+           same(ref.solid_angle, e.solid_angle) && same(ref.dir[0], e.dir[0]), "values of the exact path");
+
+    /* want: only the selected fields are written */
+    memset(&got, 0x7f, sizeof got);
+    expect(ffe_front_facing_correctly_rounded_want(c, ex, ey, 1.0, 0.5, FFE_WANT_TANGENTS, &got, &info) == FFE_OK,
+           "want tangents");
+    expect(same(got.tan_major, ref.tan_major) && same(got.tan_minor, ref.tan_minor), "want: tangents equal");
+    {
+        ffe_cone untouched;
+        memset(&untouched, 0x7f, sizeof untouched);
+        expect(same(got.solid_angle, untouched.solid_angle) && same(got.dir[0], untouched.dir[0]),
+               "want: the others untouched");
+    }
+    expect(info.tan_major != FFE_CR_STAGE_NONE && info.solid_angle == FFE_CR_STAGE_NONE &&
+           info.dir == FFE_CR_STAGE_NONE, "want: info names only the computed outputs");
+
+    /* out over each input (the inputs copied into one buffer, the cone written over it) */
+    for (int where = 0; where < 3; ++where) {
+        union { ffe_cone cone; double d[64]; } buf;
+        memset(&buf, 0, sizeof buf);
+        double *in = buf.d + where; /* center at offset where, axes after it */
+        memcpy(in, c, sizeof c);
+        memcpy(in + 3, ex, sizeof ex);
+        memcpy(in + 6, ey, sizeof ey);
+        expect(ffe_front_facing_correctly_rounded(in, in + 3, in + 6, 1.0, 0.5, &buf.cone, NULL) == FFE_OK,
+               "aliased call");
+        expect(same_values(&buf.cone, &ref), "out over the inputs gives the same result");
+    }
+
+    /* a random sample against the exact path, bit for bit */
+    srand(20);
+    for (int i = 0; i < 200; ++i) {
+        double ce[3], lx = 0.1 + rand() / (double)RAND_MAX, ly = lx * (0.05 + 0.9 * rand() / (double)RAND_MAX);
+        for (int k = 0; k < 3; ++k)
+            ce[k] = 4.0 * (rand() / (double)RAND_MAX - 0.5);
+        if (ffe_front_facing_correctly_rounded(ce, ex, ey, lx, ly, &got, &info) != FFE_OK ||
+            ffe_exact_front_facing(ce, ex, ey, lx, ly, FFE_EXACT_DEFAULT_MAX_BITS, &e) != FFE_OK) {
+            expect(0, "sample call");
+            continue;
+        }
+        int ok = got.kind == e.kind && same(got.tan_major, e.tan_major) && same(got.tan_minor, e.tan_minor) &&
+                 same(got.solid_angle, e.solid_angle);
+        for (int j = 0; j < 3 && e.directions >= 1; ++j)
+            ok = ok && same(got.dir[j], e.dir[j]);
+        expect(ok, "sample: bit-equal to the exact path");
+        expect(info.directions == e.directions, "sample: info.directions");
+    }
+    if (failures)
+        return 1;
+    printf("test_cr: correctly rounded entry: statuses, want, info, aliasing, 200 inputs bit-equal to the exact path\n");
+    return 0;
+}
