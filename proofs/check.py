@@ -308,6 +308,53 @@ def thin_checks(bound_factor=1):
           bool(rb / (1 - rb) < mp.mpf(2) ** -100), "mpmath")
 
 
+def far_pole_checks(delta_claim=None):
+    """S-13: the far pole. For l1 in [1/2, 1], |x| <= l1/2 and l2, |y|, |z| <=
+    FFE_FAR_POLE_RATIO l1, with c = 1 - x^2/alpha1: mu1 = alpha1 c to within a
+    relative 2^-116 of the root in (alpha2, alpha1), and each root of the
+    two-pole problem (alpha2, y^2/c, z^2/c) is an exact root of the secular
+    equation with its constant 1 replaced by 1 + delta, |delta| <= 2^-118 (all
+    weights scaled by 1/(1 + delta): a backward error of the center below
+    2^-119 relative). mpmath at 200 digits, random data with the ratio from
+    the shipped bound down to 2^-400, and at the bound itself. The
+    self-test claims |delta| <= 2^-140."""
+    import random
+    rng = random.Random(13)
+    ratio = K.mp("FFE_FAR_POLE_RATIO")
+    claim = mp.mpf(2) ** -118 if delta_claim is None else delta_claim
+    ok1 = ok2 = True
+    worst1 = worst2 = 0.0
+    with mp.workdps(200):
+        for i in range(120):
+            l1 = mp.mpf(rng.uniform(0.5, 1.0))
+            x = l1 * mp.mpf(rng.uniform(-0.5, 0.5))
+            k = ratio * l1 if i % 4 == 0 else ratio * l1 * mp.mpf(2) ** -rng.randint(0, 340)
+            l2 = k * (mp.mpf(1) if i % 3 == 0 else mp.mpf(rng.uniform(0.01, 1)))
+            y = k * mp.mpf(rng.uniform(-1, 1)) * (1 if i % 5 else mp.mpf(2) ** -rng.randint(1, 30))
+            z = k * mp.mpf(rng.uniform(-1, 1)) * (1 if i % 7 else mp.mpf(2) ** -rng.randint(1, 30))
+            a1, a2 = l1 * l1, l2 * l2
+            c = 1 - x * x / a1
+            f = lambda mu: 1 - x * x / (a1 - mu) - y * y / (a2 - mu) + z * z / mu
+            lo, hi = a2, a1  # mu1 by bisection (f decreases on (alpha2, alpha1))
+            for _ in range(700):
+                mid = (lo + hi) / 2
+                lo, hi = (mid, hi) if f(mid) > 0 else (lo, mid)
+            mu1 = (lo + hi) / 2
+            e1 = abs(a1 * c - mu1) / mu1
+            ok1 = ok1 and e1 <= mp.mpf(2) ** -116
+            worst1 = max(worst1, float(e1 / mp.mpf(2) ** -116))
+            wa, w0 = y * y / c, z * z / c
+            beta = a2 - wa - w0
+            sq = mp.sqrt(beta * beta + 4 * a2 * w0)
+            for mu in ((beta + sq) / 2, (beta - sq) / 2):
+                delta = -f(mu)  # f with 1 + delta in place of 1 vanishes at mu
+                ok2 = ok2 and abs(delta) <= claim
+                worst2 = max(worst2, float(abs(delta) / claim))
+    check("S-13", "far pole: |alpha1 c - mu1| <= 2^-116 mu1 (120 cases, worst %.3g of the bound)" % worst1, ok1, "mpmath")
+    check("S-13", "far pole: the two-pole roots of (alpha2, y^2/c, z^2/c) solve the secular equation "
+          "with 1 + delta, |delta| <= %s (worst %.3g of it)" % (mp.nstr(claim, 3), worst2), ok2, "mpmath")
+
+
 def same_cone_checks():
     """S-1/S-4: the front-facing ellipse (axis, principal directions, tangents
     from the eigen-decomposition of P) spans the same cone as the ellipse: its
@@ -1378,6 +1425,7 @@ def sampling_checks(tail_claim=None):
 
 
 CHECKS = (symbolic_checks, derivation_checks, circle_checks, deflation_scale_checks, rim_sign_checks, thin_checks,
+          far_pole_checks,
           exact_truncation_checks,
           same_cone_checks, numeric_checks, bounds_checks,
           far_field_checks, certify_checks, tolerance_checks, cr_checks, shipped_constant_checks, agm_rounding_checks,
@@ -1469,6 +1517,7 @@ def main():
         circle_checks(minor_claim=lambda l, az, M, mv: l * az / M)
         deflation_scale_checks(degree_claim=1)
         thin_checks(bound_factor=2)
+        far_pole_checks(delta_claim=mp.mpf(2) ** -140)
         exact_truncation_checks(extra_bits=5)
         certify_checks(rule_shift=1, widen=2.0 ** -60, power=1)
         tolerance_checks(k_omega=sp.Rational(1, 2 ** 40), far_share=sp.Rational(1, 2))

@@ -605,6 +605,53 @@ static int solve_exact_deflation(const ffei_local_problem *p, ffei_local_cone *o
     return 1;
 }
 
+/*
+ * The far pole (proofs/secular.md, S-13): a thin ellipse seen from near its
+ * center, l2, |y|, |z| <= FFE_FAR_POLE_RATIO l1 and |x| <= l1/2 (so l1 is the
+ * scene's scale, in [1/2, 1]). The pole alpha1 is then separated from the
+ * other two roots: mu1 = alpha1 c with c = (l1 - |x|)(l1 + |x|)/alpha1 in
+ * [3/4, 1], and (mu2, mu3) are the roots of the two-pole problem (alpha2,
+ * y^2/c, z^2/c) of S-7, each to within a relative 2^-116. That problem
+ * involves only (l2, y, z) and is solved on its own scale, as the exact
+ * deflation (S-7b) is, so that nothing underflows where the scene's scale
+ * made the squares of l2, y and z negligible (below FFE_NEGLIGIBLE_SQUARE).
+ * Returns 0, doing nothing, outside these conditions, where alpha2 z^2 on
+ * the own scale is below deflation_product_floor, or where tan_major rounds
+ * to +inf (the in-plane limit kind, README, Kinds).
+ */
+static const double far_pole_ratio = FFE_FAR_POLE_RATIO;
+static int solve_far_pole(const ffei_local_problem *p, ffei_local_cone *out)
+{
+    double x = p->x, y = p->y, z = p->z, l1 = p->l1, l2 = p->l2, ax = fabs(x);
+    if (!(l2 > 0.0 && z != 0.0))
+        return 0;
+    double k = vec3_max2(l2, vec3_max2(fabs(y), fabs(z)));
+    if (!(k <= far_pole_ratio * l1 && ax <= 0.5 * l1)) /* 0.5: S-13's |x| <= l1/2 */
+        return 0;
+    int e = scale_exponent(k);
+    double l2s = scale1(l2, e), ys = scale1(y, e), zs = scale1(z, e), az = fabs(zs);
+    double a2 = l2s * l2s;
+    if (!(a2 * (zs * zs) >= deflation_product_floor))
+        return 0;
+    double c = ((l1 - ax) * (l1 + ax)) / (l1 * l1); /* mu1 / alpha1 (S-13) */
+    double mu_pos, mu_neg;
+    two_pole_roots(a2, (ys * ys) / c, (zs * zs) / c, &mu_pos, &mu_neg);
+    double m = -mu_neg;
+    /* tan_major = c l1 sqrt(mu2) / (l2 |z|), tan_minor = sqrt(c) mu2 / (l2 |z|)
+     * (S-13), on the own scale: sqrt(mu2) / (l2 |z|) has degree -1, so
+     * tan_major is scaled back by 2^e */
+    double tan_major = scale1(c * l1 * ((sqrt(mu_pos) / l2s) / az), e);
+    double tan_minor = sqrt(c) * ((mu_pos / l2s) / az);
+    if (!isfinite(tan_major))
+        return 0;
+    /* the axis (S-4 at mu3 = -m), scaled by 2^e: its e1 component
+     * x m / (alpha1 + m) is x m / alpha1 to within 2^-120 */
+    set3(out->dir, scale1(x * (m / (l1 * l1)), -e), neg_component(ys, a2, m), zs);
+    set3(out->major, 1.0, 0.0, 0.0); /* e1 to within 2^-60 rad (S-13) */
+    finish_cone(out, p, tan_major, tan_minor);
+    return 1;
+}
+
 /* ---- the cases of ffei_solve_local, each next to its lemma ---- */
 
 /* Both half-lengths zero after the scaling (S-12b: a positive ellipse below
@@ -875,6 +922,19 @@ static local_case classify_local(const ffei_local_problem *p, const double w[3],
     return LOCAL_GENERIC;
 }
 
+/* 1 if a nonzero coordinate or the half-length l2 has a square below
+ * FFE_NEGLIGIBLE_SQUARE: the only inputs on which the solvers of S-13 and
+ * after may replace the deflations and expansions of S-10 and S-12 (every
+ * other input keeps its result bit for bit). */
+static int negligible_but_nonzero(const ffei_local_problem *p)
+{
+    double v[] = {p->x, p->y, p->z, p->l2};
+    for (size_t i = 0; i < sizeof v / sizeof v[0]; ++i)
+        if (v[i] != 0.0 && v[i] * v[i] < FFE_NEGLIGIBLE_SQUARE)
+            return 1;
+    return 0;
+}
+
 /*
  * The robust solver in the principal frame: the squares of the coordinates,
  * the case (classify_local), and the case's solver. Coordinates below
@@ -899,6 +959,10 @@ void ffei_solve_local(const ffei_local_problem *p, ffei_local_cone *out)
     local_case k = classify_local(p, w, 1);
     if (k == LOCAL_EXACT_DEFLATION && !solve_exact_deflation(p, out))
         k = classify_local(p, w, 0);
+    /* a square made negligible by the scene's scale but not by its own pole's
+     * (S-13): the far pole, where it applies */
+    if (k != LOCAL_EXACT_DEFLATION && negligible_but_nonzero(p) && solve_far_pole(p, out))
+        return;
     if (k == LOCAL_GENERIC && p->tol_delta > 0.0) {
         /* the tolerance mode (proofs/certify.md, C-9): the far-field closed form
          * as soon as S-11's eta = alpha1/(d^2 - alpha1) is at most

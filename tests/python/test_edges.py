@@ -160,3 +160,32 @@ def test_dir_near_the_rim_within_its_condition_number():
         assert m["dir"] <= 64 * max(1.0, m["kappa_dir"]), (center, m["dir"], m["kappa_dir"])
         assert max(s.values()) <= 8, (center, s)
     assert worst_kappa > 1e6  # the family does reach ill-conditioned axes
+
+
+# Three scales at once (issue 16, README "Whole-range differential testing"):
+# the robust path against the exact path under the contract (kind exact,
+# values within 8 ulp x max(1, kappa)), tests/python/differential.py. Each
+# case failed before the fix named in its comment.
+MULTI_SCALE = [
+    # S-13, the far pole: a thin ellipse (ly/lx = 2^-410) seen from 2^-420
+    # above a point near its center; y^2, z^2 and alpha2 were zeroed at the
+    # scene's scale. Before: tan_minor 4.1e3 ulp off
+    ((H("0x1p-200"), H("0x1p-400"), H("0x1p-420")), EX, EY, 1.0, H("0x1p-410")),
+    # the same nearer the rim of the thin ellipse; before 9e3 ulp
+    ((H("0x1p-3"), H("0x1.8p-500"), H("0x1p-520")), EX, EY, 1.0, H("0x1p-500")),
+    # before: 9e12 ulp
+    ((H("0x1p-2"), H("-0x1p-350"), H("0x1p-340")), EX, EY, 1.0, H("0x1p-345")),
+    # from differential.py 2017 2000 400; before: 51 ulp (kappa 3.5)
+    ((H("0x1.8dcaab5eb6616p+403"), H("0x1.6c5ddcb381fbcp+604"), H("0x1.72a522a562350p+598")),
+     (-1.0, 0.0, 0.0), EY, H("0x1.b851dc8308a68p+776"), H("0x1.618d6d35482c8p+441")),
+    # from differential.py 2017 2000 1000; before: observer_inside, exact generic
+    ((H("-0x1.0e66b28f70cd6p-379"), H("0x1.8636c93c57f86p-167"), H("0x1.7c20cc89a8e78p-495")),
+     (0.0, 0.0, -1.0), EY, H("0x1.2f8771bb6fed8p-426"), H("0x1.1099df3ef8ceap+248")),
+]
+
+
+@pytest.mark.parametrize("case", MULTI_SCALE, ids=[str(i) for i in range(len(MULTI_SCALE))])
+def test_three_scales_against_the_exact_path(case):
+    from differential import violation
+    why = violation(case)
+    assert why is None, (why, case)
