@@ -419,11 +419,63 @@ static const double thin_ratio_bound = FFE_THIN_RATIO_BOUND;
  */
 static const double far_field_threshold = FFE_FAR_FIELD_THRESHOLD;
 
+/* 1 if a nonzero coordinate or the half-length l2 has a square below
+ * FFE_NEGLIGIBLE_SQUARE: the only inputs on which the solvers of S-13 and
+ * after may replace the deflations and expansions of S-10 and S-12 (every
+ * other input keeps its result bit for bit). */
+static int negligible_but_nonzero(const ffei_local_problem *p)
+{
+    double v[] = {p->x, p->y, p->z, p->l2};
+    for (size_t i = 0; i < sizeof v / sizeof v[0]; ++i)
+        if (v[i] != 0.0 && v[i] * v[i] < FFE_NEGLIGIBLE_SQUARE)
+            return 1;
+    return 0;
+}
+
+/*
+ * The far field on its own scale (proofs/secular.md, S-13b), for the inputs
+ * where a square was negligible at the scene's scale (a height or a
+ * coordinate far below the distance): with sigma = hypot(y, z) (not
+ * squared), (y^, z^) = (y, z)/sigma and t = max(rho, sigma), N/t^2 has
+ * entries (rho/t)^2 z^2 d^2, (rho/t)^2 x d y^ z^ and (sigma/t)^2 + (rho/t)^2
+ * x^2 y^2, at most about 1, so lambda_1(N) = t^2 lambda_1(N/t^2) is formed
+ * without underflow; every tangent is then a product whose partial products
+ * stay within a factor 4 of the result.
+ */
+static void solve_far_field_own_scale(const ffei_local_problem *p, ffei_local_cone *out)
+{
+    double x = p->x, y = p->y, z = p->z, az = fabs(z);
+    double rho = p->l2 / p->l1, sigma = hypot(y, z);
+    double yn = y / sigma, zn = z / sigma, t = vec3_max2(rho, sigma);
+    double rt = rho / t, st = sigma / t, r2 = rt * rt;
+    double d = sqrt(x * x + sigma * sigma); /* in [1/2, 2] in the far field */
+    double n11 = r2 * (zn * zn) * (d * d);
+    double n12 = r2 * (x * yn) * (zn * d);
+    double n22 = st * st + r2 * (x * yn) * (x * yn);
+    double h = 0.5 * (n11 - n22), hyp = hypot(h, n12);
+    double root = sqrt(0.5 * (n11 + n22) + hyp); /* sqrt(lambda_1(N)) / t */
+    double tan_major = (p->l1 / (d * d)) * t * root;
+    double tan_minor = ((p->l2 / t) / root) * (az / d);
+    if (p->want & FFEI_WANT_VECTORS) {
+        set3(out->dir, x, y, z);
+        double v0, v1;
+        sym2_top_eigenvector(h, n12, hyp, &v0, &v1);
+        /* S-11's major times sigma: p = (0, z^, -y^), q = (-sigma, x y^, x z^)/d */
+        set3(out->major, -sigma * (v1 / d), zn * v0 + x * yn * (v1 / d),
+             -yn * v0 + x * zn * (v1 / d));
+    }
+    finish_cone(out, p, tan_major, tan_minor);
+}
+
 /* The far field (S-11): tangents from the 2x2 matrix N of the projected axes
  * in the basis p = (0, z, -y)/sqrt(s), q = w x p; dir = c/|c|; major from the
  * eigenvector of N. No l1^2 is formed: accurate for any size/distance. */
 static void solve_far_field(const ffei_local_problem *p, ffei_local_cone *out)
 {
+    if (negligible_but_nonzero(p)) {
+        solve_far_field_own_scale(p, out);
+        return;
+    }
     double x = p->x, y = p->y, z = p->z, az = fabs(z);
     double rho = p->l2 / p->l1, r2 = rho * rho;
     double s = y * y + z * z;                 /* > 0: z^2 >= FFE_NEGLIGIBLE_SQUARE */
@@ -447,14 +499,61 @@ static void solve_far_field(const ffei_local_problem *p, ffei_local_cone *out)
     finish_cone(out, p, tan_major, tan_minor);
 }
 
+/*
+ * The segment's values on its own scale (proofs/secular.md, S-13a), for the
+ * inputs where a square was negligible at the scene's scale: the segment's
+ * cone depends on (y, z) only through rho = hypot(y, z), formed without
+ * squaring, and its two-pole problem (alpha1, x^2, rho^2) is homogeneous, so
+ * (l1, x, rho) are scaled by the power of two that brings their largest into
+ * [1/2, 1). tan_major = mu_pos/(l1 rho) is formed from the stable root alone
+ * (= l1 rho/m when the stable root is m = -mu_neg), so that rho^2 and alpha1
+ * rho^2 are not needed where they underflow.
+ */
+static void solve_segment_own_scale(const ffei_local_problem *p, ffei_local_cone *out)
+{
+    double rho = hypot(p->y, p->z);
+    int e = scale_exponent(vec3_max2(p->l1, vec3_max2(fabs(p->x), rho)));
+    double l1 = scale1(p->l1, e), x = scale1(p->x, e), r = scale1(rho, e);
+    double y = scale1(p->y, e), z = scale1(p->z, e), a1 = l1 * l1;
+    double root, back, ratio, sqrt_mu_pos;
+    if (two_pole_scaled_roots(a1, x * x, r * r, &root, NULL, &back)) {
+        double mu_pos = root < a1 ? root : a1;
+        out->tan_major = (mu_pos / l1) / r;
+        ratio = (mu_pos / r) / r; /* alpha1 / m = mu_pos / rho^2 (S-7) */
+        sqrt_mu_pos = sqrt(mu_pos);
+    } else {
+        out->tan_major = (l1 / root) * r;
+        ratio = a1 / root;
+        sqrt_mu_pos = l1 * (r / sqrt(root)); /* mu_pos = alpha1 rho^2 / m */
+    }
+    set3(out->dir, x / (1.0 + ratio), y, z);
+    if (!vec3_normalize(out->dir)) {
+        set3(out->dir, x, y, z);
+        vec3_normalize(out->dir);
+    }
+    set3(out->major, 1.0, 0.0, 0.0);
+    if (!orthogonal_part(out->major, out->dir))
+        canonical_major(out->dir, out->major);
+    if (p->l2 > 0.0 && z != 0.0) {
+        /* S-12's first-order tan_minor, (l2 / l1) (|z| / rho^2) sqrt(mu_pos),
+         * of degree 0 in the scaled quantities */
+        double t2 = (p->l2 / p->l1) * ((fabs(z) / r) / r) * sqrt_mu_pos;
+        if (t2 > 0.0) {
+            out->kind = t2 < out->tan_major ? FFE_KIND_GENERIC : FFE_KIND_CIRCULAR_CONE;
+            out->tan_minor = t2 < out->tan_major ? t2 : out->tan_major;
+        }
+    }
+}
+
 static void solve_segment_values(const ffei_local_problem *p, ffei_local_cone *out)
 {
     double a1 = p->alpha1, x = p->x, y = p->y, z = p->z;
     double rho2 = y * y + z * z;
     out->kind = FFE_KIND_SEGMENT;
     out->tan_minor = 0.0;
-    if (rho2 == 0.0) {
-        /* Observer on the segment's line. */
+    if (y == 0.0 && z == 0.0) {
+        /* Observer on the segment's line (rho2 = 0 from underflow is not:
+         * solve_segment_own_scale, S-13a). */
         if (fabs(x) > p->l1) {
             set3(out->dir, x > 0.0 ? 1.0 : -1.0, 0.0, 0.0);
             set3(out->major, 0.0, 1.0, 0.0);
@@ -464,6 +563,10 @@ static void solve_segment_values(const ffei_local_problem *p, ffei_local_cone *o
             set3(out->major, 1.0, 0.0, 0.0);
             out->tan_major = INFINITY;
         }
+        return;
+    }
+    if (negligible_but_nonzero(p)) {
+        solve_segment_own_scale(p, out);
         return;
     }
     double mu_pos, mu_neg;
@@ -898,9 +1001,11 @@ static local_case classify_local(const ffei_local_problem *p, const double w[3],
     if (p->l1 == 0.0)
         return LOCAL_POINT;
     /* the far field before the tests on alpha1, alpha2: their squares may underflow there */
-    if (p->l2 > 0.0 && w[2] != 0.0 && p->l1 <= far_field_threshold)
+    /* (z != 0 is w[2] != 0 except where a nonzero square was negligible:
+     * then the far field is solved on its own scale, S-13b) */
+    if (p->l2 > 0.0 && p->z != 0.0 && p->l1 <= far_field_threshold)
         return LOCAL_FAR_FIELD;
-    if (p->l2 == 0.0 && w[1] + w[2] != 0.0 && p->l1 <= far_field_threshold)
+    if (p->l2 == 0.0 && (p->y != 0.0 || p->z != 0.0) && p->l1 <= far_field_threshold)
         return LOCAL_FAR_SEGMENT;
     if (with_exact_deflation && p->z != 0.0 && (p->x == 0.0 || p->y == 0.0)
         && !(p->x == 0.0 && p->y == 0.0) && p->l2 > 0.0 && p->gap != 0.0)
@@ -920,19 +1025,6 @@ static local_case classify_local(const ffei_local_problem *p, const double w[3],
     if (w[1] == 0.0)
         return LOCAL_DEFLATION_Y;
     return LOCAL_GENERIC;
-}
-
-/* 1 if a nonzero coordinate or the half-length l2 has a square below
- * FFE_NEGLIGIBLE_SQUARE: the only inputs on which the solvers of S-13 and
- * after may replace the deflations and expansions of S-10 and S-12 (every
- * other input keeps its result bit for bit). */
-static int negligible_but_nonzero(const ffei_local_problem *p)
-{
-    double v[] = {p->x, p->y, p->z, p->l2};
-    for (size_t i = 0; i < sizeof v / sizeof v[0]; ++i)
-        if (v[i] != 0.0 && v[i] * v[i] < FFE_NEGLIGIBLE_SQUARE)
-            return 1;
-    return 0;
 }
 
 /*

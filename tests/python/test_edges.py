@@ -181,6 +181,17 @@ MULTI_SCALE = [
     # from differential.py 2017 2000 1000; before: observer_inside, exact generic
     ((H("-0x1.0e66b28f70cd6p-379"), H("0x1.8636c93c57f86p-167"), H("0x1.7c20cc89a8e78p-495")),
      (0.0, 0.0, -1.0), EY, H("0x1.2f8771bb6fed8p-426"), H("0x1.1099df3ef8ceap+248")),
+    # S-13a, a segment on its own scale: rho^2 = y^2 + z^2 underflowed and was
+    # read as an observer on the segment's line; before: tan_major 0
+    ((1.0, H("0x1p-700"), H("0x1p-710")), EX, EY, H("0x1p-300"), 0.0),
+    # from differential.py 2017 2000 400; before: 1.35e11 ulp
+    ((H("-0x1.d51be97bf0a86p+607"), H("-0x1.98df503fb970ap+954"), H("-0x1.1a802c4a3185cp+622")),
+     (0.0, 0.0, -1.0), EY, 0.0, H("0x1.7106a1423163ap+756")),
+    # S-13b, the far field with a height far below the distance (from
+    # differential.py 2017 2000 600): z^2 was zeroed and the far field
+    # skipped; before: 4.7e15 ulp
+    ((H("0x1.4a8650c110b8cp+360"), H("-0x1.62ef69e8af0dep+40"), H("0x1.53597d6419388p+0")),
+     (0.0, 0.0, 1.0), (-1.0, 0.0, 0.0), H("0x1.5bf255b56f588p-193"), H("0x1.3ac316beff516p-38")),
 ]
 
 
