@@ -21,6 +21,19 @@
 #include "internal.h"
 #include "vec3.h"
 
+/* 1 if a nonzero coordinate or the half-length l2 has a square below
+ * FFE_NEGLIGIBLE_SQUARE: the only inputs on which the solvers of S-13 and
+ * after may replace the deflations and expansions of S-10 and S-12 (every
+ * other input keeps its result bit for bit). */
+static int negligible_but_nonzero(const ffei_local_problem *p)
+{
+    double v[] = {p->x, p->y, p->z, p->l2};
+    for (size_t i = 0; i < sizeof v / sizeof v[0]; ++i)
+        if (v[i] != 0.0 && v[i] * v[i] < FFE_NEGLIGIBLE_SQUARE)
+            return 1;
+    return 0;
+}
+
 /*
  * Stopping rule of the secular iteration: the computed residual fl(f(tau))
  * differs from the exact f(tau) by at most 5u (1 + sum |w_i/(p_i - tau)|)
@@ -327,6 +340,29 @@ static double in_plane_side(const ffei_local_problem *p)
     return p->normal_side;
 }
 
+/*
+ * num[0] ... num[nn-1] / (den[0] ... den[nd-1]) for positive finite factors,
+ * with the exponent carried apart (frexp) and applied once at the end
+ * (proofs/secular.md, S-13e): one rounding per factor and the final one, no
+ * intermediate underflow or overflow. For the near-plane tangents of S-10,
+ * whose plain products underflow where the height and the ellipse are far
+ * below the scene's scale.
+ */
+static double exponent_apart(const double *num, int nn, const double *den, int nd)
+{
+    double m = 1.0;
+    int e = 0, k;
+    for (int i = 0; i < nn; ++i) {
+        m *= frexp(num[i], &k);
+        e += k;
+    }
+    for (int i = 0; i < nd; ++i) {
+        m /= frexp(den[i], &k);
+        e -= k;
+    }
+    return ldexp(m, e);
+}
+
 static void solve_in_plane(const ffei_local_problem *p, ffei_local_cone *out)
 {
     double a1 = p->alpha1, a2 = p->alpha2, x = p->x, y = p->y;
@@ -359,6 +395,15 @@ static void solve_in_plane(const ffei_local_problem *p, ffei_local_cone *out)
              * cone to relative O(z^2), with tan_minor to first order,
              * |z| l1 l2 sqrt(mu_pos) / (-rim) */
             double t2 = (fabs(p->z) * p->l1) * (p->l2 * (sqrt(mu_pos) / -g));
+            if (!(t2 >= FFE_NORMAL_MIN) && isfinite(out->tan_major) && negligible_but_nonzero(p)) {
+                /* the product underflowed (S-13e): with the exponent apart, and
+                 * -rim = rim_root^2 (also for S-8a's sentinel); a cone off the
+                 * plane is generic even where tan_minor rounds to 0 */
+                double num[] = {fabs(p->z), p->l1, p->l2, sqrt(mu_pos)};
+                double den[] = {p->rim_root, p->rim_root};
+                t2 = exponent_apart(num, 4, den, 2);
+                out->kind = FFE_KIND_GENERIC;
+            }
             if (t2 > 0.0 && isfinite(out->tan_major)) { /* (an infinite wedge stays edge_on) */
                 /* equal after the clamp: circular, never generic (the kind table) */
                 out->kind = t2 < out->tan_major ? FFE_KIND_GENERIC : FFE_KIND_CIRCULAR_CONE;
@@ -383,8 +428,16 @@ static void solve_in_plane(const ffei_local_problem *p, ffei_local_cone *out)
              * O(z^2), tan_i = sqrt(mu_i^B rim) / (l1 l2 |z|) with mu_1^B >= mu_2^B
              * the eigenvalues of B (mu_1^B mu_2^B = rim) */
             double mu1b = 0.5 * (b11 + b22) + hyp, mu2b = p->rim / mu1b;
-            double s = p->rim_root / ((p->l1 * p->l2) * fabs(p->z));
+            double den_lz = (p->l1 * p->l2) * fabs(p->z);
+            double s = p->rim_root / den_lz;
             double t1 = sqrt(mu1b) * s, t2 = sqrt(mu2b) * s;
+            if (!(den_lz >= FFE_NORMAL_MIN) && negligible_but_nonzero(p)) {
+                /* l1 l2 |z| underflowed (S-13e): the exponent apart */
+                double num1[] = {sqrt(mu1b), p->rim_root}, num2[] = {sqrt(mu2b), p->rim_root};
+                double den[] = {p->l1, p->l2, fabs(p->z)};
+                t1 = exponent_apart(num1, 2, den, 3);
+                t2 = exponent_apart(num2, 2, den, 3);
+            }
             if (isfinite(t1) && t2 > 0.0) {
                 out->kind = t2 < t1 ? FFE_KIND_GENERIC : FFE_KIND_CIRCULAR_CONE; /* t2 >= t1: clamped */
                 out->tan_major = t1;
@@ -419,19 +472,6 @@ static const double thin_ratio_bound = FFE_THIN_RATIO_BOUND;
  */
 static const double far_field_threshold = FFE_FAR_FIELD_THRESHOLD;
 
-/* 1 if a nonzero coordinate or the half-length l2 has a square below
- * FFE_NEGLIGIBLE_SQUARE: the only inputs on which the solvers of S-13 and
- * after may replace the deflations and expansions of S-10 and S-12 (every
- * other input keeps its result bit for bit). */
-static int negligible_but_nonzero(const ffei_local_problem *p)
-{
-    double v[] = {p->x, p->y, p->z, p->l2};
-    for (size_t i = 0; i < sizeof v / sizeof v[0]; ++i)
-        if (v[i] != 0.0 && v[i] * v[i] < FFE_NEGLIGIBLE_SQUARE)
-            return 1;
-    return 0;
-}
-
 /*
  * The far field on its own scale (proofs/secular.md, S-13b), for the inputs
  * where a square was negligible at the scene's scale (a height or a
@@ -465,6 +505,27 @@ static void solve_far_field_own_scale(const ffei_local_problem *p, ffei_local_co
              -yn * v0 + x * zn * (v1 / d));
     }
     finish_cone(out, p, tan_major, tan_minor);
+}
+
+/*
+ * The far field in the plane (proofs/secular.md, S-13d): z = 0, l1 <= 2^-30
+ * after scaling (so the distance d >= 1/2), for the inputs where a square
+ * was negligible at the scene's scale. The observer is outside, exactly
+ * (rim = l2^2 (l1^2 - x^2) - (y l1)^2 < 0 whenever d > l1), so the kind is
+ * edge_on, and tan_major = hypot(x l2, y l1) / d^2 to within a relative
+ * 2^-57, formed as (l1/d^2) hypot(x (l2/l1), y) (or (|x|/d^2) l2 for
+ * y = 0) without the squares of l1 and l2, which underflow here.
+ */
+static void solve_far_in_plane(const ffei_local_problem *p, ffei_local_cone *out)
+{
+    double x = p->x, y = p->y, d2 = x * x + y * y;
+    out->kind = FFE_KIND_EDGE_ON;
+    out->tan_minor = 0.0;
+    out->tan_major = y == 0.0 ? (fabs(x) / d2) * p->l2
+                              : (p->l1 / d2) * hypot(x * (p->l2 / p->l1), y);
+    set3(out->dir, x, y, 0.0);
+    vec3_normalize(out->dir);
+    set3(out->major, -out->dir[1], out->dir[0], 0.0);
 }
 
 /* The far field (S-11): tangents from the 2x2 matrix N of the projected axes
@@ -832,6 +893,16 @@ static void solve_frontal(const ffei_local_problem *p, ffei_local_cone *out)
 static void solve_deflation_x(const ffei_local_problem *p, const double w[3], ffei_local_cone *out)
 {
     double a2 = p->alpha2, az = fabs(p->z), mu_pos, mu_neg;
+    if (a2 <= thin_ratio_bound * (w[1] + w[2]) && negligible_but_nonzero(p)) {
+        /* a thin ellipse (S-13c): S-12a with x deflated, mu1 = alpha1,
+         * mu2 = alpha2 z^2/rho^2 and -mu3 = rho^2, without forming alpha2 z^2
+         * (which underflows where the scene's scale made alpha2 negligible) */
+        double rho = hypot(p->y, p->z);
+        set3(out->dir, 0.0, p->y, p->z);
+        set3(out->major, 1.0, 0.0, 0.0);
+        finish_cone(out, p, p->l1 / rho, (p->l2 / rho) * (az / rho));
+        return;
+    }
     two_pole_roots(a2, w[1], w[2], &mu_pos, &mu_neg);
     double m = -mu_neg;
     set3(out->dir, 0.0, neg_component(p->y, a2, m), p->z);
@@ -1053,8 +1124,14 @@ void ffei_solve_local(const ffei_local_problem *p, ffei_local_cone *out)
         k = classify_local(p, w, 0);
     /* a square made negligible by the scene's scale but not by its own pole's
      * (S-13): the far pole, where it applies */
-    if (k != LOCAL_EXACT_DEFLATION && negligible_but_nonzero(p) && solve_far_pole(p, out))
-        return;
+    if (k != LOCAL_EXACT_DEFLATION && negligible_but_nonzero(p)) {
+        if (solve_far_pole(p, out))
+            return;
+        if (p->z == 0.0 && p->l2 > 0.0 && p->l1 <= far_field_threshold) {
+            solve_far_in_plane(p, out); /* S-13d */
+            return;
+        }
+    }
     if (k == LOCAL_GENERIC && p->tol_delta > 0.0) {
         /* the tolerance mode (proofs/certify.md, C-9): the far-field closed form
          * as soon as S-11's eta = alpha1/(d^2 - alpha1) is at most
