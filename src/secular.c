@@ -363,8 +363,112 @@ static double exponent_apart(const double *num, int nn, const double *den, int n
     return ldexp(m, e);
 }
 
+/* A positive number as m 2^e, m in [1/2, 1) (0 as 0 with e = 0): products
+ * and sums of such numbers without underflow (S-13f). */
+typedef struct xexp {
+    double m;
+    int e;
+} xexp;
+
+static xexp xexp_of(double v)
+{
+    xexp r;
+    r.m = frexp(fabs(v), &r.e);
+    return r;
+}
+
+static xexp xexp_mul(xexp a, xexp b)
+{
+    xexp r;
+    r.m = frexp(a.m * b.m, &r.e);
+    r.e += a.e + b.e;
+    return r;
+}
+
+/* hypot(a, b) */
+static xexp xexp_hypot(xexp a, xexp b)
+{
+    if (a.m == 0.0)
+        return b;
+    if (b.m == 0.0)
+        return a;
+    int top = a.e > b.e ? a.e : b.e;
+    double h = hypot(ldexp(a.m, a.e - top), ldexp(b.m, b.e - top));
+    xexp r;
+    r.m = frexp(h, &r.e);
+    r.e += top;
+    return r;
+}
+
+/* log2 of a positive number, -inf for 0 */
+static double xexp_log2(xexp a)
+{
+    return a.m == 0.0 ? -INFINITY : log2(a.m) + a.e;
+}
+
+/*
+ * Near the rim, off the plane (proofs/secular.md, S-13f): a height below the
+ * underflow of z^2 (S-10) that is not small against the distance to the rim,
+ * i.e. (|z| Q / |rim|)^2 > 2^-110 with Q = hypot(x alpha2, y alpha1) (the
+ * half-gradient of the rim measure). The two small roots are those of
+ * Q^2 mu^2 - rim alpha1 alpha2 mu - z^2 (alpha1 alpha2)^2 = 0, mu1 is B's
+ * positive eigenvalue, and the tangents follow from S-1 with the exponents
+ * carried apart. Returns 0, doing nothing, where S-10's expansion holds.
+ */
+static int solve_near_rim(const ffei_local_problem *p, ffei_local_cone *out)
+{
+    double x = p->x, y = p->y, az = fabs(p->z);
+    xexp a1 = xexp_mul(xexp_of(p->l1), xexp_of(p->l1)), a2 = xexp_mul(xexp_of(p->l2), xexp_of(p->l2));
+    xexp qx = xexp_mul(xexp_of(x), a2), qy = xexp_mul(xexp_of(y), a1);
+    xexp q = xexp_hypot(qx, qy), qz = xexp_mul(q, xexp_of(az));
+    xexp r = xexp_mul(xexp_of(p->rim_root), xexp_of(p->rim_root)); /* |rim| */
+    if (q.m == 0.0 || 2.0 * (xexp_log2(qz) - xexp_log2(r)) <= -FFE_NEAR_RIM_LOG2)
+        return 0; /* S-10 holds: (|z| Q/|rim|)^2 <= 2^-110 */
+    /* A = (rim + D)/2, B = (D - rim)/2, D = hypot(rim, 2 Q |z|), on the common scale 2^top */
+    int top = r.m == 0.0 || qz.e > r.e ? qz.e : r.e;
+    double rs = p->rim < 0.0 ? -ldexp(r.m, r.e - top) : ldexp(r.m, r.e - top);
+    double qs = ldexp(qz.m, qz.e - top);
+    double d = hypot(rs, 2.0 * qs);
+    double big = rs >= 0.0 ? 0.5 * (rs + d) : 0.5 * (d - rs); /* A or B without cancellation */
+    double small = (qs * qs) / big;                             /* A B = (Q |z|)^2 */
+    double root_a = rs >= 0.0 ? big : small, root_b = rs >= 0.0 ? small : big;
+    /* mu1: B's positive eigenvalue; its trace without cancellation at the rim */
+    double ax = fabs(x), ay = fabs(y);
+    double tr = (p->l1 - ax) * (p->l1 + ax) + (p->l2 - ay) * (p->l2 + ay);
+    double mu1 = 0.5 * (tr + sqrt(tr * tr - 4.0 * p->rim));
+    /* tan_minor = sqrt(A/B); tan_major = Q sqrt(mu1) / (l1 l2 sqrt(B 2^top)) */
+    double tan_minor = sqrt(root_a / root_b);
+    int odd = top & 1;
+    double b_even = odd ? 2.0 * root_b : root_b;
+    int half = (top - odd) / 2;
+    double num[] = {ldexp(q.m, 0), sqrt(mu1)}, den[] = {p->l1, p->l2, sqrt(b_even)};
+    double t = exponent_apart(num, 2, den, 3);
+    int te;
+    double tm = frexp(t, &te);
+    double tan_major = ldexp(tm, te + q.e - half);
+    if (!(tan_major > 0.0) || !isfinite(tan_major) || !(tan_minor > 0.0))
+        return 0;
+    if (tan_minor > tan_major)
+        tan_minor = tan_major;
+    /* dir ~ (x alpha2, y alpha1, sign(z) Q (Q |z| / B)) / Q (S-4 at mu3) */
+    xexp qinv = q;
+    qinv.e = -q.e;
+    qinv.m = 1.0 / q.m;
+    double dx = x < 0.0 ? -1.0 : 1.0, dy = y < 0.0 ? -1.0 : 1.0;
+    xexp rx = xexp_mul(qx, qinv), ry = xexp_mul(qy, qinv);
+    set3(out->dir, x == 0.0 ? 0.0 : dx * ldexp(rx.m, rx.e), y == 0.0 ? 0.0 : dy * ldexp(ry.m, ry.e),
+         (p->z < 0.0 ? -1.0 : 1.0) * (qs / root_b));
+    set3(out->major, -out->dir[1], out->dir[0], 0.0);
+    if (!vec3_normalize(out->major))
+        set3(out->major, 1.0, 0.0, 0.0);
+    finish_cone(out, p, tan_major, tan_minor);
+    return 1;
+}
+
 static void solve_in_plane(const ffei_local_problem *p, ffei_local_cone *out)
 {
+    if (p->z != 0.0 && solve_near_rim(p, out))
+        return; /* S-13f */
     double a1 = p->alpha1, a2 = p->alpha2, x = p->x, y = p->y;
     if (p->rim < 0.0) {
         /* edge_on (S-8): the block B = diag(a1, a2) - (x, y)(x, y)^T has
@@ -656,6 +760,29 @@ static void solve_segment_values(const ffei_local_problem *p, ffei_local_cone *o
 }
 
 /*
+ * The edge-on tangent of a thin ellipse in its plane whose alpha2 underflowed
+ * (proofs/secular.md, S-13g): tan_major = mu+ / sqrt(-rim) (S-8), with the
+ * rim measure on the scale of (l2, y) (S-12b: rim' = 2^(2k) rim, sign-exact)
+ * and B's trace tr = (alpha1 - x^2) + (alpha2 - y^2), whose second term is
+ * below the underflow here: tan_major = 2^k (tr + sqrt(tr^2 - 4 rim))/(2
+ * sqrt(-rim')) for tr >= 0, and 2^-k sqrt(-rim')/|mu-| otherwise (mu+ mu- =
+ * rim). The segment's value, which ignores l2, stays where tr is 0.
+ */
+static void thin_edge_on_tangent(const ffei_local_problem *p, ffei_local_cone *out)
+{
+    double x = p->x, l1 = p->l1, ax = fabs(x);
+    int k = scale_exponent(vec3_max2(p->l2, fabs(p->y)));
+    double l2s = scale1(p->l2, k), ys = scale1(p->y, k), ays = fabs(ys), root;
+    double rim_s = ffei_rim_measure(l1, l2s, x, ys, &root);
+    double tr = (l1 - ax) * (l1 + ax) + scale1((l2s - ays) * (l2s + ays), -2 * k);
+    if (tr == 0.0 || !(rim_s < 0.0) || !(root > 0.0))
+        return;
+    double sq = sqrt(tr * tr - 4.0 * scale1(rim_s, -2 * k));
+    out->tan_major = tr > 0.0 ? scale1((0.5 * (tr + sq)) / root, k)
+                              : scale1(root / (0.5 * (sq - tr)), -k);
+}
+
+/*
  * A segment, or an ellipse whose alpha2 = l2^2 (or l2 itself) underflowed in
  * the scaling (S-12, S-12b). The values are the segment's (with S-12's
  * first-order tan_minor); the kind follows the input as given: a positive
@@ -691,6 +818,11 @@ static void solve_segment(const ffei_local_problem *p, ffei_local_cone *out)
     }
     if (side < 0) {
         out->kind = FFE_KIND_EDGE_ON;
+        if (p->z == 0.0 && y != 0.0 && p->l2 > 0.0 && negligible_but_nonzero(p))
+            thin_edge_on_tangent(p, out); /* S-13g */
+        else if (p->z == 0.0 && y == 0.0 && p->l2 > 0.0 && fabs(x) > l1)
+            /* on the long axis's line beyond its end (S-13g): B = diag(alpha1 - x^2, alpha2), tan_major = l2 / sqrt(x^2 - alpha1) */
+            out->tan_major = p->l2 / sqrt((fabs(x) - l1) * (fabs(x) + l1));
         return;
     }
     ffei_local_problem q = *p;
