@@ -355,6 +355,64 @@ def far_pole_checks(delta_claim=None):
           "with 1 + delta, |delta| <= %s (worst %.3g of it)" % (mp.nstr(claim, 3), worst2), ok2, "mpmath")
 
 
+def near_rim_checks(log2_claim=None):
+    """S-13e, S-13f: FFE_NORMAL_MIN is the smallest normal number; the
+    near-rim quadratic's roots A, B satisfy A B = (Q z)^2 and A - B = rim
+    (sympy); at the switch (|z| Q/|rim|)^2 = 2^-FFE_NEAR_RIM_LOG2, S-10's mu2
+    is within 2^-100 of the root, and at (|z| Q/|rim|)^2 = 1 the quadratic's is
+    within 2^-100 (mpmath at 260 digits, heights 2^-300 to 2^-320, bisection).
+    The self-test claims the switch at 2^-40 (S-10 then 2^-100-wrong)."""
+    check("S-13e", "FFE_NORMAL_MIN = 2^-1022, the smallest normal binary64 number",
+          bool(K.q("FFE_NORMAL_MIN") == sp.Rational(1, 2 ** 1022)))
+    rim_s, q_s, z_s = sp.symbols("rim Q z", real=True)
+    dd = sp.sqrt(rim_s ** 2 + 4 * q_s ** 2 * z_s ** 2)
+    a_, b_ = (rim_s + dd) / 2, (dd - rim_s) / 2
+    check("S-13f", "near rim: A B = (Q z)^2 and A - B = rim",
+          sp.simplify(sp.expand(a_ * b_ - q_s ** 2 * z_s ** 2)) == 0 and sp.simplify(a_ - b_ - rim_s) == 0)
+    import random
+    rng = random.Random(14)
+    log2 = K.mp("FFE_NEAR_RIM_LOG2") if log2_claim is None else mp.mpf(log2_claim)
+    ok10 = okq = True
+    worst10 = worstq = 0.0
+    with mp.workdps(260):
+        for _ in range(40):
+            l1 = mp.mpf(rng.uniform(1.2, 2.0)); l2 = mp.mpf(rng.uniform(0.5, 1.0))
+            a1, a2 = l1 * l1, l2 * l2
+            phi = mp.mpf(rng.uniform(0.1, 1.4))
+            z = mp.mpf(2) ** -rng.randint(300, 320)
+            q_of = lambda x, y: mp.sqrt((x * a2) ** 2 + (y * a1) ** 2)
+            for target, which in ((mp.mpf(2) ** -log2, "s10"), (mp.mpf(1), "quad")):
+                # outside the rim along the normal at angle phi, at the distance giving the ratio
+                x0, y0 = l1 * mp.cos(phi), l2 * mp.sin(phi)
+                q0 = q_of(x0, y0)
+                rim_wanted = -z * q0 / mp.sqrt(target)
+                # rim(x0 (1 + t), y0 (1 + t)) = -alpha1 alpha2 (2t + t^2): solve for t
+                g = -rim_wanted / (a1 * a2)
+                t = -1 + mp.sqrt(1 + g)
+                x, y = x0 * (1 + t), y0 * (1 + t)
+                rim = (l1 * l2) ** 2 - (x * l2) ** 2 - (y * l1) ** 2
+                qq = q_of(x, y)
+                f = lambda mu: 1 - x * x / (a1 - mu) - y * y / (a2 - mu) + z * z / mu
+                lo, hi = mp.mpf(0), a2
+                for _ in range(800):
+                    mid = (lo + hi) / 2
+                    lo, hi = (mid, hi) if f(mid) > 0 else (lo, mid)
+                mu2 = (lo + hi) / 2
+                if which == "s10":
+                    e = abs(z * z * a1 * a2 / -rim - mu2) / mu2
+                    ok10 = ok10 and e <= mp.mpf(2) ** -100
+                    worst10 = max(worst10, float(e / mp.mpf(2) ** -100))
+                else:
+                    dd_ = mp.sqrt(rim * rim + 4 * qq * qq * z * z)
+                    e = abs(a1 * a2 * (rim + dd_) / 2 / qq ** 2 - mu2) / mu2
+                    okq = okq and e <= mp.mpf(2) ** -100
+                    worstq = max(worstq, float(e / mp.mpf(2) ** -100))
+    check("S-13f", "S-10's mu2 within 2^-100 at the switch (|z| Q/|rim|)^2 = 2^-%s (40 cases, worst %.3g)"
+          % (mp.nstr(log2, 4), worst10), ok10, "mpmath")
+    check("S-13f", "the near-rim quadratic's mu2 within 2^-100 at |z| Q = |rim| (40 cases, worst %.3g)" % worstq,
+          okq, "mpmath")
+
+
 def same_cone_checks():
     """S-1/S-4: the front-facing ellipse (axis, principal directions, tangents
     from the eigen-decomposition of P) spans the same cone as the ellipse: its
@@ -1425,7 +1483,7 @@ def sampling_checks(tail_claim=None):
 
 
 CHECKS = (symbolic_checks, derivation_checks, circle_checks, deflation_scale_checks, rim_sign_checks, thin_checks,
-          far_pole_checks,
+          far_pole_checks, near_rim_checks,
           exact_truncation_checks,
           same_cone_checks, numeric_checks, bounds_checks,
           far_field_checks, certify_checks, tolerance_checks, cr_checks, shipped_constant_checks, agm_rounding_checks,
@@ -1518,6 +1576,7 @@ def main():
         deflation_scale_checks(degree_claim=1)
         thin_checks(bound_factor=2)
         far_pole_checks(delta_claim=mp.mpf(2) ** -140)
+        near_rim_checks(log2_claim=40)
         exact_truncation_checks(extra_bits=5)
         certify_checks(rule_shift=1, widen=2.0 ** -60, power=1)
         tolerance_checks(k_omega=sp.Rational(1, 2 ** 40), far_share=sp.Rational(1, 2))

@@ -505,7 +505,7 @@ static void solve_in_plane(const ffei_local_problem *p, ffei_local_cone *out)
                  * plane is generic even where tan_minor rounds to 0 */
                 double num[] = {fabs(p->z), p->l1, p->l2, sqrt(mu_pos)};
                 double den[] = {p->rim_root, p->rim_root};
-                t2 = exponent_apart(num, 4, den, 2);
+                t2 = exponent_apart(num, (int)(sizeof num / sizeof num[0]), den, 2);
                 out->kind = FFE_KIND_GENERIC;
             }
             if (t2 > 0.0 && isfinite(out->tan_major)) { /* (an infinite wedge stays edge_on) */

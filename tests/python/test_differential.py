@@ -3,13 +3,21 @@
 binary64 range (issue 16; tests/python/differential.py). The contract is
 asserted where the README claims it: local coordinates and half-lengths that
 are either 0 or within 2^CLAIMED_SPREAD of the largest of them, anywhere in
-the exponent range; beyond that the README gives the measured failure rates."""
+the exponent range, and a second, shorter profile at WIDE_SPREAD (the spread
+the S-13 fixes made hold in the measurements); beyond that the README gives
+the measured failure rates. multiscale.wc replays every input the
+differential tool found outside the contract before S-13."""
+import os
+
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from differential import draw_case, violation
 
 CLAIMED_SPREAD = 250
+WIDE_SPREAD = 700
+HERE = os.path.dirname(os.path.abspath(__file__))
 
 
 @st.composite
@@ -23,5 +31,34 @@ def whole_range(draw, spread=CLAIMED_SPREAD):
 @settings(max_examples=300)
 @given(whole_range())
 def test_contract_across_the_exponent_range(case):
+    why = violation(case)
+    assert why is None, (why, case)
+
+
+@settings(max_examples=150)
+@given(whole_range(spread=WIDE_SPREAD))
+def test_contract_at_the_wide_spread(case):
+    why = violation(case)
+    assert why is None, (why, case)
+
+
+def read_wc(name):
+    cases = []
+    for line in open(os.path.join(HERE, name)):
+        text = line.split("#", 1)[0].split()
+        if not text:
+            continue
+        v = [float.fromhex(t) for t in text]
+        cases.append((tuple(v[0:3]), tuple(v[3:6]), tuple(v[6:9]), v[9], v[10]))
+    return cases
+
+
+MULTISCALE = read_wc("multiscale.wc")
+
+
+@pytest.mark.parametrize("case", MULTISCALE, ids=[str(i) for i in range(len(MULTISCALE))])
+def test_the_inputs_found_before_s13(case):
+    """Every input of multiscale.wc (each was outside the contract on the
+    release before S-13) now meets it."""
     why = violation(case)
     assert why is None, (why, case)

@@ -192,6 +192,15 @@ MULTI_SCALE = [
     # skipped; before: 4.7e15 ulp
     ((H("0x1.4a8650c110b8cp+360"), H("-0x1.62ef69e8af0dep+40"), H("0x1.53597d6419388p+0")),
      (0.0, 0.0, 1.0), (-1.0, 0.0, 0.0), H("0x1.5bf255b56f588p-193"), H("0x1.3ac316beff516p-38")),
+    # S-13f, near the rim off the plane (issue 16): 1e-320 and 2^-1000 above the
+    # rim point (0, 1) of the ellipse (2, 1); before: observer_on_rim, exact
+    # generic with tan_major 2.0e160 and 6.5e150
+    ((0.0, 1.0, 1e-320), EX, EY, 2.0, 1.0),
+    ((0.0, 1.0, H("0x1p-1000")), EX, EY, 2.0, 1.0),
+    # S-13g, a thin ellipse edge-on on its long axis's line beyond its end
+    # (differential.py 7 2000 1000); before: the segment's tan_major 0
+    ((H("-0x1.f0e171e8c4056p+149"), 0.0, 0.0), (-1.0, 0.0, 0.0), (0.0, -1.0, 0.0),
+     H("0x1.fa1338eb99972p+130"), H("0x1.3a6931ecd3b71p-490")),
 ]
 
 
