@@ -62,3 +62,29 @@ def test_the_inputs_found_before_s13(case):
     release before S-13) now meets it."""
     why = violation(case)
     assert why is None, (why, case)
+
+
+def local_spread_log2(case):
+    """log2 of (largest / smallest nonzero) among |x|, |y|, |z|, lx, ly, the
+    README's exception predicate (exact rationals)."""
+    import math
+    from fractions import Fraction as F
+    c, vx, vy, lx, ly = case
+    C, X, Y = ([F(t) for t in v] for v in (c, vx, vy))
+    cross = [X[1] * Y[2] - X[2] * Y[1], X[2] * Y[0] - X[0] * Y[2], X[0] * Y[1] - X[1] * Y[0]]
+    vals = [abs(sum(a * b for a, b in zip(C, V))) for V in (X, Y, cross)] + [F(lx), F(ly)]
+    vals = [v for v in vals if v != 0]
+    ratio = max(vals) / min(vals)
+    return ratio.numerator.bit_length() - ratio.denominator.bit_length()
+
+
+OPEN = read_wc("multiscale-open.wc")
+
+
+@pytest.mark.parametrize("case", OPEN, ids=[str(i) for i in range(len(OPEN))])
+def test_the_known_failures_are_inside_the_exception(case):
+    """The README's remaining exception, pinned down: each known failure has
+    a nonzero local quantity below 2^-WIDE_SPREAD of the largest, and still
+    fails (a fix must update the README and this file)."""
+    assert local_spread_log2(case) > WIDE_SPREAD
+    assert violation(case) is not None
