@@ -413,6 +413,47 @@ def near_rim_checks(log2_claim=None):
           okq, "mpmath")
 
 
+def negligible_y_checks(log2_claim=None):
+    """S-13h: where the code's estimate of the eigenvalue shift,
+    y^2 (1 + max(0, T_pos, T_neg)) ... (the shift terms of solve_negligible_y),
+    is at most 2^-FFE_NEGLIGIBLE_Y_LOG2, the deflated eigenvalues (alpha2 and
+    the two-pole roots of (alpha1, x^2, z^2)) are within 2^-(FFE_NEGLIGIBLE_Y_LOG2 - 4)
+    of the eigenvalues of P (mpmath eigsy at 400 digits, 60 random cases with
+    the estimate at the threshold or below). The self-test claims 2^-(L + 60)."""
+    import random
+    rng = random.Random(15)
+    L = K.mp("FFE_NEGLIGIBLE_Y_LOG2")
+    claim = mp.mpf(2) ** -(L - 4) if log2_claim is None else mp.mpf(2) ** -log2_claim
+    ok, worst, n = True, 0.0, 0
+    with mp.workdps(400):
+        while n < 60:
+            l1 = mp.mpf(rng.uniform(0.5, 1.0)); l2 = l1 * mp.mpf(2) ** -rng.randint(2, 120)
+            x = mp.mpf(rng.choice((-1, 1)) * rng.uniform(0.05, 1.2)); z = mp.mpf(2) ** -rng.randint(1, 90)
+            a1, a2 = l1 * l1, l2 * l2
+            beta = a1 - x * x - z * z
+            sq = mp.sqrt(beta * beta + 4 * a1 * z * z)
+            mu_pos, mu_neg = (beta + sq) / 2, (beta - sq) / 2
+            lg = lambda v: mp.log(abs(v), 2)
+            lo, hi = min(lg(a2), lg(mu_pos)), max(lg(a2), lg(mu_pos))
+            if hi - lo < 1:
+                continue
+            cu_pos = 2 * lg(mu_pos) - 2 * lg(z)
+            cu_neg = min(2 * lg(mu_neg) - 2 * lg(z), lg(x * x + z * z))
+            t_pos, t_neg = cu_pos - (hi - 1), cu_neg - lg(mu_neg)
+            # y at the threshold (the largest shift estimate = -L), or 2^-k below
+            budget = -L - max(max(t_pos, t_neg, 0) + 2 - lg(a2), t_pos - lg(mu_pos), t_neg - lg(mu_neg))
+            y = mp.mpf(2) ** ((budget - rng.randint(0, 20) * (n % 2)) / 2)
+            P = mp.matrix([[a1 - x * x, -x * y, -x * z], [-x * y, a2 - y * y, -y * z], [-x * z, -y * z, -z * z]])
+            ev = sorted(mp.eigsy(P, eigvals_only=True))
+            want = sorted([a2, mu_pos, mu_neg])
+            e = max(abs(g - w) / abs(w) for g, w in zip(ev, want))
+            ok = ok and e <= claim
+            worst = max(worst, float(e / claim))
+            n += 1
+    check("S-13h", "negligible y: the deflated eigenvalues within %s of P's where the shift estimate is "
+          "<= 2^-%s (60 cases, worst %.3g of the bound)" % (mp.nstr(claim, 3), mp.nstr(L, 4), worst), ok, "mpmath")
+
+
 def same_cone_checks():
     """S-1/S-4: the front-facing ellipse (axis, principal directions, tangents
     from the eigen-decomposition of P) spans the same cone as the ellipse: its
@@ -1483,7 +1524,7 @@ def sampling_checks(tail_claim=None):
 
 
 CHECKS = (symbolic_checks, derivation_checks, circle_checks, deflation_scale_checks, rim_sign_checks, thin_checks,
-          far_pole_checks, near_rim_checks,
+          far_pole_checks, near_rim_checks, negligible_y_checks,
           exact_truncation_checks,
           same_cone_checks, numeric_checks, bounds_checks,
           far_field_checks, certify_checks, tolerance_checks, cr_checks, shipped_constant_checks, agm_rounding_checks,
@@ -1577,6 +1618,7 @@ def main():
         thin_checks(bound_factor=2)
         far_pole_checks(delta_claim=mp.mpf(2) ** -140)
         near_rim_checks(log2_claim=40)
+        negligible_y_checks(log2_claim=160)
         exact_truncation_checks(extra_bits=5)
         certify_checks(rule_shift=1, widen=2.0 ** -60, power=1)
         tolerance_checks(k_omega=sp.Rational(1, 2 ** 40), far_share=sp.Rational(1, 2))

@@ -948,6 +948,57 @@ static int solve_far_pole(const ffei_local_problem *p, ffei_local_cone *out)
     return 1;
 }
 
+/*
+ * y negligible against its own pole (proofs/secular.md, S-13h): 0 < |y| <=
+ * 2^-60 l2 with y^2 below FFE_NEGLIGIBLE_SQUARE, z != 0. The y = 0 deflation
+ * (alpha2 an eigenvalue, the two-pole problem (alpha1, x^2, z^2) on its own
+ * scale, S-7b) is used when second-order perturbation theory bounds the
+ * relative shift of every eigenvalue by 2^-100: with the deflated roots
+ * mu_pos, mu_neg and c0 = (x, 0, z), y^2 (1 + |c0|^2 / g) / m <= 2^-100 for
+ * g = min |alpha2 - mu| over the other roots and m = min(alpha2, mu_pos),
+ * evaluated in logarithms (no underflow). Returns 0, doing nothing, otherwise.
+ */
+static int solve_negligible_y(const ffei_local_problem *p, ffei_local_cone *out)
+{
+    double y = p->y;
+    if (!(y != 0.0 && p->z != 0.0 && p->l2 > 0.0 && fabs(y) <= far_pole_ratio * p->l2
+          && p->gap != 0.0 && p->l1 > p->l2))
+        return 0;
+    ffei_local_problem q = *p;
+    q.y = 0.0;
+    ffei_local_cone trial;
+    trial.mu1 = trial.mu2 = 0.0;
+    if (!solve_exact_deflation(&q, &trial))
+        return 0;
+    /* the deflated roots on the scene's scale, as logarithms: from the
+     * tangents, mu_pos / mu_neg and alpha2 / mu_neg are their squares */
+    int e = scale_exponent(vec3_max2(p->l1, vec3_max2(fabs(p->x), fabs(p->z))));
+    double l1 = scale1(p->l1, e), xs = scale1(p->x, e), zs = scale1(p->z, e);
+    double mu_pos, mu_neg;
+    two_pole_roots(l1 * l1, xs * xs, zs * zs, &mu_pos, &mu_neg);
+    double lg_pos = log2(mu_pos) - 2.0 * e, lg_neg = log2(-mu_neg) - 2.0 * e;
+    double lg_a2 = 2.0 * log2(p->l2), lg_y2 = 2.0 * log2(fabs(y)), lg_z2 = 2.0 * log2(fabs(p->z));
+    double lg_c2 = log2(p->x * p->x + p->z * p->z); /* |c0|^2 (S-13h); -inf if it underflows */
+    /* |alpha2 - mu_pos| >= max(alpha2, mu_pos)/2 if they differ by a factor 2 or more (else not
+     * taken); |alpha2 - mu_neg| > |mu_neg| */
+    double lo = lg_a2 < lg_pos ? lg_a2 : lg_pos, hi = lg_a2 < lg_pos ? lg_pos : lg_a2;
+    if (!(hi - lo >= 1.0))
+        return 0;
+    /* (c0 . u)^2 <= mu^2 / z^2 for the unit eigenvector u of a deflated root mu (S-13h) */
+    double cu_pos = 2.0 * lg_pos - lg_z2, cu_neg = 2.0 * lg_neg - lg_z2;
+    if (lg_c2 < cu_neg)
+        cu_neg = lg_c2;
+    double t_pos = cu_pos - (hi - 1.0), t_neg = cu_neg - lg_neg;
+    double t_max = t_pos > t_neg ? t_pos : t_neg;
+    double shift_a2 = lg_y2 + (t_max > 0.0 ? t_max : 0.0) + 2.0 - lg_a2;
+    double shift_pos = lg_y2 + t_pos - lg_pos, shift_neg = lg_y2 + t_neg - lg_neg;
+    double worst = vec3_max2(shift_a2, vec3_max2(shift_pos, shift_neg));
+    if (!(worst <= -FFE_NEGLIGIBLE_Y_LOG2))
+        return 0;
+    *out = trial;
+    return 1;
+}
+
 /* ---- the cases of ffei_solve_local, each next to its lemma ---- */
 
 /* Both half-lengths zero after the scaling (S-12b: a positive ellipse below
@@ -1257,7 +1308,7 @@ void ffei_solve_local(const ffei_local_problem *p, ffei_local_cone *out)
     /* a square made negligible by the scene's scale but not by its own pole's
      * (S-13): the far pole, where it applies */
     if (k != LOCAL_EXACT_DEFLATION && negligible_but_nonzero(p)) {
-        if (solve_far_pole(p, out))
+        if (solve_far_pole(p, out) || solve_negligible_y(p, out))
             return;
         if (p->z == 0.0 && p->l2 > 0.0 && p->l1 <= far_field_threshold) {
             solve_far_in_plane(p, out); /* S-13d */

@@ -201,6 +201,11 @@ MULTI_SCALE = [
     # (differential.py 7 2000 1000); before: the segment's tan_major 0
     ((H("-0x1.f0e171e8c4056p+149"), 0.0, 0.0), (-1.0, 0.0, 0.0), (0.0, -1.0, 0.0),
      H("0x1.fa1338eb99972p+130"), H("0x1.3a6931ecd3b71p-490")),
+    # S-13h, y negligible against l2: a thin ellipse (ly = 2^-412 of the scale)
+    # seen from a height 2^-404 near its long axis's line (differential.py 7
+    # 2000 1000); before: circular_cone for a generic cone, 5e15 ulp
+    ((H("0x1.adf346a259e44p-252"), H("-0x1.929cedd64b8fep+452"), H("-0x1.80cd2a919e35ep+48")),
+     (0.0, -1.0, 0.0), (-1.0, 0.0, 0.0), H("0x1.c1c43b7e56bfep+450"), H("0x1.f5db6a3717579p+40")),
 ]
 
 
