@@ -485,16 +485,17 @@ static KTARGET int KN(group_)(const ffei_batch_job *job, const size_t *idx, int 
     vd az = VABS(z);
     vi small0 = VLT(w[0], VS(FFE_NEGLIGIBLE_SQUARE)), small1 = VLT(w[1], VS(FFE_NEGLIGIBLE_SQUARE));
     ok &= ~VLT(w[2], VS(FFE_NEGLIGIBLE_SQUARE)) & VNE(l1, VS(0.0)); /* in plane, point */
-    vi far = ok & VGT(l2, VS(0.0)) & VLE(l1, VS(FFE_FAR_FIELD_THRESHOLD));    /* far_field_threshold */
-    /* negligible_but_nonzero: the far field on its own scale (S-13b) leaves */
-    far &= ~(small0 & VNE(x, VS(0.0))) & ~(small1 & VNE(y, VS(0.0)))
-           & ~VLT(a2, VS(FFE_NEGLIGIBLE_SQUARE));
-    ok &= far | VNE(a2, VS(0.0));                              /* segment */
+    vi far_case = ok & VGT(l2, VS(0.0)) & VLE(l1, VS(FFE_FAR_FIELD_THRESHOLD)); /* far_field_threshold */
+    /* negligible_but_nonzero: the far field on its own scale (S-13b) leaves
+     * (and is still the far field's case: not a circle or generic lane) */
+    vi far = far_case & ~(small0 & VNE(x, VS(0.0))) & ~(small1 & VNE(y, VS(0.0)))
+             & ~VLT(a2, VS(FFE_NEGLIGIBLE_SQUARE));
+    ok &= far_case | VNE(a2, VS(0.0));                         /* segment */
     vd w0z = VSEL(small0, VS(0.0), w[0]), w1z = VSEL(small1, VS(0.0), w[1]); /* deflated */
     vd wxy = w0z + w1z;
-    vi circle = ok & ~far & VEQ(gap, VS(0.0));
+    vi circle = ok & ~far_case & VEQ(gap, VS(0.0));
     circle &= VNE(wxy, VS(0.0)); /* the frontal circle leaves */
-    vi generic = ok & ~far & VNE(gap, VS(0.0)) & ~small0 & ~small1; /* deflation leaves */
+    vi generic = ok & ~far_case & VNE(gap, VS(0.0)) & ~small0 & ~small1; /* deflation leaves */
     /* the thin-ellipse closed form of mu2 (S-12a) leaves, and so do brackets
      * below two_pole_model_root's rescaling threshold (S-7b): with alpha2 and
      * gap at least 2^-450 neither root's model data is rescaled */

@@ -799,7 +799,10 @@ static void solve_segment(const ffei_local_problem *p, ffei_local_cone *out)
     if (!p->minor_positive)
         return;
     if (p->z != 0.0 && isfinite(out->tan_major)) {
-        out->kind = FFE_KIND_GENERIC;
+        /* generic, or circular where the first-order tan_minor was clamped
+         * to tan_major (the kind table: never generic with equal tangents) */
+        if (out->kind != FFE_KIND_CIRCULAR_CONE)
+            out->kind = FFE_KIND_GENERIC;
         return;
     }
     /* in the plane, or a height whose square underflows next to y = 0 on the
@@ -818,6 +821,7 @@ static void solve_segment(const ffei_local_problem *p, ffei_local_cone *out)
     }
     if (side < 0) {
         out->kind = FFE_KIND_EDGE_ON;
+        out->tan_minor = 0.0; /* a first-order tan_minor of +inf (S-13a) is not kept: edge_on is flat */
         if (p->z == 0.0 && y != 0.0 && p->l2 > 0.0 && negligible_but_nonzero(p))
             thin_edge_on_tangent(p, out); /* S-13g */
         else if (p->z == 0.0 && y == 0.0 && p->l2 > 0.0 && fabs(x) > l1)
