@@ -681,6 +681,15 @@ static void solve_segment_own_scale(const ffei_local_problem *p, ffei_local_cone
     double l1 = scale1(p->l1, e), x = scale1(p->x, e), r = scale1(rho, e);
     double y = scale1(p->y, e), z = scale1(p->z, e), a1 = l1 * l1;
     double root, back, ratio, sqrt_mu_pos;
+    if (r == 0.0) {
+        /* rho underflowed in the scaling (e < 0): on the segment's line to
+         * within the underflow, as solve_segment_values' line case */
+        int beyond = fabs(x) > l1;
+        set3(out->dir, beyond ? (x > 0.0 ? 1.0 : -1.0) : 0.0, beyond ? 0.0 : 1.0, 0.0);
+        set3(out->major, beyond ? 0.0 : 1.0, beyond ? 1.0 : 0.0, 0.0);
+        out->tan_major = beyond ? 0.0 : INFINITY;
+        return;
+    }
     if (two_pole_scaled_roots(a1, x * x, r * r, &root, NULL, &back)) {
         double mu_pos = root < a1 ? root : a1;
         out->tan_major = (mu_pos / l1) / r;
@@ -693,8 +702,11 @@ static void solve_segment_own_scale(const ffei_local_problem *p, ffei_local_cone
     }
     set3(out->dir, x / (1.0 + ratio), y, z);
     if (!vec3_normalize(out->dir)) {
-        set3(out->dir, x, y, z);
-        vec3_normalize(out->dir);
+        /* the scaled components underflowed (a scale 2^e < 1 on subnormal
+         * coordinates): toward the center, from the unscaled ones */
+        set3(out->dir, p->x, p->y, p->z);
+        if (!vec3_normalize(out->dir))
+            set3(out->dir, 0.0, 1.0, 0.0);
     }
     set3(out->major, 1.0, 0.0, 0.0);
     if (!orthogonal_part(out->major, out->dir))
