@@ -209,9 +209,9 @@ bench: setup build/bench/bench_ffe build/bench/bench_sampling
 # The batch entry against the single call per scene, ISA and thread count (issue 15).
 BENCH_BATCH_N ?= 20000
 BENCH_BATCH_ROUNDS ?= 11
-build/bench/bench_batch: bench/bench_batch.c tests/random_frame.h build/libffe.a
+build/bench/bench_batch: bench/bench_batch.c bench/scenes.h tests/random_frame.h build/libffe.a
 	@mkdir -p build/bench
-	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Isrc -Itests $< build/libffe.a -lm -pthread -o $@
+	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Isrc -Itests -Ibench $< build/libffe.a -lm -pthread -o $@
 
 bench-batch: build/bench/bench_batch
 	./build/bench/bench_batch $(BENCH_BATCH_N) $(BENCH_BATCH_ROUNDS)

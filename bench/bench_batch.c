@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /*
  * Timing of the batch entry against the single call (issue 15), per scene of
- * bench/bench.c (the same input generator, copied from its make_input), for
+ * bench/bench.c (the same input generator, bench/scenes.h), for
  * want = ALL and want = TANGENTS | DIR, for each ISA of the lane kernel, and
  * 2 threads against 1 with a control loop of pure independent work timed in
  * the same rounds (the parallelism the machine actually gave).
@@ -25,72 +25,7 @@
 #include <time.h>
 #include "ffe.h"
 #include "internal.h"
-#include "random_frame.h"
-
-typedef struct { double c[3], vx[3], vy[3], lx, ly; } input;
-
-static unsigned long long state = 88172645463325252ULL;
-static double uniform(void)
-{
-    state ^= state << 13; state ^= state >> 7; state ^= state << 17;
-    return (double)(state >> 11) * 0x1p-53;
-}
-static double log_uniform(double lo_exp, double hi_exp)
-{
-    return pow(10.0, lo_exp + (hi_exp - lo_exp) * uniform());
-}
-static void signed_permutation_frame(double vx[3], double vy[3])
-{
-    int i = (int)(3 * uniform()), j = (i + 1 + (int)(2 * uniform())) % 3;
-    memset(vx, 0, 3 * sizeof *vx);
-    memset(vy, 0, 3 * sizeof *vy);
-    vx[i] = uniform() < 0.5 ? 1.0 : -1.0;
-    vy[j] = uniform() < 0.5 ? 1.0 : -1.0;
-}
-
-static const char *const scenes[] = {"generic", "far", "near_edge_on", "disks", "near_circles", "thin"};
-enum { NSCENES = 6 };
-
-/* bench/bench.c, make_input (copied: the scenes of `make bench`) */
-static void make_input(int scene, input *in)
-{
-    double lx = 0.2 + uniform(), ly = lx * (0.1 + 0.8 * uniform());
-    double local[3];
-    for (int k = 0; k < 3; ++k)
-        local[k] = 6.0 * (uniform() - 0.5);
-    int exact_frame = 0;
-    switch (scene) {
-    case 1: {
-        double r = sqrt(local[0] * local[0] + local[1] * local[1] + local[2] * local[2]);
-        double d = log_uniform(3, 15) * lx / r;
-        for (int k = 0; k < 3; ++k) local[k] *= d;
-        break;
-    }
-    case 2: {
-        double phi = 2 * 3.141592653589793 * uniform(), rho = lx * (1.5 + 3 * uniform());
-        local[0] = rho * cos(phi);
-        local[1] = rho * sin(phi);
-        local[2] = (uniform() < 0.5 ? -1 : 1) * rho * log_uniform(-18, -3);
-        exact_frame = uniform() < 0.5;
-        break;
-    }
-    case 3: ly = lx; break;
-    case 4: ly = lx * (1 - log_uniform(-15, -1)); break;
-    case 5: ly = lx * log_uniform(-12, -2); break;
-    default: break;
-    }
-    if (exact_frame)
-        signed_permutation_frame(in->vx, in->vy);
-    else
-        random_frame(uniform, in->vx, in->vy);
-    double n[3] = {in->vx[1] * in->vy[2] - in->vx[2] * in->vy[1],
-                   in->vx[2] * in->vy[0] - in->vx[0] * in->vy[2],
-                   in->vx[0] * in->vy[1] - in->vx[1] * in->vy[0]};
-    for (int k = 0; k < 3; ++k)
-        in->c[k] = local[0] * in->vx[k] + local[1] * in->vy[k] + local[2] * n[k];
-    in->lx = lx;
-    in->ly = ly;
-}
+#include "scenes.h" /* the scenes of `make bench` (bench/bench.c) */
 
 static double now(void)
 {

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * The scenes of the benchmark (bench/bench.c, bench/bench_cr.c): one
- * generator, so that both programs time the same inputs. Static functions
+ * The scenes of the benchmark (bench/bench.c, bench_batch.c, bench_cr.c): one
+ * generator, so that all three time the same inputs. Static functions
  * and a static generator state: each program that includes it has its own.
  */
 #ifndef FFE_BENCH_SCENES_H
