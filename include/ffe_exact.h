@@ -90,9 +90,10 @@ FFE_API ffe_status ffe_exact_front_facing(const double center[3], const double a
  * (correctly rounded tangents; the solid angle within its X-3 enclosure).
  * Either way the kind is the exact kind and the three values are within
  * tolerance of the exact values, relatively; info->bound holds the bounds
- * achieved. The exception is overflow: a tangent whose exact value lies
- * above the binary64 range is returned as +inf (its rounding to nearest),
- * with bound +inf (no relative bound holds). Directions: the robust path's when certified (not covered by the
+ * achieved. The exception is a value outside the normal range of binary64,
+ * where no relative bound holds: one above it is returned as +inf (its
+ * rounding to nearest) with bound +inf, one below DBL_MIN as its rounding
+ * with bound 2^-1075 / (the enclosure's lower end), +inf when that is 0. Directions: the robust path's when certified (not covered by the
  * bound); on fallback the exact path's correctly rounded ones where it has
  * them (X-5), else the robust path's. tolerance: 0 for FFE_CERTIFIED_DEFAULT_TOLERANCE, else in
  * [2^-52, 2^-10] (FFE_ERR_BAD_OPTION otherwise; below about 2^-43 every

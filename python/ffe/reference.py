@@ -17,8 +17,10 @@ accuracy report. Nothing here calls the library.
   dmu/dtheta = v^T (dP/dtheta) v.
 """
 from dataclasses import dataclass
+from fractions import Fraction
 
 import mpmath as mp
+from mpmath.libmp import from_man_exp as mp_from_man_exp
 
 DPS = 220  # exact products of up to four doubles, and > 100 digits to spare
 
@@ -48,14 +50,34 @@ def _mpv(v):
     return [t if isinstance(t, mp.mpf) else mp.mpf(float(t)) for t in v]
 
 
+def _fraction(t):
+    """The exact value of a float or a (finite) mpf as a Fraction."""
+    if isinstance(t, mp.mpf):
+        sign, man, exp, _ = t._mpf_
+        man = -man if sign else man
+        return Fraction(man * 2 ** exp) if exp >= 0 else Fraction(man, 2 ** -exp)
+    return Fraction(float(t))
+
+
+def _dyadic_mpf(q):
+    """A Fraction with a power-of-two denominator as the mpf of the same
+    value, exactly (no rounding to the working precision)."""
+    den = q.denominator
+    assert den & (den - 1) == 0, "not a dyadic rational"
+    return mp.make_mpf(mp_from_man_exp(q.numerator, -(den.bit_length() - 1)))
+
+
 def local_coordinates(center, axis_x, axis_y):
-    with mp.workdps(DPS):
-        c, u, v = _mpv(center), _mpv(axis_x), _mpv(axis_y)
-        n = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
-        x = sum(ci * ui for ci, ui in zip(c, u))
-        y = sum(ci * vi for ci, vi in zip(c, v))
-        z = sum(ci * ni for ci, ni in zip(c, n))
-        return x, y, z, n
+    """x = C.Vx, y = C.Vy, z = det[C, Vx, Vy] and the normal Vx x Vy, exactly
+    (in rationals: a fixed precision loses z when the products' exponents
+    span more than its digits, e.g. center (-1000, -2e-13, -2e-308) with axes
+    whose z components are 2e-311: the thorough profile)."""
+    c, u, v = ([_fraction(t) for t in w] for w in (center, axis_x, axis_y))
+    n = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
+    x = sum(ci * ui for ci, ui in zip(c, u))
+    y = sum(ci * vi for ci, vi in zip(c, v))
+    z = sum(ci * ni for ci, ni in zip(c, n))
+    return _dyadic_mpf(x), _dyadic_mpf(y), _dyadic_mpf(z), [_dyadic_mpf(t) for t in n]
 
 
 def digits_needed(center, len_x, len_y, height=None):
@@ -63,12 +85,13 @@ def digits_needed(center, len_x, len_y, height=None):
     dynamic range is larger (the eigenvalues of P can be as small as
     ly^2 z^2 / |c|^2 next to entries of size |c|^2: about twice the decimal
     range of |c| / min(ly, |z|) digits cancel), plus 60 to spare."""
-    big = max(max(abs(float(t)) for t in center), float(len_x), float(len_y))
-    small = min(v for v in (float(len_x), float(len_y), abs(float(height)) if height else big) if v > 0)
+    # in mpf: big / small overflows binary64 for a subnormal height, and the
+    # exact height may lie below the subnormal range (1.2e-325: float() is 0)
+    big = max(max(abs(mp.mpf(t)) for t in center), mp.mpf(len_x), mp.mpf(len_y))
+    small = min(v for v in (mp.mpf(len_x), mp.mpf(len_y), abs(mp.mpf(height)) if height else big) if v > 0)
     if big == 0 or small == 0:
         return DPS
-    # the ratio in mpf: big / small overflows binary64 for a subnormal height
-    return max(DPS, 60 + int(4 * max(0, mp.log10(mp.mpf(big) / mp.mpf(small)))))
+    return max(DPS, 60 + int(4 * max(0, mp.log10(big / small))))
 
 
 def reference(center, axis_x, axis_y, len_x, len_y):

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cfloat>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -846,14 +847,20 @@ extern "C" FFE_API ffe_status ffe_front_facing_certified(const double center[3],
     cone.tan_minor = e.tan_minor;
     cone.solid_angle = e.solid_angle;
     if (info) {
-        // correctly rounded: |fl(t) - t| <= 2^-53 |t| (0 for the exact constants 0 and inf);
-        // a finite t above the binary64 range rounds to +inf (enclosure [DBL_MAX, inf]):
-        // no relative bound holds, the bound is +inf;
+        // correctly rounded: |fl(t) - t| <= 2^-53 |t| for t in the normal range (0 for the
+        // exact constants 0 and inf); outside it no 2^-53 holds: a finite t above the range
+        // rounds to +inf (enclosure [DBL_MAX, inf]) and a t below DBL_MIN is rounded with
+        // absolute error 2^-1075, so 2^-1075 / lo, and +inf when lo = 0 (t below the
+        // subnormals, rounded to 0);
         // the solid angle: the rounding of a value in [lo, hi] against any value in it
         auto rounded = [](double lo, double hi) {
             if (lo == hi)
                 return 0.0;
-            return std::isinf(hi) ? INFINITY : FFE_UNIT_ROUNDOFF;
+            if (std::isinf(hi) || lo == 0.0)
+                return static_cast<double>(INFINITY);
+            if (lo < DBL_MIN)
+                return std::nextafter(std::fmax(FFE_UNIT_ROUNDOFF, 0.5 * (0x1p-1074 / lo)), INFINITY);
+            return FFE_UNIT_ROUNDOFF;
         };
         info->bound.certified = 1;
         info->bound.tan_major = rounded(e.tan_major_lo, e.tan_major_hi);

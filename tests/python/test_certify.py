@@ -45,8 +45,17 @@ def test_bounds_hold_against_the_oracle(family):
 
 
 @given(st.one_of(near, *FAMILIES.values()))
-# the thorough profile: a subnormal height made the oracle's digit count overflow
+# the thorough profile: a subnormal height made the oracle's digit count
+# overflow (and its tangents overflow binary64), the same over a segment, and
+# an exact height of 1.2e-325 that the oracle's fixed 220 digits read as 0
 @example(((0.0, 0.0, 5e-324), (1.0, 0.0, 0.0), (0.0, 1.0, 0.0), 1.0, 1.0))
+@example(((0.0, 0.0, 5e-324), (1.0, 0.0, 0.0), (0.0, 1.0, 0.0), 1.0, 0.0))
+# subnormal tangents (2e-320, 1e-308): bounds 2^-1075 / lo, above and below tol
+@example(((-1000.0, 0.0, 2e-314), (1.0, 0.0, 0.0), (0.0, 1.0, 0.0), 1.0, 0.5))
+@example(((-1000.0, 0.0, 1e-302), (1.0, 0.0, 0.0), (0.0, 1.0, 0.0), 1.0, 0.5))
+@example(((-999.9999999999998, -2.220446049250313e-13, -2.2250738585069563e-308),
+          (2.220446049250313e-16, 0.9999999999999998, 2.225073858507e-311),
+          (0.9999999999999998, 2.220446049250313e-16, 2.225073858507e-311), 1.0, 0.5))
 def test_certified_kind_is_the_exact_kind_and_values_meet_the_tolerance(case):
     """Degenerate and near-degenerate inputs (exact in-plane, rim, frontal
     circles, zero and subnormal coordinates) and every family: the kind is
@@ -57,20 +66,25 @@ def test_certified_kind_is_the_exact_kind_and_values_meet_the_tolerance(case):
     assert c.kind == kind == rational_classify(*case), (case, c)
     assert c.certified
     tol = exact.DEFAULT_TOLERANCE
+    bounds = (c.tan_major_bound, c.tan_minor_bound, c.solid_angle_bound)
+    values = (c.tan_major, c.tan_minor, c.solid_angle)
+    if max(bounds) > tol:
+        # only outside the normal range (README): a value above it rounds to
+        # +inf, one below it is rounded with an absolute error, so the exact
+        # path's enclosure must be [DBL_MAX, inf] or start below DBL_MIN
+        x = exact.front_facing(*case)
+        assert c.fallback and values == (x.tan_major, x.tan_minor, x.solid_angle), (case, c, x)
+        encs = (x.tan_major_enclosure, x.tan_minor_enclosure, x.solid_angle_enclosure)
+        for got, bound, enc in zip(values, bounds, encs):
+            if bound > tol:
+                assert (got == math.inf and enc == (sys.float_info.max, math.inf)) or \
+                    enc[0] < sys.float_info.min, (case, c, x)
     if kind in ("generic", "circular_cone"):
         ref = oracle.reference(*case)
-        for got, bound, r in ((c.tan_major, c.tan_major_bound, ref.tan_major),
-                              (c.tan_minor, c.tan_minor_bound, ref.tan_minor)):
-            if r > sys.float_info.max:  # rounds to +inf: no relative bound (README)
-                assert got == math.inf and bound == math.inf, (case, c)
-                return
-    assert max(c.tan_major_bound, c.tan_minor_bound, c.solid_angle_bound) <= tol
-    if kind in ("generic", "circular_cone"):
         om = oracle.cone_solid_angle(ref.tan_major, ref.tan_minor)
-        for got, bound, r in ((c.tan_major, c.tan_major_bound, ref.tan_major),
-                              (c.tan_minor, c.tan_minor_bound, ref.tan_minor),
-                              (c.solid_angle, c.solid_angle_bound, om)):
-            assert _within(got, bound, r), (case, got, bound, mp.nstr(r, 20))
+        for got, bound, r in zip(values, bounds, (ref.tan_major, ref.tan_minor, om)):
+            if bound <= tol:  # every finite bound claimed must hold
+                assert _within(got, bound, r), (case, got, bound, mp.nstr(r, 20))
 
 
 def test_fallback_follows_the_bound_and_the_kind():
