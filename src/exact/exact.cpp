@@ -13,6 +13,7 @@
 #include <array>
 #include <cfloat>
 #include <cmath>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -859,7 +860,7 @@ extern "C" FFE_API ffe_status ffe_front_facing_certified(const double center[3],
             if (std::isinf(hi) || lo == 0.0)
                 return static_cast<double>(INFINITY);
             if (lo < DBL_MIN)
-                return std::nextafter(std::fmax(FFE_UNIT_ROUNDOFF, 0.5 * (0x1p-1074 / lo)), INFINITY);
+                return std::nextafter(std::fmax(FFE_UNIT_ROUNDOFF, 0.5 * (std::numeric_limits<double>::denorm_min() / lo)), INFINITY);
             return FFE_UNIT_ROUNDOFF;
         };
         info->bound.certified = 1;
