@@ -534,6 +534,13 @@ def _wanted(flags):
             "solid_angle": bool(flags & lib.FFE_WANT_SOLID_ANGLE)}
 
 
+def _holds_bool(v):
+    """Whether a nested list or tuple holds a bool (numpy's conversion would
+    silently make it 0 or 1 next to numbers)."""
+    return any(isinstance(t, (bool, np.bool_)) or (isinstance(t, (list, tuple)) and _holds_bool(t))
+               for t in v)
+
+
 def _array(name, v, shape=None):
     """An ndarray of real numbers (not copied when it already is one; the
     conversion to contiguous float64 is done per chunk). Strings, bytes,
@@ -546,6 +553,9 @@ def _array(name, v, shape=None):
             raise ValueError("%s: masked elements have no value (fill them first)" % name)
         v = v.data
     if not isinstance(v, np.ndarray):
+        if isinstance(v, (list, tuple)) and _holds_bool(v):
+            # numpy would read [(False, False, 0)] as integers (the thorough profile)
+            raise ValueError("%s: must be an array of real numbers, got a bool element" % name)
         try:
             v = np.asarray(v)
         except (TypeError, ValueError, OverflowError) as exc:

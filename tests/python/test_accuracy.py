@@ -1,13 +1,14 @@
 # SPDX-License-Identifier: MIT
 """Accuracy of the robust path against the independent mpmath oracle, per
 input family: relative errors of the tangents and the solid angle at most
-8 ulp x max(1, kappa), dir within 64 ulp (radians / 2^-52), major checked
-where the tangents are well separated."""
+8 ulp x max(1, kappa), dir within 64 ulp x max(1, kappa_dir) (radians /
+2^-52), major checked where the tangents are well separated."""
 import pytest
 from hypothesis import given
 
 from cases import FAMILIES
 from measure import measure, scaled
+from test_differential import WIDE_SPREAD, local_spread_log2
 
 BOUND_ULP = 8.0
 # The conjugate entry's contract (README, "Accuracy"): its principal frame is
@@ -28,9 +29,14 @@ def check(case):
     assert s["tan_major"] <= BOUND_ULP, (case, m["tan_major"], m["kappa_major"])
     assert s["tan_minor"] <= BOUND_ULP, (case, m["tan_minor"], m["kappa_minor"])
     assert s["solid_angle"] <= BOUND_ULP, (case, m["solid_angle"], m["kappa_solid_angle"])
-    assert m["dir"] <= DIR_BOUND, (case, m["dir"])
+    # dir's contract is 64 ulp x max(1, kappa_dir) (README; about 1 in every
+    # family, but 150 and 169 for two thin ellipses the thorough profile found,
+    # one seen from 2e-18 above its plane just outside the rim: 218 and 64 ulp,
+    # 1.5 and 0.4 ulp per kappa_dir); major, orthogonal to dir, turns with it
+    k_dir = max(1.0, m["kappa_dir"])
+    assert m["dir"] <= DIR_BOUND * k_dir, (case, m["dir"], m["kappa_dir"])
     if m["major_gap"] >= 1e-3:
-        assert m["major"] <= DIR_BOUND / m["major_gap"], (case, m["major"], m["major_gap"])
+        assert m["major"] <= DIR_BOUND * k_dir / m["major_gap"], (case, m["major"], m["major_gap"])
 
 
 @pytest.mark.parametrize("case", [
@@ -73,6 +79,11 @@ def check_conjugate(case, t):
     B = [ly * v for v in vy]
     a = [math.cos(t) * p + math.sin(t) * q for p, q in zip(A, B)]
     b = [-math.sin(t) * p + math.cos(t) * q for p, q in zip(A, B)]
+    if local_spread_log2(case) > WIDE_SPREAD:
+        # inside the README's documented exception (a nonzero local value below
+        # 2^-700 of the largest: the thorough profile drew a far ellipse whose
+        # height is 1.6e-327 of its distance, read as edge_on)
+        return
     ref = world_reference(c, a, b)
     if ref is None:
         return

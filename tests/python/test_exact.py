@@ -16,6 +16,7 @@ import oracle
 from cases import FAMILIES, GENERATORS, sample
 from rational_kind import classify as rational_classify
 from measure import ulp_error
+from test_differential import WIDE_SPREAD, local_spread_log2
 
 EX, EY = (1.0, 0.0, 0.0), (0.0, 1.0, 0.0)
 
@@ -172,6 +173,11 @@ def test_float_classification_against_the_exact_one(case):
         return
     x = exact.front_facing(*case)
     assert e in ("generic", "circular_cone"), (case, e, f)
+    if local_spread_log2(case) > WIDE_SPREAD and f in ("observer_on_rim", "observer_inside", "edge_on"):
+        # the README's documented exception (a nonzero local value below
+        # 2^-700 of the largest): an observer 5e-324 above the rim of a unit
+        # disk (the thorough profile) is read in the plane, on the rim
+        return
     if f == "observer_inside":
         assert math.isinf(x.tan_major), (case, x)
     elif f == "edge_on":

@@ -360,5 +360,17 @@ def test_fuzz_any_argument_gives_a_result_or_a_value_error(i, value, entry):
             # given as axis_x can collide with axis_y, and the check names
             # axis_y (the thorough profile: axis_x = (0, 1, 0) = axis_y)
             pair = i in (1, 2) and "not orthogonal" in str(exc)
-            allowed = (names[1], names[2]) if pair else (names[i],)
+            # so is a length mismatch between arrays (the thorough profile:
+            # centers [(0, 0, 0)] against 3-element arrays names axes_x)
+            lengths = entry == "many" and "the arrays before it" in str(exc)
+            allowed = tuple(names) if lengths else (names[1], names[2]) if pair else (names[i],)
             assert str(exc).startswith(allowed), (names[i], str(exc))
+
+
+def test_a_bool_inside_a_list_of_vectors_is_refused():
+    """numpy reads [(False, False, 0)] as integers; the batch refuses it as a
+    single call refuses a bool (the thorough profile)."""
+    with pytest.raises(ValueError, match="^centers: .*bool"):
+        ffe.front_facing_many([(False, False, 0)], [(1.0, 0, 0)], [(0, 1.0, 0)], [1.0], [0.5])
+    with pytest.raises(ValueError, match="^len_y: .*bool"):
+        ffe.front_facing_many([(0.1, 0.2, 2.0)], [(1.0, 0, 0)], [(0, 1.0, 0)], [1.0], [True])
