@@ -110,9 +110,14 @@ def test_solid_angle_quadrature(case):
 
 
 @given(generic, st.integers(-900, 900))
+@example(((-1.2207060766508103e-263, 6.754980672716152e-57, -1.0), (1.0, 1.8071200138015627e-207, 0.0),
+          (1.8071200138015627e-207, -1.0, 0.0), 1.0, 0.5), 300)
 def test_scaling_by_powers_of_two_is_exact(case, e):
     c, vx, vy, lx, ly = case
     s = 2.0 ** (e / 3.0 // 1)
+    # only where the scaled scene is exact: a coordinate scaled into the
+    # subnormals loses bits (the thorough profile: x = -1.2e-263 by 2^-150)
+    assume(all((s * t) / s == t for t in list(c) + [lx, ly]))
     a = ffe.front_facing(*case)
     b = ffe.front_facing([s * t for t in c], vx, vy, s * lx, s * ly)
     assert (a.tan_major, a.tan_minor, a.solid_angle, a.dir) == (b.tan_major, b.tan_minor, b.solid_angle, b.dir)
