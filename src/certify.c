@@ -96,17 +96,9 @@ static int count_test(const secular_data *s, double mu, int bound, int at_most)
     if (mu == 0.0)
         return 0;
     poles += mu > 0.0;
-    if (at_most) {
-        if (poles + 1 <= bound)
-            return 1;
-        if (poles > bound)
-            return 0;
-    } else {
-        if (poles >= bound)
-            return 1;
-        if (poles + 1 < bound)
-            return 0;
-    }
+    int decided = ffei_pole_count_decides(poles, bound, at_most);
+    if (decided >= 0)
+        return decided;
     /* f = 1 - sum t_i, t_i = w_i / den_i, each within rad_i of the exact term */
     double sum = 0.0, abs_sum = 0.0, rad = 0.0;
     for (int i = 0; i < 3; ++i) {

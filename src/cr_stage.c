@@ -194,17 +194,9 @@ static int count_test_dd(const secular_dd *s, dd mu, int bound, int at_most)
             return 0; /* a pole may be too close to mu */
         poles += den[i].hi < 0.0;
     }
-    if (at_most) {
-        if (poles + 1 <= bound)
-            return 1;
-        if (poles > bound)
-            return 0;
-    } else {
-        if (poles >= bound)
-            return 1;
-        if (poles + 1 < bound)
-            return 0;
-    }
+    int decided = ffei_pole_count_decides(poles, bound, at_most);
+    if (decided >= 0)
+        return decided;
     dd f = dd_from(1.0);
     double rad = 0.0, abs_sum = 0.0;
     for (int i = 0; i < s->n; ++i) {

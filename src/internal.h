@@ -299,4 +299,16 @@ FFEI_HIDDEN ffe_status ffei_batch_with_isa(ffei_batch_isa isa, size_t min_per_th
 #ifdef __cplusplus
 }
 #endif
+/* C-1 by the pole count alone (proofs/certify.md; CR-4 in double-double):
+ * N(mu), the number of eigenvalues below mu, is n_D(mu) = poles or poles + 1,
+ * so "N <= bound" (at_most = 1) or "N >= bound" (at_most = 0) is proved (1),
+ * refuted (0), or left to the sign of the secular function (-1). Shared by
+ * certify.c's and cr_stage.c's count tests. */
+static inline int ffei_pole_count_decides(int poles, int bound, int at_most)
+{
+    if (at_most)
+        return poles + 1 <= bound ? 1 : poles > bound ? 0 : -1;
+    return poles >= bound ? 1 : poles + 1 < bound ? 0 : -1;
+}
+
 #endif
