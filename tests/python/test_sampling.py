@@ -320,8 +320,12 @@ def test_symmetries(family, data):
     if c.kind not in ("generic",):
         return
     ca = aligned(c)
-    u1 = data.draw(st.floats(2 ** -20, 1 - 2 ** -20))
-    u2 = data.draw(st.floats(2 ** -20, 1 - 2 ** -20))
+    # on the grid of 2^-53, so that 1 - u is exact: the mirrored input is the
+    # mirror (a rounded 1 - u moves u by up to 2^-54, which the map amplifies
+    # by 1/u at u2 near 0: a huge-and-close cone at u2 = 1e-5 moved 4e-15)
+    u1 = math.ldexp(math.floor(math.ldexp(data.draw(st.floats(2 ** -20, 1 - 2 ** -20)), 53)), -53)
+    u2 = math.ldexp(math.floor(math.ldexp(data.draw(st.floats(2 ** -20, 1 - 2 ** -20)), 53)), -53)
+    assert 1 - (1 - u1) == u1 and 1 - (1 - u2) == u2
     d, dm1, dm2 = ffe.sample(ca, [[u1, u2], [1 - u1, u2], [u1, 1 - u2]])
     scale = np.array([c.tan_major, c.tan_minor, 1.0]) / (1 + c.tan_major ** 2)
     assert np.all(np.abs(dm1 - d * [-1, 1, 1]) <= 1e-12 * scale + 8 * U), (d, dm1)
