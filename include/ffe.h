@@ -251,7 +251,8 @@ FFE_API ffe_status ffe_front_facing_seed(const double center[3], const double ax
  *                    half-planes through the minor axis (major coordinate
  *                    increasing with u1), u2 the position across it (minor
  *                    coordinate increasing with u2); u1 is found by a
- *                    safeguarded Halley/Newton iteration on a shifted R_J;
+ *                    safeguarded Halley/Newton iteration on a shifted R_J
+ *                    (one evaluation per sample from the start of SA-10);
  *   circular_cone:   the polar map in closed form (SA-8): azimuth 2 pi u1 from
  *                    major toward minor, 1 - cos(theta) = u2 (1 - cos(half-angle));
  *   observer_inside: the hemisphere around dir (SA-9), the limit of the strip
@@ -276,12 +277,18 @@ typedef struct ffe_sampler {
     double rj_center_error; /* the written relative rounding bound of rj_center (W-8) */
     double edge_angle;    /* atan(a): the slab angle of the cone's edge (strip map) */
     double cap_height;    /* circular: 1 - 1/sqrt(1 + a^2), written cancellation-free (SA-8) */
+    /* strip map, the start of the iteration (SA-10; not part of any bound):
+     * the cosine series of the slab measure in 2 chi, its sine coefficients */
+    int series_terms;     /* n: 0 (no series: a too large), else 2..32 */
+    double series_scale;  /* 1/(A_0 pi) */
+    double series[33];    /* series[0] = A_0, series[k] = A_k / k for 1 <= k <= n */
 } ffe_sampler;
 
 /* Validates the cone (FFE_ERR_BAD_CONE, FFE_ERR_ZERO_SOLID_ANGLE,
  * FFE_ERR_NULL_POINTER) and fills the sampler. The frame vectors must be unit
  * and orthogonal within FFE_AXIS_TOLERANCE (as ffe_front_facing returns
- * them). No allocation; about one R_J evaluation. */
+ * them). No allocation; about one R_J evaluation, and for the strip map
+ * the start's series (SA-10: n + 1 closed-form evaluations, n = 2..32). */
 FFE_API ffe_status ffe_sampler_init(const ffe_cone *cone, ffe_sampler *sampler);
 
 /* The direction (unit 3-vector, world frame) of (u1, u2) in [0,1)^2;

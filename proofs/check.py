@@ -1430,7 +1430,7 @@ def coq_checks(tighten=False):
 
 
 def sampling_checks(tail_claim=None):
-    """proofs/sampling.md SA-1..SA-9: the strip map's measure, its tail in
+    """proofs/sampling.md SA-1..SA-10: the strip map's measure, its tail in
     Carlson's shifted form, the slope, the in-slab and closed-form maps, the
     lune's law, and the ranges of the sampling constants."""
     xi, g, X, Y, A, B, q, u2, t = sp.symbols("xi g X Y A B q u2 t", positive=True)
@@ -1455,6 +1455,42 @@ def sampling_checks(tail_claim=None):
     check("SA-5", "Halley's curvature: d ln(cos chi cos xi / sqrt(1 + q^2))/dxi = L/(1 + q^2), "
           "L = -X (1 + X^2)/(a^2 cos^2 chi) - X",
           sp.simplify(sp.diff(sp.log(slope), xi) - L / (1 + qq ** 2)))
+    # SA-5 in X = tan xi (the iteration's variable): |dT/dX| = |dT/dxi| cos^2 xi and its logarithmic derivative
+    Xv, ch = sp.symbols("X_v chi", positive=True)
+    cchi_x = sp.sqrt(1 - Xv ** 2 / A ** 2)
+    slope_xi_x = 3 * cchi_x / sp.sqrt(1 + Xv ** 2) / (A * sp.sqrt(1 + (B * cchi_x / sp.sqrt(1 + Xv ** 2)) ** 2))
+    slope_X = 3 * cchi_x / (A * (1 + Xv ** 2) * sp.sqrt(1 + Xv ** 2 + B ** 2 * cchi_x ** 2))
+    check("SA-5", "|dT/dX| = |dT/dxi| cos^2 xi = 3 cos chi/(a R_J (1 + X^2) sqrt(1 + X^2 + b^2 cos^2 chi)) (R_J = 1)",
+          sp.simplify(slope_xi_x / (1 + Xv ** 2) - slope_X))
+    L_X = (-Xv / (A ** 2 * cchi_x ** 2) - 2 * Xv / (1 + Xv ** 2)
+           - Xv * (1 - B ** 2 / A ** 2) / (1 + Xv ** 2 + B ** 2 * cchi_x ** 2))
+    check("SA-5", "Halley's curvature in X: d ln|dT/dX|/dX = -X/(a^2 cos^2 chi) - 2X/(1 + X^2) "
+          "- X (1 - b^2/a^2)/(1 + X^2 + b^2 cos^2 chi)", sp.simplify(sp.diff(sp.log(slope_X), Xv) - L_X))
+    # SA-10: the density in chi, its logarithmic derivative, and the series' tail
+    s_c, c_c = sp.sin(ch), sp.cos(ch)
+    e_c = 1 + A ** 2 * s_c ** 2
+    g_c = e_c + B ** 2 * c_c ** 2
+    dens = c_c ** 2 / (e_c * sp.sqrt(g_c))
+    dchi_gap = slope_X.subs(Xv, A * s_c) * A * c_c - 3 * dens  # zero for 0 < chi < pi/2 (|cos chi| = cos chi)
+    worst_dchi = max(abs(sp.N(dchi_gap.subs({ch: sp.Rational(cv, 17), A: sp.Rational(av, 5), B: sp.Rational(bv, 9)}), 50))
+                     for cv in (1, 9, 26) for av, bv in ((1, 1), (4, 2), (30, 1)))
+    check("SA-10", "dT/dchi = |dT/dX| dX/dchi = 3 f/R_J with X = a sin chi, f = cos^2 chi/((1 + a^2 sin^2 chi) "
+          "sqrt(1 + a^2 sin^2 chi + b^2 cos^2 chi)) (exact substitution at 9 points, 50 digits: %.1e)" % worst_dchi,
+          bool(worst_dchi < 1e-40))
+    check("SA-10", "f'/f = -sin chi (2/cos chi + cos chi (2 a^2/e + (a^2 - b^2)/g)) (each term >= 0 for a >= b: "
+          "f decreases on [0, pi/2], T is convex in chi)",
+          sp.simplify(sp.diff(sp.log(dens), ch) + s_c * (2 / c_c + c_c * (2 * A ** 2 / e_c + (A ** 2 - B ** 2) / g_c))))
+    kk = sp.symbols("k", positive=True, integer=True)
+    check("SA-10", "integral_chi^(pi/2) cos(2 k t) dt = -sin(2 k chi)/(2 k) for k >= 1 (the series' tail)",
+          sp.simplify(sp.integrate(sp.cos(2 * kk * t), (t, ch, sp.pi / 2)) + sp.sin(2 * kk * ch) / (2 * kk)))
+    th = sp.symbols("theta")
+    check("SA-10", "the density's pole in cos(theta), theta = 2 chi: 1 + a^2 (1 - cos theta)/2 = 0 at cos theta = 1 + 2/a^2",
+          sp.simplify((1 + A ** 2 * (1 - (1 + 2 / A ** 2)) / 2)))
+    check("SA-10", "the center's tangent: T'(0) = -2 f(0)/(A_0 pi), f(0) = 1/sqrt(beta)",
+          sp.simplify(dens.subs(ch, 0) - 1 / sp.sqrt(1 + B ** 2)))
+    eps = sp.symbols("epsilon", positive=True)
+    check("SA-10", "the edge's cubic: f(pi/2 - eps) = eps^2/alpha^(3/2) + O(eps^4)",
+          sp.simplify(sp.limit(dens.subs(ch, sp.pi / 2 - eps) / eps ** 2, eps, 0) - (1 + A ** 2) ** sp.Rational(-3, 2)))
     sg = (2 * u2 - 1) * q / sp.sqrt(1 + q ** 2)
     check("SA-4", "cos^2 g = (1 + 4 u2 (1 - u2) q^2)/(1 + q^2) = 1 - sin^2 g",
           sp.simplify(1 - sg ** 2 - (1 + 4 * u2 * (1 - u2) * q ** 2) / (1 + q ** 2)))
@@ -1503,6 +1539,35 @@ def sampling_checks(tail_claim=None):
           % worst_slope, bool(worst_slope < mp.mpf("1e-20")), "mpmath")
     check("SA-6", "sensitivity |omega T'(omega)/T| <= 3/2 on the grid (worst %.4f)" % worst_sens,
           bool(worst_sens <= mp.mpf(3) / 2), "mpmath")
+    # SA-10 numerically: the n-term interpolant of the code's rule n = ceil(NATS/acosh(1 + 2/a^2)) against
+    # the exact normalized tail (mpmath quadrature), and the rule's size limit
+    nats, nmax = K["FFE_SAMPLE_SERIES_NATS"], K["FFE_SAMPLE_SERIES_MAX_TERMS"]
+    worst_series = mp.mpf(0)
+    with mp.workdps(30):
+        for a, b in ((mp.mpf("0.01"), mp.mpf("0.005")), (mp.mpf("0.25"), mp.mpf("0.02")),
+                     (mp.mpf("0.67"), mp.mpf("0.33")), (mp.mpf(1), mp.mpf("1e-6")), (mp.mpf(2), mp.mpf("1.5"))):
+            nterm = max(2, int(mp.ceil(nats / mp.acosh(1 + 2 / a ** 2))))
+            fth = lambda c_th: (1 + c_th) / 2 / ((1 + a * a * (1 - c_th) / 2)
+                                                 * mp.sqrt(1 + a * a * (1 - c_th) / 2 + b * b * (1 + c_th) / 2))
+            fj = [fth(mp.cos(j * mp.pi / nterm)) for j in range(nterm + 1)]
+            fj[0] /= 2
+            fj[-1] /= 2
+            coef = []
+            for k in range(nterm + 1):
+                v = 2 * mp.fsum(fj[j] * mp.cos(k * j * mp.pi / nterm) for j in range(nterm + 1)) / nterm
+                coef.append(v / 2 if k in (0, nterm) else v)
+            tot = mp.quad(lambda x: fth(mp.cos(2 * x)), [0, mp.pi / 2])
+            for chi_v in (mp.mpf("0.1"), mp.mpf("0.7"), mp.mpf("1.2"), mp.mpf("1.5")):
+                exact = mp.quad(lambda x: fth(mp.cos(2 * x)), [chi_v, mp.pi / 2]) / tot
+                approx = (coef[0] * (mp.pi - 2 * chi_v) - mp.fsum(coef[k] / k * mp.sin(2 * k * chi_v)
+                                                                  for k in range(1, nterm + 1))) / (coef[0] * mp.pi)
+                worst_series = max(worst_series, abs(approx - exact))
+    check("SA-10", "the start's series (n from FFE_SAMPLE_SERIES_NATS = %d, a = 0.01 .. 2) is within %.1e of T "
+          "(a start: one tail evaluation then suffices)" % (nats, worst_series), bool(worst_series < mp.mpf("1e-9")),
+          "mpmath")
+    a_lim = mp.sqrt(2 / (mp.cosh(mp.mpf(nats) / nmax) - 1))
+    check("SA-10", "FFE_SAMPLE_SERIES_MAX_TERMS = %d terms cover tan_major <= %.2f" % (nmax, a_lim),
+          bool(a_lim > 2), "mpmath")
     u = sp.Rational(1, 2 ** 53)
     check("SA-6", "FFE_SAMPLE_TAIL_ROUNDINGS = %s >= 8 (omega) x 3/2 (sensitivity) + 4 (tan, quotient)"
           % K.q("FFE_SAMPLE_TAIL_ROUNDINGS"), bool(K.q("FFE_SAMPLE_TAIL_ROUNDINGS") >= 16))
@@ -1513,8 +1578,8 @@ def sampling_checks(tail_claim=None):
     check("SA-3", "FFE_SAMPLE_MIN_TANGENT: 3/(a R_J) finite: 1/a <= 2^960 < 2^1020",
           bool(1 / amin <= sp.Integer(2) ** 960))
     steps = K["FFE_SAMPLE_MAX_STEPS"]
-    check("SA-5", "FFE_SAMPLE_MAX_STEPS = %d halvings of pi/2 reach an ulp (2^-52 x) of any x >= 2^-48 pi" % steps,
-          bool(sp.pi / 2 / sp.Integer(2) ** steps <= sp.Rational(1, 2 ** 52) * sp.pi / 2 ** 48))
+    check("SA-5", "FFE_SAMPLE_MAX_STEPS = %d halvings of [0, a] reach an ulp (2^-52 X) of any X >= 2^-48 a" % steps,
+          bool(sp.Integer(2) ** -steps <= sp.Rational(1, 2 ** 52) / 2 ** 48))
     check("SA-5", "FFE_SAMPLE_STEP_RATIO = 2^-52: one ulp of the slab angle",
           K.q("FFE_SAMPLE_STEP_RATIO") == sp.Rational(1, 2 ** 52))
     check("SA-5", "FFE_SAMPLE_LOCAL_RESIDUAL = 2^-55 = u/4: the local stop's remainder is below a quarter ulp of w in [1/2, 1]",

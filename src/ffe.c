@@ -586,7 +586,7 @@ const char *ffe_strerror(ffe_status status)
     case FFE_ERR_EXACT_LIMIT: return "exact path: precision or size limit reached before the result was decided";
     case FFE_ERR_SAMPLE_RANGE: return "a sample coordinate is NaN or outside [0, 1)";
     case FFE_ERR_ZERO_SOLID_ANGLE: return "the cone has solid angle 0 (kind edge_on, segment or point): nothing to sample";
-    case FFE_ERR_BAD_CONE: return "the cone is invalid (unknown kind; dir, major, minor not finite, unit and orthogonal; tangents not 0 < tan_minor <= tan_major <= 2^250; circular with unequal tangents)";
+    case FFE_ERR_BAD_CONE: return "the cone is invalid (unknown kind; dir, major, minor not finite, unit and orthogonal; tangents not 0 < tan_minor <= tan_major, 2^-960 <= tan_major <= 2^250; circular with unequal tangents)";
     case FFE_ERR_OUTSIDE_CONE: return "the direction is zero, not finite or not inside the cone";
     }
     return "unknown status";

@@ -132,5 +132,9 @@
 #define FFE_SAMPLE_LOCAL_STEP 0x1p-16 /* proofs/sampling.md SA-5: the local stopping model is used only for a last step below 2^-16 of the slab angle, where T'' varies by a negligible fraction over the step (a tuning bound, measured: test_sampling.py). */
 #define FFE_SAMPLE_LOCAL_RESIDUAL 0x1p-55 /* proofs/sampling.md SA-5: stop without a further evaluation once Newton's remainder |T''| step^2 / 2 is below 2^-55 w (u/4 of the target). */
 #define FFE_SAMPLE_INSIDE_SLACK 0x1p-50 /* proofs/sampling.md SA-7: the inverse accepts a direction whose normalized radius exceeds 1 by at most 2^-50 (1 + (1 + X^2 + y^2)/b): the rounding of a sample's unit vector (4 u per component) and of its frame, with margin. */
+#define FFE_SAMPLE_SERIES_MAX_TERMS 32 /* proofs/sampling.md SA-10: the start's cosine series has at most 32 terms (the size of ffe_sampler.series less one); beyond it (tan_major above about 2.6) the start is the lune's law (a tuning bound: the start is not part of any bound). */
+#define FFE_SAMPLE_SERIES_NATS 25 /* proofs/sampling.md SA-10: the series keeps n = ceil(25 / rho) terms, rho = acosh(1 + 2/a^2) the width of the strip of analyticity of the slab measure in 2 chi, so its coefficients beyond n are below about e^-25 = 1.4e-11 of the first (a tuning bound, measured: the start then needs one tail evaluation). */
+#define FFE_SAMPLE_SERIES_STEP 0x1p-12 /* proofs/sampling.md SA-10: Halley's iteration on the series stops after a step below 2^-12 of min(chi, pi/2 - chi) (cubic convergence: the start is then within about 2^-36 relative, where one tail evaluation suffices; tuning, measured: 1.00-1.01 tail evaluations per sample on the bench scenes). */
+#define FFE_SAMPLE_SERIES_MAX_STEPS 12 /* proofs/sampling.md SA-10: at most 12 Halley/Newton steps on the series (a bound on the work, not on any error). */
 
 #endif /* FFE_CONSTANTS_H */

@@ -17,10 +17,13 @@
  *
  * alpha = 1 + a^2, beta = 1 + b^2: every term positive, so the far and thin
  * cones lose nothing to cancellation, and Tail(0) is half of the solid
- * angle's form of W-3. u1 -> xi solves Tail/Tail(0) = 2 min(u1, 1 - u1) by a
- * safeguarded Newton iteration (SA-5) on a proved bracket, stopping on a step
- * of one ulp; the bracket is updated only when the residual exceeds the
- * evaluation's noise bound (SA-6), so it always holds the root.
+ * angle's form of W-3. u1 -> X = tan(xi) solves Tail/Tail(0) = 2 min(u1, 1 - u1)
+ * by a safeguarded Halley iteration in X (SA-5; algebraic in X: no
+ * trigonometry per sample) on a proved bracket, stopping on a step of one
+ * ulp or on the local model; the bracket is updated only when the residual
+ * exceeds the evaluation's noise bound (SA-6), so it always holds the root.
+ * The start comes from a per-cone cosine series of the slab measure (SA-10,
+ * set up once), accurate enough that one tail evaluation usually suffices.
  *
  * The strip construction follows the area-preserving parameterizations of
  * Guillen et al. 2017 ("Area-Preserving Parameterizations for Spherical
@@ -57,6 +60,61 @@ static double rj_error(int steps)
 {
     return (FFE_CARLSON_ERROR_PER_STEP * (double)steps + FFE_CARLSON_ERROR_BASE) * FFE_UNIT_ROUNDOFF
            + FFE_CARLSON_ERROR_TAIL;
+}
+
+/* The slab measure's density in chi (SA-10), up to the factor 3/R_J(0, alpha, beta, 1):
+ * f = cos^2 chi / ((1 + a^2 sin^2 chi) sqrt(1 + a^2 sin^2 chi + b^2 cos^2 chi)), from
+ * sin^2 chi and cos^2 chi. */
+static double slab_density(double a2, double b2, double sin2, double cos2)
+{
+    double e = 1.0 + a2 * sin2;
+    return cos2 / (e * sqrt(e + b2 * cos2));
+}
+
+typedef char series_size_matches[sizeof(((ffe_sampler *)0)->series) == (FFE_SAMPLE_SERIES_MAX_TERMS + 1) * sizeof(double) ? 1 : -1];
+
+/* The start's series (SA-10): f as a cosine series in theta = 2 chi,
+ * f = sum_{k=0..n} A_k cos(k theta), from its values at theta_j = j pi/n
+ * (the discrete cosine transform of the first kind: interpolation at the
+ * n + 1 points), so that T(chi) = (A_0 (pi - 2 chi) - sum A_k/k sin(2 k chi))
+ * / (A_0 pi). Only a start: its error enters no bound. No series (n = 0)
+ * when a is so large that more than FFE_SAMPLE_SERIES_MAX_TERMS terms are
+ * needed. */
+static void series_init(ffe_sampler *t)
+{
+    double a = t->tan_major, b = t->tan_minor;
+    /* acosh(inf) = inf for a tiny: the fewest terms */
+    double rho = acosh(1.0 + 2.0 / (a * a));
+    double terms = ceil(FFE_SAMPLE_SERIES_NATS / rho);
+    if (!(terms <= FFE_SAMPLE_SERIES_MAX_TERMS))
+        return;
+    int n = terms < 2.0 ? 2 : (int)terms;
+    double a2 = a * a, b2 = b * b;
+    /* cos(m pi / n) for 0 <= m < 2n by Chebyshev's recurrence (about m^2 u: a start) */
+    double cosines[2 * FFE_SAMPLE_SERIES_MAX_TERMS];
+    double c1 = cos(FFE_PI / n);
+    cosines[0] = 1.0;
+    cosines[1] = c1;
+    for (int m = 2; m < 2 * n; ++m)
+        cosines[m] = 2.0 * c1 * cosines[m - 1] - cosines[m - 2];
+    double f[FFE_SAMPLE_SERIES_MAX_TERMS + 1];
+    for (int j = 0; j <= n; ++j) {
+        double ct = j < n ? cosines[j] : -1.0; /* cos(theta_j), theta = 2 chi */
+        f[j] = slab_density(a2, b2, 0.5 * (1.0 - ct), fmax(0.5 * (1.0 + ct), 0.0));
+    }
+    f[0] *= 0.5;
+    f[n] *= 0.5;
+    for (int k = 0; k <= n; ++k) {
+        double sum = 0.0;
+        for (int j = 0, m = 0; j <= n; ++j, m = m + k < 2 * n ? m + k : m + k - 2 * n)
+            sum += f[j] * cosines[m]; /* cos(k j pi / n), k j reduced mod 2n */
+        sum *= 2.0 / n;
+        if (k == 0 || k == n)
+            sum *= 0.5;
+        t->series[k] = k ? sum / k : sum;
+    }
+    t->series_scale = 1.0 / (t->series[0] * FFE_PI);
+    t->series_terms = n;
 }
 
 ffe_status ffe_sampler_init(const ffe_cone *cone, ffe_sampler *sampler)
@@ -96,6 +154,10 @@ ffe_status ffe_sampler_init(const ffe_cone *cone, ffe_sampler *sampler)
     t.tan_major = a;
     t.tan_minor = b;
     t.alpha = t.beta = t.rj_center = t.rj_center_error = t.edge_angle = t.cap_height = 0.0;
+    t.series_terms = 0;
+    t.series_scale = 0.0;
+    for (int k = 0; k <= FFE_SAMPLE_SERIES_MAX_TERMS; ++k)
+        t.series[k] = 0.0;
     if (t.map == MAP_STRIP || t.map == MAP_POLAR) {
         if (!(b > 0.0 && b <= a && a <= FFE_SAMPLE_MAX_TANGENT && a >= FFE_SAMPLE_MIN_TANGENT))
             return FFE_ERR_BAD_CONE;
@@ -113,6 +175,7 @@ ffe_status ffe_sampler_init(const ffe_cone *cone, ffe_sampler *sampler)
             t.rj_center = ffei_carlson_rj(0.0, t.alpha, t.beta, 1.0, (a * a) * (b * b), &steps);
             t.rj_center_error = rj_error(steps);
             t.edge_angle = atan(a);
+            series_init(&t);
         }
     } else {
         t.solid_angle = t.map == MAP_HEMISPHERE ? FFE_TWO_PI : FFE_PI;
@@ -145,109 +208,139 @@ static double strip_tail(const ffe_sampler *s, double X, int *steps)
  * (SA-2); *cos_chi is cos(chi). */
 static double strip_q(const ffe_sampler *s, double X, double cx, double *cos_chi)
 {
-    double sigma = fmin(X / s->tan_major, 1.0);
+    double sigma = X / s->tan_major;
+    sigma = sigma < 1.0 ? sigma : 1.0;
     *cos_chi = sqrt((1.0 - sigma) * (1.0 + sigma));
     return s->tan_minor * *cos_chi * cx;
 }
 
-/* |dT/dxi| = 3 cos(chi) cos(xi)/(a R_J(0, alpha, beta, 1) sqrt(1 + q^2)) (SA-2, SA-3),
- * and in *curvature the logarithmic derivative d ln|dT/dxi| / dxi =
- * L/(1 + q^2), L = -X (1 + X^2)/(a^2 cos^2 chi) - X (SA-5). */
-static double strip_slope(const ffe_sampler *s, double X, double cx, double *curvature)
+/* |dT/dX| = 3 cos(chi) / (a R_J(0, alpha, beta, 1) (1 + X^2) sqrt(1 + X^2 + b^2 cos^2 chi))
+ * (SA-2, SA-3, SA-5), and in *curvature the logarithmic derivative
+ * d ln|dT/dX| / dX = -X/(a^2 cos^2 chi) - 2X/(1 + X^2) - X (1 - b^2/a^2)/(1 + X^2 + b^2 cos^2 chi)
+ * (SA-5, sympy in proofs/check.py). */
+static double strip_slope(const ffe_sampler *s, double X, double *curvature)
 {
-    double cos_chi;
-    double q = strip_q(s, X, cx, &cos_chi);
-    double a = s->tan_major, q2 = 1.0 + q * q;
-    double ca = a * cos_chi;
-    *curvature = (-X * (1.0 + X * X) / (ca * ca) - X) / q2;
-    return 3.0 * cos_chi * cx / (a * s->rj_center * sqrt(q2));
+    double a = s->tan_major, b = s->tan_minor;
+    double sigma = X / a;
+    sigma = sigma < 1.0 ? sigma : 1.0;
+    double cos2_chi = (1.0 - sigma) * (1.0 + sigma);
+    double e = 1.0 + X * X, g = e + (b * b) * cos2_chi, r = b / a;
+    *curvature = -(sigma / a) / cos2_chi - 2.0 * X / e - X * ((1.0 - r) * (1.0 + r)) / g; /* X/a^2 as sigma/a: no underflow */
+    return 3.0 * sqrt(cos2_chi) / (a * s->rj_center * e * sqrt(g));
 }
 
-/* The starting slab angle for T = w (SA-5): the tiny-cone law
- * 1 - w = (2/pi)(chi + sin chi cos chi) with xi = atan(a sin chi) for a <= 1,
- * the lune's law sin xi = sqrt 2 sin((1 - w) pi/4) for a > 1. Only a start:
- * the bracket makes any value safe. */
-static double strip_guess(const ffe_sampler *s, double w)
+/* The start X for T = w from the series of SA-10: Newton's iteration on the
+ * series' tail in chi, from below the root (T is convex and decreasing in
+ * chi: the iteration is monotone after its first step), from the tangent at
+ * the center (w > 0.3) or the edge's cubic T = 2 eps^3/(3 A_0 pi alpha^(3/2)),
+ * eps = pi/2 - chi (w <= 0.3); X = a sin chi. Without a series (a large), the
+ * lune's law sin xi = sqrt 2 sin((1 - w) pi/4) of SA-9. Only a start: the
+ * bracket makes any value safe. */
+static double strip_start(const ffe_sampler *s, double w)
 {
     double a = s->tan_major;
-    if (a > 1.0) {
+    int n = s->series_terms;
+    if (n == 0) {
         /* proofs/sampling.md SA-9: the lune's slab law; 0x1.6a09e667f3bcdp+0 = fl(sqrt 2) */
         double sx = 0x1.6a09e667f3bcdp+0 * sin((1.0 - w) * (0.25 * FFE_PI));
-        return sx < 1.0 ? asin(sx) : s->edge_angle;
+        return sx < 1.0 ? sx / sqrt((1.0 - sx) * (1.0 + sx)) : a;
     }
-    double g = 0.5 * FFE_PI * (1.0 - w);
-    /* proofs/sampling.md SA-5: the start of chi + sin chi cos chi = g, g/2 near the
-     * center, pi/2 - (3 pi w / 4)^(1/3) near the edge (switch at w = 0.3) */
-    double chi = w > 0.3 ? 0.5 * g : 0.5 * FFE_PI - cbrt(0.75 * FFE_PI * w);
-    for (int i = 0; i < 2; ++i) {
-        double c = cos(chi), h = chi + sin(chi) * c - g, d = 2.0 * c * c;
-        if (d > 0.0)
-            chi = fmin(fmax(chi - h / d, 0.0), 0.5 * FFE_PI);
+    const double *coef = s->series;
+    double scale = s->series_scale, half_pi = 0.5 * FFE_PI;
+    double a2 = a * a, b2 = s->tan_minor * s->tan_minor;
+    /* proofs/sampling.md SA-10: T'(0) = -2 scale/sqrt(beta); the edge's cubic; 1.5 = 3/2 */
+    double chi = w > 0.3 ? (1.0 - w) * sqrt(s->beta) / (2.0 * scale)
+                         : half_pi - cbrt(1.5 * w * s->alpha * sqrt(s->alpha) / scale);
+    chi = chi > 0.0 ? (chi < half_pi ? chi : half_pi) : 0.0; /* NaN-free: w in (0, 1) */
+    for (int it = 0; it < FFE_SAMPLE_SERIES_MAX_STEPS; ++it) {
+        double sn = sin(chi), cs = cos(chi);
+        double c2t = (cs - sn) * (cs + sn), s2t = 2.0 * sn * cs;
+        double b1 = 0.0, b2k = 0.0; /* Clenshaw: sum_k coef[k] sin(k theta) = b1 sin(theta) */
+        for (int k = n; k >= 1; --k) {
+            double bk = coef[k] + 2.0 * c2t * b1 - b2k;
+            b2k = b1;
+            b1 = bk;
+        }
+        double T = (coef[0] * (FFE_PI - 2.0 * chi) - b1 * s2t) * scale;
+        double cs2 = cs * cs, e = 1.0 + a2 * (sn * sn), g = e + b2 * cs2, root_g = sqrt(g);
+        double f = cs2 / (e * root_g); /* slab_density */
+        if (!(f > 0.0))
+            return a * sn;
+        /* Halley's step: f'/f = -sin chi (2/cos chi + cos chi (2 a^2/e + (a^2 - b^2)/g)) (SA-10) */
+        double newton = (T - w) / (2.0 * f * scale);
+        double log_slope_cs = -sn * (2.0 + cs2 * (2.0 * a2 / e + (a2 - b2) / g)); /* (f'/f) cos chi */
+        double denominator = 1.0 + 0.5 * newton * log_slope_cs / cs;
+        double next = chi + (denominator > 0.5 ? newton / denominator : newton);
+        next = next < 0.0 ? 0.0 : next > half_pi ? half_pi : next;
+        double moved = next - chi;
+        double room = next < half_pi - next ? next : half_pi - next;
+        if (fabs(moved) <= FFE_SAMPLE_SERIES_STEP * room)
+            return a * (sn + cs * moved); /* sin(chi + moved), to within moved^2 */
+        chi = next;
     }
-    return atan(a * sin(chi));
+    return a * sin(chi);
 }
 
-/* The slab angle xi in [0, atan a] with T(tan xi) = w, 0 <= w <= 1 (SA-5). */
+/* X = tan(xi) in [0, a] with T(X) = w, 0 <= w <= 1 (SA-5). */
 static double strip_solve(const ffe_sampler *s, double w)
 {
+    double a = s->tan_major;
     if (w <= 0.0)
-        return s->edge_angle;
+        return a;
     if (w >= 1.0)
         return 0.0;
-    double lo = 0.0, hi = s->edge_angle; /* T(lo) = 1 > w > 0 = T(hi) */
+    double lo = 0.0, hi = a; /* T(lo) = 1 > w > 0 = T(hi) */
     double center_error = s->rj_center_error;
-    double xi = strip_guess(s, w);
-    if (!(xi > lo && xi < hi))
-        xi = 0.5 * (lo + hi);
-    double best = xi, best_r = INFINITY, last_step = INFINITY;
+    double X = strip_start(s, w);
+    if (!(X > lo && X < hi))
+        X = 0.5 * (lo + hi);
+    double best = X, best_r = INFINITY, last_step = INFINITY;
     for (int it = 0; it < FFE_SAMPLE_MAX_STEPS; ++it) {
-        double X = tan(xi), cx = cos(xi);
         int steps;
         double T = strip_tail(s, X, &steps);
         double r = T - w;
         if (fabs(r) < best_r) {
-            best = xi;
+            best = X;
             best_r = fabs(r);
         }
         if (r == 0.0)
             break;
         double noise = (rj_error(steps) + center_error + FFE_SAMPLE_TAIL_ROUNDINGS * FFE_UNIT_ROUNDOFF) * T
                        + FFE_UNIT_ROUNDOFF * w;
-        /* T decreases: T > w means the root is beyond xi; only a certain sign moves the bracket */
+        /* T decreases: T > w means the root is beyond X; only a certain sign moves the bracket */
         if (r > noise)
-            lo = xi;
+            lo = X;
         else if (r < -noise)
-            hi = xi;
+            hi = X;
         /* Halley's step (T' = -slope, T'' = -slope curvature), Newton's if
            its denominator is not safely positive, bisection outside the bracket */
         double curvature;
-        double slope = strip_slope(s, X, cx, &curvature);
+        double slope = strip_slope(s, X, &curvature);
         double newton = r / slope;
         double denominator = 1.0 + 0.5 * newton * curvature;
-        double next = xi + (denominator > 0.5 ? newton / denominator : newton);
+        double next = X + (denominator > 0.5 ? newton / denominator : newton);
         int bisected = !(next > lo && next < hi);
         if (bisected)
             next = 0.5 * (lo + hi);
-        double step = fabs(next - xi);
+        double step = fabs(next - X);
         /* stop on a step of one ulp, or once the residual is within the noise
            bound and the steps no longer halve (the noise floor), or when the
            local model says the step just taken lands within the resolution:
            Newton's remainder |T''| step^2 / 2 <= u w / 4 for a step below
-           2^-16 of xi (SA-5) */
-        if (step <= FFE_SAMPLE_STEP_RATIO * xi || (fabs(r) <= noise && step > 0.5 * last_step))
+           2^-16 of X (SA-5) */
+        if (step <= FFE_SAMPLE_STEP_RATIO * X || (fabs(r) <= noise && step > 0.5 * last_step))
             break;
-        if (!bisected && step <= FFE_SAMPLE_LOCAL_STEP * xi
+        if (!bisected && step <= FFE_SAMPLE_LOCAL_STEP * X
             && 0.5 * slope * fabs(curvature) * step * step <= FFE_SAMPLE_LOCAL_RESIDUAL * w) {
             best = next;
             best_r = 0.0;
-            xi = next;
+            X = next;
             break;
         }
         last_step = step;
-        xi = next;
+        X = next;
     }
-    xi = best;
-    return xi;
+    return best;
 }
 
 /* The cone-frame direction of the slab (sx, cx) = (sin xi, cos xi) with
@@ -276,10 +369,11 @@ static void sample_local(const ffe_sampler *s, double u1, double u2, double d[3]
     switch (s->map) {
     case MAP_STRIP: {
         double w = u1 < 0.5 ? 2.0 * u1 : 2.0 * (1.0 - u1);
-        double xi = strip_solve(s, w);
-        double sx = sin(xi), cx = cos(xi), cos_chi;
-        /* the edge slab (w = 0) is the cone's tip: q = 0 exactly, whatever the rounding of atan */
-        double q = w > 0.0 ? strip_q(s, tan(xi), cx, &cos_chi) : 0.0;
+        double X = strip_solve(s, w);
+        /* cos(xi) and sin(xi) of X = tan(xi), algebraically (no trigonometry per sample) */
+        double cx = 1.0 / sqrt(1.0 + X * X), sx = X * cx, cos_chi;
+        /* the edge slab (w = 0) is the cone's tip: q = 0 exactly */
+        double q = w > 0.0 ? strip_q(s, X, cx, &cos_chi) : 0.0;
         slab_direction(u1 < 0.5 ? -sx : sx, cx, q, u2, d);
         break;
     }

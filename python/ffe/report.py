@@ -357,6 +357,105 @@ def draw_cases_kinds(data):
     return fig
 
 
+# ---------------------------------------------------------------- sampling
+
+# an 8 x 8 grid of stratum centers and the corners' neighbours: what a renderer draws
+_SAMPLING_U = [((i + 0.5) / 8, (j + 0.5) / 8) for i in range(8) for j in range(8)] + [
+    (2.0 ** -40, 0.5), (1 - 2.0 ** -40, 0.5), (0.5, 2.0 ** -40), (0.5, 1 - 2.0 ** -40)]
+
+
+def sample_check(case):
+    """The sampler on one case: None when the cone has no solid angle (the
+    documented error), else a dict with the worst round trip |inverse(sample(u))
+    - u| in units of 2^-53 (away from the edge slabs u1 within 1e-3 of 0 or 1,
+    where the slab width is ill-conditioned), the worst |norm - 1| of a sample,
+    and for cones that lie in front of the observer the worst excess
+    sqrt((x/lx)^2 + (y/ly)^2) - 1 of each sampled ray's hit on the ellipse's
+    plane (mpmath, 40 digits: independent of the sampler's formulas), in units
+    of what a world-frame unit vector resolves."""
+    import numpy as np
+    from . import Cone, sample, sample_inverse
+    center, vx, vy, lx, ly = case
+    cone = front_facing(center, vx, vy, lx, ly)
+    if cone.kind in ("edge_on", "segment", "point"):
+        return None
+    u = np.array(_SAMPLING_U)
+    d = sample(cone, u)
+    out = {"kind": cone.kind, "finite": bool(np.isfinite(d).all()),
+           "norm_error": float(np.abs(np.einsum("ij,ij->i", d, d) - 1).max())}
+    # the round trip of the map itself, in the cone's own frame (a world-frame unit
+    # vector cannot resolve a position inside a cone narrower than about 2^-53 rad)
+    own = Cone(kind=cone.kind, dir=(0.0, 0.0, 1.0), major=(1.0, 0.0, 0.0), minor=(0.0, 1.0, 0.0),
+               tan_major=cone.tan_major, tan_minor=cone.tan_minor, solid_angle=cone.solid_angle)
+    back = sample_inverse(own, sample(own, u))
+    inner = (u[:, 0] > 1e-3) & (u[:, 0] < 1 - 1e-3)
+    out["round_trip_ulp"] = float(np.abs(back - u)[inner, 0].max() * 2.0 ** 53)
+    if cone.kind in ("generic", "circular_cone"):
+        # in units of what the world-frame unit vector can resolve: 64 u of the
+        # cone's rounding and 16 u (4 u per component) over its minor angular size
+        size = cone.tan_minor / (1 + cone.tan_major ** 2)
+        tol = 64 * 2.0 ** -53 + 16 * 2.0 ** -53 / size
+        with mp.workdps(40):
+            C, Vx, Vy = ([mp.mpf(t) for t in v] for v in (center, vx, vy))
+            n = [Vx[1] * Vy[2] - Vx[2] * Vy[1], Vx[2] * Vy[0] - Vx[0] * Vy[2], Vx[0] * Vy[1] - Vx[1] * Vy[0]]
+            cn = sum(C[i] * n[i] for i in range(3))
+            worst = -mp.inf
+            for row in d:
+                D = [mp.mpf(float(t)) for t in row]
+                dn = sum(D[i] * n[i] for i in range(3))
+                if not dn or cn / dn <= 0:
+                    worst = mp.inf
+                    break
+                t = cn / dn
+                P = [t * D[i] - C[i] for i in range(3)]
+                x = sum(P[i] * Vx[i] for i in range(3)) / lx
+                y = sum(P[i] * Vy[i] for i in range(3)) / ly
+                worst = max(worst, mp.sqrt(x * x + y * y) - 1)
+            out["hit_excess"] = float(worst / tol)
+    return out
+
+
+def run_sampling(all_sweeps):
+    """The sampling lines of the report and their rows: per sweep curve, how
+    many points were sampled, the worst figures of sample_check."""
+    lines = ["## Sampling along the sweeps", "",
+             "`ffe.sample` on every sweep point (an 8 x 8 grid of stratum centers and four "
+             "points 2^-40 from the square's edges): points sampled (the others have no solid "
+             "angle: `edge_on`, `segment`, `point`, refused as documented), samples not finite, "
+             "the worst round trip |inverse(sample(u)) - u1| in units of 2^-53, in the cone's own frame "
+             "(u1 within 1e-3 of 0 or 1 left out: the edge slabs' width is ill-conditioned there), "
+             "the worst |norm - 1| of a world-frame sample, and the worst sqrt((x/lx)^2 + (y/ly)^2) - 1 "
+             "of a sampled ray's hit on the ellipse's plane (mpmath, 40 digits) in units of what a "
+             "world-frame unit vector resolves (64 u + 16 u over the cone's minor angular size): "
+             "at most 1 means every ray meets the ellipse within rounding; not defined for the "
+             "observer in the plane, whose map is the limiting hemisphere or lune.", "",
+             "| sweep | curve | sampled | not finite | round trip (2^-53) | norm - 1 | hit excess / rounding |",
+             "|---|---|---|---|---|---|---|"]
+    rows = []
+    for name, _title, _xlabel, curves in all_sweeps:
+        for label, pts in curves:
+            got = []
+            for p, case in pts:
+                try:
+                    r = sample_check(case)
+                except ValueError as exc:
+                    r = {"error": str(exc)}
+                if r is not None:
+                    got.append(r)
+                    rows.append({"sweep": name, "curve": label, "parameter": p, **r})
+            ok = [r for r in got if "error" not in r]
+            hits = [r["hit_excess"] for r in ok if "hit_excess" in r]
+            lines.append("| %s | %s | %d of %d%s | %d | %s | %s | %s |" % (
+                name, label, len(ok), len(pts),
+                "" if len(ok) == len(got) else " (%d refused)" % (len(got) - len(ok)),
+                sum(1 for r in ok if not r["finite"]),
+                "%.3g" % max(r["round_trip_ulp"] for r in ok) if ok else "-",
+                "%.2g" % max(r["norm_error"] for r in ok) if ok else "-",
+                "%.2g" % max(hits) if hits else "-"))
+    lines.append("")
+    return lines, rows
+
+
 def _fmt(v):
     if v is None:
         return "-"
@@ -403,13 +502,17 @@ def run_sweeps(outdir=None):
                 data.append({"sweep": name, "curve": label, "parameter": p, **r})
         lines.append("")
     progress.__exit__(None, None, None)
+    n_points = len(data)
+    sampling_lines, sampling_rows = run_sampling(all_sweeps)
+    lines += sampling_lines
+    data += [{"sampling": True, **r} for r in sampling_rows]
     head = ["# Degenerate-case report (built-in sweeps)", ""]
     robust_fail = [s for s in summary if s[2] is not None]
     head.append("**Findings.** Over %d sweep points toward six degeneracies, the robust path's worst "
                 "error is %s ulp and it %s. The published (seed) method fails (no result, a "
                 "non-finite value, no correct digit or the wrong kind) on %d of the %d curves; "
                 "where it first fails:" % (
-                    len(data), _fmt(worst_robust),
+                    n_points, _fmt(worst_robust),
                     "never fails" if not robust_fail else "fails on %d curves" % len(robust_fail),
                     sum(1 for s in summary if s[3] is not None), len(summary)))
     head.append("")

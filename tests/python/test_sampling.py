@@ -344,6 +344,25 @@ def test_symmetries(family, data):
 
 # ---- degenerate kinds and bad input ----
 
+def test_cones_below_the_square_root_of_the_smallest_normal():
+    """Cones so narrow that a^2 underflows (a < 1.5e-154): the map is the
+    tiny-cone law 1 - w = (2/pi)(chi + sin chi cos chi), sin chi = X/a, exactly
+    to within a^2 (mpmath). A draft of the iteration in X divided its
+    curvature by a^2 = 0, and the infinite Halley denominator stopped it with
+    a zero step (76 ulp at a = 8.1e-166, u1 = 0.3125)."""
+    mp.dps = 40
+    for a in (8.12e-151, 8.12e-166, 3e-200, 1e-288):
+        c = ffe.Cone(kind="generic", dir=(0.0, 0.0, 1.0), major=(1.0, 0.0, 0.0), minor=(0.0, 1.0, 0.0),
+                     tan_major=a, tan_minor=0.56 * a, solid_angle=math.pi * a * (0.56 * a))
+        u1 = np.array([0.05, 0.1, 0.25, 0.3125, 0.4, 0.49, 0.51, 0.6, 0.6875, 0.9, 0.999])
+        d = ffe.sample(c, np.stack([u1, np.full(len(u1), 0.0625)], axis=1))
+        for ui, row in zip(u1, d):
+            s = mpmath.mpf(abs(row[0])) / mpmath.mpf(row[2]) / mpmath.mpf(a)
+            T = 1 - 2 / mpmath.pi * (mpmath.asin(s) + s * mpmath.sqrt(1 - s * s))
+            got = T / 2 if row[0] < 0 else 1 - T / 2
+            assert abs(got - ui) <= 4 * U, (a, ui, float((got - ui) / U))
+
+
 def test_in_plane_kinds():
     """observer_inside: the hemisphere around dir (solid angle 2 pi); on the
     rim: the lune |minor coordinate| <= dir coordinate (pi); both uniform
