@@ -30,6 +30,7 @@
  * Ellipses", CGF 36(4), arXiv 1805.09048; disks only); it is written here
  * from the derivation in proofs/sampling.md.
  */
+#include <float.h>
 #include <math.h>
 #include "internal.h"
 #include "vec3.h"
@@ -472,10 +473,18 @@ ffe_status ffe_sample_inverse(const ffe_sampler *s, const double dir[3], double 
         u2 = slab_u2(dy, cx);
     } else {
         double a = s->tan_major, b = s->tan_minor;
-        if (!(dz > 0.0))
-            return FFE_ERR_OUTSIDE_CONE;
+        if (!(dz > 0.0)) {
+            /* SA-7: a direction on or below the plane dz = 0 is in the slack only
+             * of a cone whose edge is within the slack of that plane (1/a <= slack:
+             * a huge cone's sample at its edge, whose tiny dz the unit vector's
+             * rounding cannot keep); it maps to the edge, as the smallest
+             * positive dz does (X = inf: T = 0, the rim, q = 0) */
+            if (!(dz >= -slack && 1.0 <= slack * a))
+                return FFE_ERR_OUTSIDE_CONE;
+            dz = DBL_MIN;
+        }
         double X = fabs(dx) / dz, y = dy / dz;
-        double rho = sqrt((X / a) * (X / a) + (y / b) * (y / b));
+        double rho = hypot(X / a, y / b); /* (y/b)^2 overflows for a thin cone's rounded y */
         if (!(rho <= 1.0 + slack * (1.0 + (1.0 + X * X + y * y) / b)))
             return FFE_ERR_OUTSIDE_CONE;
         if (s->map == MAP_POLAR) {

@@ -13,7 +13,8 @@
  * axes made orthonormal (to reach the solver), conjugate diameters, or the
  * cone solid angle; its upper bits choose the output flags, the culling
  * threshold and the thread count with which ffe_front_facing_want, the
- * bounds and the batch entry are compared against ffe_front_facing. The corpus in tests/fuzz/corpus seeds it.
+ * bounds and the batch entry are compared against ffe_front_facing; the
+ * robust result's sampler is checked too (check_sampler). The corpus in tests/fuzz/corpus seeds it.
  */
 #include <math.h>
 #include <stdint.h>
@@ -223,6 +224,55 @@ static void check_variants(unsigned mode, const double *c, const double *u, cons
     }
 }
 
+/* The sampler of a cone the robust path returned (src/sample.c): init
+ * refuses exactly the flat kinds and tangents outside its documented range;
+ * a sample at (u1, u2) in [0,1)^2 is a finite unit vector inside the cone,
+ * and the inverse accepts it and returns u in [0,1)^2; u outside the range is
+ * refused with nothing written. u1, u2 are the input's own doubles. */
+static void check_sampler(const ffe_cone *c, double u1, double u2)
+{
+    ffe_sampler s;
+    ffe_status st = ffe_sampler_init(c, &s);
+    int flat = c->kind == FFE_KIND_EDGE_ON || c->kind == FFE_KIND_SEGMENT || c->kind == FFE_KIND_POINT;
+    int finite_cone = c->kind == FFE_KIND_GENERIC || c->kind == FFE_KIND_CIRCULAR_CONE;
+    int in_range = !finite_cone || (c->tan_major >= 0x1p-960 && c->tan_major <= 0x1p+250 && c->tan_minor > 0);
+    if (flat ? st != FFE_ERR_ZERO_SOLID_ANGLE : (in_range ? st != FFE_OK : st != FFE_ERR_BAD_CONE))
+        fail("ffe_sampler_init: unexpected status", c);
+    if (st != FFE_OK)
+        return;
+    double d[3] = {7, 7, 7};
+    int u_ok = u1 >= 0 && u1 < 1 && u2 >= 0 && u2 < 1;
+    st = ffe_sample(&s, u1, u2, d);
+    if (!u_ok) {
+        if (st != FFE_ERR_SAMPLE_RANGE || d[0] != 7 || d[1] != 7 || d[2] != 7)
+            fail("ffe_sample: u outside [0,1) not refused cleanly", c);
+        /* the fractional parts, to reach the map */
+        u1 = isfinite(u1) ? fabs(u1) - floor(fabs(u1)) : 0.5;
+        u2 = isfinite(u2) ? fabs(u2) - floor(fabs(u2)) : 0.5;
+        st = ffe_sample(&s, u1, u2, d);
+    }
+    if (st != FFE_OK)
+        fail("ffe_sample refused u in [0,1)", c);
+    if (!isfinite(d[0]) || !isfinite(d[1]) || !isfinite(d[2]) || fabs(dot(d, d) - 1) > 1e-12)
+        fail("ffe_sample: not a finite unit vector", c);
+    if (finite_cone) {
+        /* inside, homogeneously ((x/a)^2 + (y/b)^2 <= z^2, no division by z, no
+         * squares of x/a, y/b), within the world-frame vector's rounding E = 1e-12
+         * per component */
+        const double E = 1e-12;
+        double z = dot(d, s.dir), x = fabs(dot(d, s.major)), y = fabs(dot(d, s.minor));
+        double zu = z + E, sa = fmax(x - E, 0) / (s.tan_major * zu);
+        double room = sa < 1 ? s.tan_minor * zu * sqrt((1 - sa) * (1 + sa)) : 0;
+        if (!(z >= -E) || !(x <= s.tan_major * zu + E) || !(y <= room + E)) {
+            fprintf(stderr, "u %a %a: x %a y %a z %a (room %a)\n", u1, u2, x, y, z, room);
+            fail("ffe_sample: outside the cone", c);
+        }
+    }
+    double back[2] = {-1, -1};
+    if (ffe_sample_inverse(&s, d, back) != FFE_OK || !(back[0] >= 0 && back[0] < 1 && back[1] >= 0 && back[1] < 1))
+        fail("ffe_sample_inverse refused its own sample", c);
+}
+
 static void run_entry(ffe_status (*fn)(const double *, const double *, const double *, double, double, ffe_cone *),
                       const double *c, const double *u, const double *v, double lx, double ly,
                       unsigned mode)
@@ -244,6 +294,8 @@ static void run_entry(ffe_status (*fn)(const double *, const double *, const dou
         if (ffe_check_ellipse(c, u, v, lx, ly, &bad) != st || (st != FFE_OK) != (bad >= 0))
             fail("ffe_check_ellipse disagrees", NULL);
         check_variants(mode, c, u, v, lx, ly, st, &out);
+        if (st == FFE_OK)
+            check_sampler(&out, u[0], u[1]);
 #ifdef FFE_FUZZ_EXACT
         check_exact(c, u, v, lx, ly, st); /* the exact target (make fuzz-exact) */
 #endif
