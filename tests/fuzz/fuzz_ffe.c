@@ -14,7 +14,8 @@
  * cone solid angle; its upper bits choose the output flags, the culling
  * threshold and the thread count with which ffe_front_facing_want, the
  * bounds and the batch entry are compared against ffe_front_facing; the
- * robust result's sampler is checked too (check_sampler). The corpus in tests/fuzz/corpus seeds it.
+ * robust result's sampler (check_sampler) and the tolerance entry against
+ * the bounded one (their proved bounds) are checked too. The corpus in tests/fuzz/corpus seeds it.
  */
 #include <math.h>
 #include <stdint.h>
@@ -200,6 +201,32 @@ static void check_variants(unsigned mode, const double *c, const double *u, cons
                 fail("bounded: certificate out of range", &bc);
         } else if (!isinf(bnd.tan_major) || !isinf(bnd.solid_angle)) {
             fail("bounded: uncertified bounds must be inf", &bc);
+        }
+    }
+    /* the tolerance entry: same status; the same kind (generic and circular
+     * are told apart by its own tangents); certified bounds at most tol; and
+     * where it and the bounded entry both prove bounds, their values agree
+     * within the sum of the two (each is within its bound of the exact value) */
+    double tol_v = ldexp(1.0, -3 - (int)(mode % 50));
+    ffe_cone tc;
+    ffe_error_bound tb;
+    if (ffe_front_facing_tol(c, u, v, lx, ly, FFE_WANT_ALL, tol_v, &tc, &tb) != st)
+        fail("tol: status differs", NULL);
+    if (st == FFE_OK) {
+        int round_kinds = (tc.kind == FFE_KIND_GENERIC || tc.kind == FFE_KIND_CIRCULAR_CONE)
+                          && (full->kind == FFE_KIND_GENERIC || full->kind == FFE_KIND_CIRCULAR_CONE);
+        if (tc.kind != full->kind && !round_kinds)
+            fail("tol: kind differs", &tc);
+        if (tb.certified && !(tb.tan_major <= tol_v && tb.tan_minor <= tol_v && tb.solid_angle <= tol_v))
+            fail("tol: certified bound above tol", &tc);
+        if (tb.certified && bnd.certified) {
+            const double got[3] = {tc.tan_major, tc.tan_minor, tc.solid_angle};
+            const double ref[3] = {bc.tan_major, bc.tan_minor, bc.solid_angle};
+            const double b1[3] = {tb.tan_major, tb.tan_minor, tb.solid_angle};
+            const double b2[3] = {bnd.tan_major, bnd.tan_minor, bnd.solid_angle};
+            for (int k = 0; k < 3; ++k)
+                if (!(fabs(got[k] - ref[k]) <= (b1[k] + b2[k]) * ref[k] / (1 - b2[k]) * (1 + 0x1p-40) + 0x1p-1070))
+                    fail("tol: values and the bounded entry's disagree beyond their proved bounds", &tc);
         }
     }
     ffe_batch_options opt = {want, (mode & 0x10) ? hi * (mode & 0x20 ? 1.5 : 0.5) : 0.0,
