@@ -38,6 +38,24 @@ static interval coordinate(double v)
     return out;
 }
 
+/* The enclosure of an exact coordinate of p from its computed value: C-3's
+ * relative radius for the accurate coordinates, or the plain coordinates'
+ * absolute radius (C-10). */
+static double coordinate_radius(const ffei_local_problem *p, double v)
+{
+    if (p->coord_radius > 0.0)
+        return p->coord_radius;
+    return up(coordinate_rel_error * fabs(v) + coordinate_abs_error);
+}
+
+static interval coordinate_of(const ffei_local_problem *p, double v)
+{
+    if (!(p->coord_radius > 0.0))
+        return coordinate(v);
+    interval out = {down(v - p->coord_radius), up(v + p->coord_radius)};
+    return out;
+}
+
 /* The scaled half-lengths are exact unless subnormal (error below 2^-1075):
  * one outward step covers it. */
 static interval length(double l)
@@ -185,7 +203,9 @@ void ffei_secular_data_init(const ffei_local_problem *p, secular_data *s)
     for (int i = 0; i < 3; ++i) {
         /* |x* - x| <= e; |x*^2 - fl(x^2)| <= e (2|x| + e) + u x^2 + 2^-1074 (proofs/certify.md, C-3) */
         double ax = fabs(coord[i]);
-        double e = (coordinate_rel_error * ax + coordinate_abs_error) * radius_inflation;
+        double e = p->coord_radius > 0.0
+                       ? p->coord_radius /* C-10: a proved constant */
+                       : (coordinate_rel_error * ax + coordinate_abs_error) * radius_inflation;
         s->w[i] = coord[i] * coord[i];
         s->w_rad[i] = (e * (2.0 * ax + e) + FFE_UNIT_ROUNDOFF * s->w[i] + 0x1p-1074) * radius_inflation;
     }
@@ -202,7 +222,7 @@ void ffei_secular_data_init(const ffei_local_problem *p, secular_data *s)
 int ffei_tangent_bounds(const ffei_local_problem *p, double t1, double t2, const double lo[2],
                         const double hi[2], double *e_major, double *e_minor)
 {
-    interval z = coordinate(p->z);
+    interval z = coordinate_of(p, p->z);
     if (!(z.lo > 0.0 || z.hi < 0.0))
         return 0; /* the exact height may be zero */
     interval abs_z = z.lo > 0.0 ? z : (interval){-z.hi, -z.lo};
@@ -219,6 +239,49 @@ int ffei_tangent_bounds(const ffei_local_problem *p, double t1, double t2, const
     *e_major = relative_bound(t1, tan_major);
     *e_minor = relative_bound(t2, tan_minor);
     return *e_major < INFINITY && *e_minor < INFINITY;
+}
+
+/* The relative half-width of the enclosure [lo, hi] around mu (lo <= mu <= hi),
+ * rounded up (C-11). */
+static double half_width(double lo, double mu, double hi)
+{
+    double below = up(mu - lo), above = up(hi - mu);
+    return up((below > above ? below : above) / mu);
+}
+
+int ffei_tangent_bounds_at_roots(const ffei_local_problem *p, const double mu[2],
+                                 const double lo[2], const double hi[2], double *e_major,
+                                 double *e_minor)
+{
+    double az = fabs(p->z);
+    /* C-11's range: every operation of the S-3 formulas rounds relatively
+     * (no underflow; an overflow would have made the tangent infinite, which
+     * the caller refuses) */
+    if (!(mu[1] >= FFE_TOL_ROOTS_MIN && p->l2 >= FFE_TOL_ROOTS_MIN && az >= FFE_TOL_ROOTS_MIN
+          && mu[0] <= 1.0 && mu[1] <= 1.0 && p->l1 <= 1.0 && az <= 1.0))
+        return 0;
+    if (!(lo[0] > 0.0 && lo[0] <= mu[0] && mu[0] <= hi[0] && lo[1] > 0.0 && lo[1] <= mu[1]
+          && mu[1] <= hi[1]))
+        return 0;
+    /* delta: the larger relative half-width of the two enclosures around mu;
+     * rho: the height's relative radius */
+    double d1 = half_width(lo[0], mu[0], hi[0]), d2 = half_width(lo[1], mu[1], hi[1]);
+    double delta = d1 > d2 ? d1 : d2;
+    double rho = up(coordinate_radius(p, p->z) / az);
+    if (!(delta < 0.5) || !(rho < 0.5))
+        return 0;
+    /* each exact tangent is its formula at mu times a factor of at least
+     * (1 - delta)^(3/2) / (1 + rho); the computed one is the formula times
+     * 1 + theta, |theta| <= gamma_5: relative error <= (1 + gamma_5)(1 + rho)
+     * / (1 - delta)^(3/2) - 1 (the other side is smaller, C-11) */
+    double one_minus = down(1.0 - delta);
+    double low = down(one_minus * down(sqrt(one_minus)));
+    double e = up(up(up(up(1.0 + rho) * up(1.0 + FFE_TOL_TANGENT_ROUNDING)) / low) - 1.0);
+    if (!(e < INFINITY))
+        return 0;
+    *e_major = e;
+    *e_minor = e;
+    return 1;
 }
 
 double ffei_solid_angle_bound(double eps, double omega_error)
@@ -255,7 +318,7 @@ void ffei_certify_tangents(const ffei_local_problem *p, double t1, double t2,
     uncertified(bound);
     if (!(t2 > 0.0) || !(t1 >= t2) || !(t1 < INFINITY))
         return;
-    interval z = coordinate(p->z);
+    interval z = coordinate_of(p, p->z);
     if (!(z.lo > 0.0 || z.hi < 0.0))
         return; /* the exact height may be zero */
     interval l2 = length(p->l2);

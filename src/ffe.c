@@ -98,6 +98,32 @@ static double accurate_det3(const double c[3], const double u[3], const double v
     return eft_accurate_sum(t, 24);
 }
 
+/* The tolerance entry's local coordinates in plain double (proofs/certify.md,
+ * C-10): x = c.a, y = c.b, z = c.n with n = fl(a x b) the frame's normal as
+ * vec3_cross formed it, each within FFE_TOL_PLAIN_COORD_RADIUS of the exact
+ * c.a, c.b, det[c, a, b] for the scaled center (|c_i| < 1). Used only when
+ * that radius is at most FFE_TOL_PLAIN_COORD_SHARE delta of the smallest of
+ * |x|, |y|, |z| (returns 1): each exact coordinate is then nonzero, so the
+ * case is decided as from the accurate ones, and the height's share of the
+ * proved bound is small; else returns 0 and the caller forms the accurate
+ * coordinates. */
+static int plain_coordinates(const double c[3], const double a[3], const double b[3],
+                             const double n[3], double delta, double *x, double *y, double *z)
+{
+    double px = (c[0] * a[0] + c[1] * a[1]) + c[2] * a[2];
+    double py = (c[0] * b[0] + c[1] * b[1]) + c[2] * b[2];
+    double pz = (c[0] * n[0] + c[1] * n[1]) + c[2] * n[2];
+    double ax = fabs(px), ay = fabs(py), az = fabs(pz);
+    double smallest = ax < ay ? ax : ay;
+    smallest = smallest < az ? smallest : az;
+    if (!(FFE_TOL_PLAIN_COORD_RADIUS <= FFE_TOL_PLAIN_COORD_SHARE * delta * smallest))
+        return 0;
+    *x = px;
+    *y = py;
+    *z = pz;
+    return 1;
+}
+
 /* Square of the double-double (h + l) as 6 exact terms. */
 static void square_terms(double h, double l, double *t)
 {
@@ -236,7 +262,7 @@ static void observer_at_point(const double e1[3], const double e3[3], unsigned w
                               ffe_cone *out)
 {
     ffei_local_cone lc = {FFE_KIND_POINT, {0.0, 0.0, 1.0}, {1.0, 0.0, 0.0}, 0.0, 0.0, 0.0, 0.0,
-                          {0, 0}, {0.0, 0.0}, {0.0, 0.0}, 0, 0};
+                          {0, 0}, {0.0, 0.0}, {0.0, 0.0}, 0, 0, 0};
     double e2[3];
     vec3_cross(e3, e1, e2);
     to_world(&lc, e1, e2, e3, want, out);
@@ -349,9 +375,14 @@ int ffei_robust_local_tol(const double center[3], const double axis_x_in[3],
     double c[3];
     scale3(center, e, c);
     double lx = scale1(len_x, e), ly = scale1(len_y, e);
-    double x = accurate_dot3(c, axis_x);
-    double y = accurate_dot3(c, axis_y);
-    double z = accurate_det3(c, axis_x, axis_y);
+    double x, y, z, coord_radius = 0.0;
+    if (tol_delta > 0.0 && plain_coordinates(c, axis_x, axis_y, normal, tol_delta, &x, &y, &z)) {
+        coord_radius = FFE_TOL_PLAIN_COORD_RADIUS;
+    } else {
+        x = accurate_dot3(c, axis_x);
+        y = accurate_dot3(c, axis_y);
+        z = accurate_det3(c, axis_x, axis_y);
+    }
 
     /* the principal frame (internal.h: the one reading of the ellipse); x, y, z
      * are formed in the given order and permuted, so that swapping is exact */
@@ -376,12 +407,11 @@ int ffei_robust_local_tol(const double center[3], const double axis_x_in[3],
     p->major_positive = vec3_max2(len_x, len_y) > 0.0;
     p->want = want;
     p->tol_delta = tol_delta;
+    p->coord_radius = coord_radius;
 
-    ffei_local_cone lc;
-    ffei_solve_local(p, &lc);
-    to_world(&lc, e1, e2, e3, want, out);
-    if (lc_out)
-        *lc_out = lc;
+    ffei_local_cone lc_here, *lc = lc_out ? lc_out : &lc_here; /* solved in place */
+    ffei_solve_local(p, lc);
+    to_world(lc, e1, e2, e3, want, out);
     return 1;
 }
 
@@ -524,6 +554,7 @@ ffe_status ffe_front_facing_conjugate(const double center[3], const double a[3],
     }
     p.want = FFE_WANT_ALL;
     p.tol_delta = 0.0;
+    p.coord_radius = 0.0;
     ffei_local_cone lc;
     ffei_solve_local(&p, &lc);
     to_world(&lc, e1, e2, e3, FFE_WANT_ALL, out);

@@ -88,6 +88,10 @@ typedef struct ffei_local_problem {
                          src/tolerance.c): the relative half-width of the proved
                          eigenvalue enclosures the solver may stop at, and the far
                          field is tried earlier (proofs/certify.md, C-7, C-9) */
+    double coord_radius; /* 0: x, y, z are the accurate coordinates (EFT-5, EFT-4: within
+                            2u relative, C-3). > 0 (tol_delta > 0 only): they are the plain
+                            double dot products and each is within coord_radius of the
+                            exact one (proofs/certify.md, C-10) */
 } ffei_local_problem;
 
 /* The want bits for which the solver forms dir and major. */
@@ -103,13 +107,16 @@ typedef struct ffei_local_cone {
     /* tol_delta > 0 only: enclosed[k] = 1 if the solver proved lambda_lo[k] <=
      * lambda_k* < lambda_hi[k] (k = 0: the larger eigenvalue mu1, 1: mu2; C-7);
      * work counts the evaluations of the secular function (iteration steps and
-     * count tests), a deterministic measure of cost; enclosed[k] = -1 if the
-     * solver's one test of that root failed. Set to 0 otherwise. */
+     * count tests), a deterministic measure of cost; enclosed[k] = -1 or -2
+     * after one or two failed tests of that root (at most two). Set to 0
+     * otherwise. */
     int enclosed[2];
     double lambda_lo[2], lambda_hi[2];
     unsigned work;
     int shortcut; /* tol_delta > 0: the values are not the default evaluation's (a root
                      stopped at its enclosure before the default rule, or the far field) */
+    int from_roots; /* 1 if tan_major, tan_minor are solve_generic's S-3 formulas at mu1,
+                       mu2 as written there (not thin, not clipped): C-11 applies */
 } ffei_local_cone;
 
 /* The robust solver in the principal frame (proofs/secular.md). Defined in src/secular.c. */
@@ -201,6 +208,15 @@ FFEI_HIDDEN int ffei_certificate_candidates(const ffei_local_problem *p, double 
 FFEI_HIDDEN int ffei_tangent_bounds(const ffei_local_problem *p, double t1, double t2,
                                     const double lo[2], const double hi[2], double *e_major,
                                     double *e_minor);
+
+/* C-11: the same bounds as ffei_tangent_bounds for tangents that are
+ * solve_generic's S-3 formulas at mu[0], mu[1] (lc->from_roots), from the
+ * enclosures' relative half-widths around mu and the height's radius, without
+ * interval arithmetic; 0 if its conditions fail (the caller then uses C-4).
+ * Defined in src/certify.c. */
+FFEI_HIDDEN int ffei_tangent_bounds_at_roots(const ffei_local_problem *p, const double mu[2],
+                                             const double lo[2], const double hi[2],
+                                             double *e_major, double *e_minor);
 
 /* C-5 (with C-8: any eps < 1): the relative bound of the solid angle computed
  * from tangents within eps by a kernel within omega_error, rounded up; +inf

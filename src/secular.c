@@ -1129,12 +1129,15 @@ static void solve_deflation_y(const ffei_local_problem *p, const double w[3], ff
 }
 
 /* One root's step in the tolerance mode (proofs/certify.md, C-7): the
- * iteration's own step, then, once its correction is at most
- * FFE_TOL_CHECK_RATIO delta of the root, the proved enclosure of the new
- * iterate at relative half-width delta (C-2); if it holds, the root is done
- * there (enclosed[which] = 1), else the iteration runs on to the default rule
- * (enclosed[which] = -1: not tested again). The test points are only tested, so this stopping rule is sound
- * whatever the iterate's accuracy: a poor iterate fails the test. */
+ * iteration's own step, then, once its correction c satisfies c^2 <=
+ * FFE_TOL_CHECK_RATIO delta mu^2 (the iteration converges quadratically: such
+ * an iterate is normally within delta of the root already) or the default
+ * rule stops the root, the proved enclosure of the new iterate at relative
+ * half-width delta (C-2). If it holds, the root is done there (enclosed[which]
+ * = 1); a root is tested at most twice (enclosed[which] = -1, -2 after one,
+ * two failures), then the iteration runs on to the default rule untested. The
+ * test points are only tested, so this stopping rule is sound whatever the
+ * iterate's accuracy: a poor iterate fails the test. */
 static void step_to_enclosure(const ffei_local_problem *p, const ffei_secular_data *s,
                               const double pole_value[3], int which, secular_iteration *it,
                               ffei_local_cone *out)
@@ -1142,13 +1145,15 @@ static void step_to_enclosure(const ffei_local_problem *p, const ffei_secular_da
     double before = it->tau;
     secular_step(it);
     ++out->work;
-    double mu = pole_value[it->origin] + it->tau;
-    if (out->enclosed[which] < 0
-        || (!it->done && !(fabs(it->tau - before) <= FFE_TOL_CHECK_RATIO * p->tol_delta * mu)))
+    if (out->enclosed[which] <= -2)
         return;
-    /* one test per root: a failed one (-1) is not repeated (the caller tries
-     * the final root at wider widths), so a failure costs at most two evaluations */
-    out->enclosed[which] = -1;
+    double mu = pole_value[it->origin] + it->tau, c = it->tau - before;
+    int ready = it->done || c * c <= FFE_TOL_CHECK_RATIO * p->tol_delta * (mu * mu);
+    if (!ready)
+        return;
+    /* at most two tests per root (the caller tries the final root at wider
+     * widths), so the failures cost at most two evaluations */
+    out->enclosed[which] -= 1;
     if (ffei_enclose_eigenvalue(s, mu, which, p->tol_delta, &out->lambda_lo[which],
                                 &out->lambda_hi[which], &out->work)) {
         out->enclosed[which] = 1;
@@ -1171,7 +1176,7 @@ static void iterate_to_enclosure(const ffei_local_problem *p, const double pole_
     if (thin) {
         double mu2 = p->alpha2 * ((p->z * p->z) / (p->y * p->y + p->z * p->z));
         out->enclosed[1] = ffei_enclose_eigenvalue(&s, mu2, 1, p->tol_delta, &out->lambda_lo[1],
-                                                   &out->lambda_hi[1], &out->work) ? 1 : -1;
+                                                   &out->lambda_hi[1], &out->work) ? 1 : -2;
     }
     while (!i1->done || !i2->done) {
         if (!i1->done)
@@ -1229,6 +1234,8 @@ static void solve_generic(const ffei_local_problem *p, const double w[3], ffei_l
     } else {
         tan_major = ((mu1 / p->l1) * (sqrt(mu2) / p->l2)) / az;
         tan_minor = ((mu2 / p->l2) * (sqrt(mu1) / p->l1)) / az;
+        /* the formulas of C-11 (proofs/certify.md), unless finish_cone clips tan_minor */
+        out->from_roots = tan_minor <= tan_major;
     }
     if (!(p->want & FFEI_WANT_VECTORS)) {
         finish_cone(out, p, tan_major, tan_minor);
@@ -1318,6 +1325,7 @@ void ffei_solve_local(const ffei_local_problem *p, ffei_local_cone *out)
     out->lambda_lo[0] = out->lambda_lo[1] = out->lambda_hi[0] = out->lambda_hi[1] = 0.0;
     out->work = 0;
     out->shortcut = 0;
+    out->from_roots = 0;
     local_case k = classify_local(p, w, 1);
     if (k == LOCAL_EXACT_DEFLATION && !solve_exact_deflation(p, out))
         k = classify_local(p, w, 0);

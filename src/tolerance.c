@@ -97,9 +97,12 @@ static int tol_pass(const double center[3], const double axis_x[3], const double
     double t1 = cone->tan_major, t2 = cone->tan_minor;
     if (!(t2 > 0.0) || !(t1 >= t2) || !(t1 < INFINITY))
         return 0;
-    double lo[2], hi[2], e_major, e_minor;
-    if (!enclose_both(&p, &lc, t1, t2, test_delta, lo, hi, work)
-        || !ffei_tangent_bounds(&p, t1, t2, lo, hi, &e_major, &e_minor))
+    double lo[2], hi[2], e_major, e_minor, mu[2] = {lc.mu1, lc.mu2};
+    if (!enclose_both(&p, &lc, t1, t2, test_delta, lo, hi, work))
+        return 0;
+    /* C-11 where the tangents are the S-3 formulas at the roots, else C-4 */
+    if (!(lc.from_roots && ffei_tangent_bounds_at_roots(&p, mu, lo, hi, &e_major, &e_minor))
+        && !ffei_tangent_bounds(&p, t1, t2, lo, hi, &e_major, &e_minor))
         return 0;
     b->tan_major = e_major;
     b->tan_minor = e_minor;
