@@ -1354,6 +1354,159 @@ def tolerance_checks(k_omega=None, far_share=None):
           tool="mpmath")
 
 
+def tol_plain_coordinate_checks(radius_claim=None, samples=4000):
+    """C-10 (proofs/certify.md): the tolerance entry's plain double coordinates
+    x = c.a, y = c.b, z = c.fl(a x b) of the scaled center (|c_i| < 1) are
+    within FFE_TOL_PLAIN_COORD_RADIUS of the exact c.a, c.b, det[c, a, b]:
+    the written bound against the constant in exact rationals, and the exact
+    error of sampled binary64 evaluations (in the C code's order, with
+    cancellation forced) against it. radius_claim replaces the constant for
+    the self-test."""
+    import random
+    u = Fraction(1, 2 ** 53)
+    R = Fraction(K["FFE_TOL_PLAIN_COORD_RADIUS"]) if radius_claim is None else radius_claim
+    tol_axis = Fraction(1e-6)  # FFE_AXIS_TOLERANCE (include/ffe.h) as the binary64 the C test compares with
+    gamma = lambda n: n * u / (1 - n * u)
+    # |a|^2 as checked (fl(|a|^2) within gamma_3 of it) is at most (1 + 1e-6)/(1 - gamma_3)
+    norm2 = (1 + tol_axis) / (1 - gamma(3))
+    under = 10 * Fraction(1, 2 ** 1075)
+    # x: gamma_3 |c| |a| <= gamma_3 sqrt(3 norm2); z: gamma_5 |c| sqrt(2) |a| |b| <= gamma_5 sqrt(6) norm2
+    ok_x = R > under and (R - under) ** 2 >= gamma(3) ** 2 * 3 * norm2
+    ok_z = R > under and (R - under) ** 2 >= gamma(5) ** 2 * 6 * norm2 ** 2
+    check("C-10", "gamma_3 sqrt(3 (1 + 1e-6)/(1 - gamma_3)) and gamma_5 sqrt(6) (1 + 1e-6)/(1 - gamma_3), plus "
+          "10 * 2^-1075 of underflow, are at most FFE_TOL_PLAIN_COORD_RADIUS = %s" % p2(R), bool(ok_x and ok_z),
+          tool="fractions")
+    rng = random.Random(19)
+    worst = Fraction(0)
+    bad = 0
+    for i in range(samples):
+        # an orthonormal pair perturbed by up to 1e-6 (the accepted axes), a center in (-1, 1)^3
+        while True:
+            a = [rng.uniform(-1, 1) for _ in range(3)]
+            n = math.sqrt(sum(t * t for t in a))
+            if n > 0.1:
+                break
+        a = [t / n for t in a]
+        r = [rng.uniform(-1, 1) for _ in range(3)]
+        d = sum(s_ * t for s_, t in zip(a, r))
+        b = [t - d * s_ for s_, t in zip(a, r)]
+        nb = math.sqrt(sum(t * t for t in b))
+        b = [t / nb for t in b]
+        a = [t * (1 + rng.uniform(-4e-7, 4e-7)) for t in a]
+        b = [t + rng.uniform(-2e-7, 2e-7) for t in b]
+        fa = [Fraction(t) for t in a]
+        fb = [Fraction(t) for t in b]
+        if abs(sum(t * t for t in fa) - 1) > tol_axis or abs(sum(t * t for t in fb) - 1) > tol_axis \
+                or abs(sum(s_ * t for s_, t in zip(fa, fb))) > tol_axis:
+            continue
+        nrm = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+        # a center nearly in the plane (z cancels) or nearly orthogonal to a (x cancels), |c_i| < 1
+        h = rng.choice([0.0, 1e-3, 1e-8, 1e-14, 0.5])
+        c_ = [rng.uniform(-1, 1) * t for t in (1, 1, 1)]
+        if i % 2:
+            c_ = [0.9 * (rng.uniform(-1, 1) * s_ + rng.uniform(-1, 1) * t) / 2 + h * w for s_, t, w in zip(a, b, nrm)]
+        else:
+            c_ = [0.9 * (rng.uniform(-1, 1) * t) / 2 + h * s_ + rng.uniform(-1, 1) * w * 0.45 for s_, t, w in zip(a, b, nrm)]
+        if max(abs(t) for t in c_) >= 1:
+            continue
+        px = (c_[0] * a[0] + c_[1] * a[1]) + c_[2] * a[2]
+        pz = (c_[0] * nrm[0] + c_[1] * nrm[1]) + c_[2] * nrm[2]
+        fc = [Fraction(t) for t in c_]
+        ex = sum(s_ * t for s_, t in zip(fc, fa))
+        ez = (fc[0] * (fa[1] * fb[2] - fa[2] * fb[1]) + fc[1] * (fa[2] * fb[0] - fa[0] * fb[2])
+              + fc[2] * (fa[0] * fb[1] - fa[1] * fb[0]))
+        e = max(abs(Fraction(px) - ex), abs(Fraction(pz) - ez))
+        worst = max(worst, e)
+        bad += e > R
+    check("C-10", "sampled plain coordinates (%d inputs, cancellation forced): exact error at most %.3g u <= "
+          "FFE_TOL_PLAIN_COORD_RADIUS = %s" % (samples, float(worst / u), p2(R)), bad == 0 and worst > 0,
+          tool="fractions")
+
+
+def tol_root_bound_checks(rounding_claim=None, samples=3000):
+    """C-11 (proofs/certify.md): for tangents that are solve_generic's S-3
+    formulas at mu, evaluated in binary64, and exact eigenvalues within a
+    relative delta of mu and a height within rho of z, the relative error is at
+    most (1 + gamma_5)(1 + rho)/(1 - delta)^(3/2) - 1: gamma_5 against the
+    constant, the other side's bound below it (mpmath on a grid), and sampled
+    evaluations in exact rationals at the enclosures' corners (and at delta =
+    rho = 0, where only the roundings remain). rounding_claim replaces the
+    constant for the self-test."""
+    import random
+    u = Fraction(1, 2 ** 53)
+    g = Fraction(K["FFE_TOL_TANGENT_ROUNDING"]) if rounding_claim is None else rounding_claim
+    check("C-11", "gamma_5 = 5u/(1 - 5u) <= FFE_TOL_TANGENT_ROUNDING = %s u" % float(g / u),
+          bool(5 * u / (1 - 5 * u) <= g), tool="fractions")
+    # the range: mu1 >= mu2 >= m, l2 >= m, |z| >= m, mu1, l1 <= 1 and |z| <= 2 keep every intermediate of
+    # ((mu1/l1)(sqrt(mu2)/l2))/|z| and ((mu2/l2)(sqrt(mu1)/l1))/|z| at least m^(3/2)/2 (normal: each
+    # rounding relative) and the product below m^-2 (finite; a final overflow is an infinite tangent)
+    m = Fraction(K["FFE_TOL_ROOTS_MIN"])
+    check("C-11", "FFE_TOL_ROOTS_MIN = %s: (m^(3/2)/2)^2 >= 2^-2044 (normal) and m^-2 < 2^1024" % p2(m),
+          bool(m ** 3 / 4 >= Fraction(1, 2 ** 2044) and 1 / m ** 2 < 2 ** 1024), tool="fractions")
+    worst_other = mp.mpf(0)
+    with mp.workdps(40):
+        gg = mp.mpf(g.numerator) / g.denominator
+        for i in range(0, 50):
+            for j in range(0, 50):
+                dl, rh = mp.mpf(i) / 100, mp.mpf(j) / 100
+                one = (1 + gg) * (1 + rh) / (1 - dl) ** 1.5 - 1
+                other = 1 - (1 - gg) * (1 - rh) / (1 + dl) ** 1.5
+                worst_other = max(worst_other, other - one)
+    check("C-11", "1 - (1 - g)(1 - rho)/(1 + delta)^(3/2) <= (1 + g)(1 + rho)/(1 - delta)^(3/2) - 1 for "
+          "delta, rho in [0, 1/2) (grid of 2500, worst difference %.3g)" % float(worst_other),
+          worst_other <= mp.mpf(10) ** -30, tool="mpmath")
+    # tightness (not soundness): with the plain coordinates' rho <= FFE_TOL_PLAIN_COORD_SHARE delta and the
+    # enclosures' half-width delta = FFE_TOL_ENCLOSURE_SHARE tol (plus its rounding), C-11's bound leaves the
+    # solid angle's (K + 2e + e^2)/(1 - e)^2 within tol, every tol = 2^-3 .. 2^-42
+    share = Fraction(K["FFE_TOL_ENCLOSURE_SHARE"])
+    plain = Fraction(K["FFE_TOL_PLAIN_COORD_SHARE"])
+    kernel = (6 * 16 + 50 * 4 + 60) * u  # agm_error(4), W-8
+    fits = True
+    with mp.workdps(40):
+        for k in range(3, 43):
+            delta = mp.mpf(share.numerator) / share.denominator * mp.mpf(2) ** -k * (1 + mp.mpf(2) ** -40)
+            rho = mp.mpf(plain.numerator) / plain.denominator * delta
+            e = (1 + mp.mpf(g.numerator) / g.denominator) * (1 + rho) / (1 - delta) ** 1.5 - 1
+            kk = mp.mpf(kernel.numerator) / kernel.denominator
+            fits = fits and e <= mp.mpf(2) ** -k / 2 and (kk + 2 * e + e * e) / (1 - e) ** 2 <= mp.mpf(2) ** -k
+    check("C-11", "tightness: with rho <= FFE_TOL_PLAIN_COORD_SHARE delta, C-11's bound is within tol/2 and the "
+          "solid angle's within tol for tol = 2^-3 .. 2^-42", fits, tool="mpmath")
+    rng = random.Random(11)
+    bad = 0
+    tight = 0
+    for i in range(samples):
+        l1 = rng.uniform(0.05, 1.0)
+        l2 = l1 * rng.uniform(0.05, 0.999)
+        mu1 = rng.uniform(l2 * l2, l1 * l1)
+        mu2 = rng.uniform(0.0, l2 * l2) or l2 * l2 / 2
+        z = rng.choice([-1, 1]) * rng.uniform(1e-3, 1.0)
+        az = abs(z)
+        t = (((mu1 / l1) * (math.sqrt(mu2) / l2)) / az, ((mu2 / l2) * (math.sqrt(mu1) / l1)) / az)
+        delta = Fraction(rng.choice([0, 2 ** -10, 2 ** -20, 2 ** -40]))
+        rho = Fraction(rng.choice([0, 2 ** -16, 2 ** -30]))
+        with mp.workdps(60):
+            e = (1 + mp.mpf(g.numerator) / g.denominator) * (1 + mp.mpf(rho.numerator) / rho.denominator) \
+                / (1 - mp.mpf(delta.numerator) / delta.denominator) ** 1.5 - 1
+            e = Fraction(mp.nstr(e * (1 + mp.mpf(10) ** -40), 50))
+        F = [Fraction(v) for v in (mu1, mu2, l1, l2, az)]
+        for s1 in (-1, 1):
+            for s2 in (-1, 1):
+                for sz in (-1, 1):
+                    lam1, lam2 = F[0] * (1 + s1 * delta), F[1] * (1 + s2 * delta)
+                    zz = F[4] * (1 + sz * rho)
+                    # squares of the exact tangents lambda1 sqrt(lambda2)/(l1 l2 |z|), lambda2 sqrt(lambda1)/(...)
+                    exact2 = (lam1 ** 2 * lam2 / (F[2] * F[3] * zz) ** 2, lam2 ** 2 * lam1 / (F[2] * F[3] * zz) ** 2)
+                    for k in range(2):
+                        tk = Fraction(t[k])
+                        ok = tk ** 2 <= (1 + e) ** 2 * exact2[k] and tk ** 2 >= (1 - e) ** 2 * exact2[k]
+                        bad += not ok
+                        if delta == 0 and rho == 0 and tk ** 2 != exact2[k]:
+                            tight += 1
+    check("C-11", "sampled S-3 tangents (%d problems x 8 enclosure corners x 2 tangents, exact rationals): within "
+          "(1 + FFE_TOL_TANGENT_ROUNDING)(1 + rho)/(1 - delta)^(3/2) - 1 of the exact ones (%d rounding-only cases "
+          "inexact)" % (samples, tight), bad == 0 and tight > 0, tool="fractions")
+
+
 GAPPA_FILES = ("secular.g", "bounds.g", "certify.g", "solid_angle.g", "eft.g", "ffe.g")
 
 # For the self-test: in each file, a replacement that makes a proved statement false
@@ -1592,7 +1745,8 @@ CHECKS = (symbolic_checks, derivation_checks, circle_checks, deflation_scale_che
           far_pole_checks, near_rim_checks, negligible_y_checks,
           exact_truncation_checks,
           same_cone_checks, numeric_checks, bounds_checks,
-          far_field_checks, certify_checks, tolerance_checks, cr_checks, shipped_constant_checks, agm_rounding_checks,
+          far_field_checks, certify_checks, tolerance_checks, tol_plain_coordinate_checks,
+          tol_root_bound_checks, cr_checks, shipped_constant_checks, agm_rounding_checks,
           carlson_rounding_checks, rounding_count_checks, eft5_model_checks, sampling_checks, gappa_checks, coq_checks)
 
 # For the self-test: changes of *shipped* values, each written into a copy of
@@ -1603,6 +1757,8 @@ SHIPPED_MUTATIONS = (
     ("FFE_CARLSON_ERROR_PER_STEP", "10"),       # below the propagated duplication bound (W-8)
     ("FFE_SMALL_CONE_THRESHOLD", "0x1p-20"),    # the series no longer within 2^-100 (W-6)
     ("FFE_OUTWARD_REL", "0x1p-60"),             # outward rounding too small (C-3)
+    ("FFE_TOL_PLAIN_COORD_RADIUS", "0x1p-56"),  # below the plain coordinates' errors (C-10)
+    ("FFE_TOL_TANGENT_ROUNDING", "0x1p-53"),    # below gamma_5 (C-11)
     ("FFE_NEGLIGIBLE_SQUARE", "0x1p-1100"),     # weights into the subnormal range (S-6, Gappa)
     ("FFE_EXACT_MAX_RATIONAL_BITS", "4000"),    # below the exact path's products (X-4)
     ("FFE_DD_OP_ERROR", "0x1p-106"),            # below the dd operations' measured errors (CR-2)
@@ -1687,6 +1843,8 @@ def main():
         exact_truncation_checks(extra_bits=5)
         certify_checks(rule_shift=1, widen=2.0 ** -60, power=1)
         tolerance_checks(k_omega=sp.Rational(1, 2 ** 40), far_share=sp.Rational(1, 2))
+        tol_plain_coordinate_checks(radius_claim=Fraction(1, 2 ** 56), samples=400)
+        tol_root_bound_checks(rounding_claim=Fraction(0), samples=300)
         cr_checks(op_claim=Fraction(2, 2 ** 106), half_gap=Fraction(1), data_claim=0)
         agm_rounding_checks(claim=lambda n: (n * n + 5 * n + 10) * U + Fraction(1, 2 ** 56))
         carlson_rounding_checks(claim=lambda m: (10 * m + 20) * U + Fraction(1, 2 ** 58))

@@ -257,8 +257,8 @@ int ffei_tangent_bounds_at_roots(const ffei_local_problem *p, const double mu[2]
     /* C-11's range: every operation of the S-3 formulas rounds relatively
      * (no underflow; an overflow would have made the tangent infinite, which
      * the caller refuses) */
-    if (!(mu[1] >= FFE_TOL_ROOTS_MIN && p->l2 >= FFE_TOL_ROOTS_MIN && az >= FFE_TOL_ROOTS_MIN
-          && mu[0] <= 1.0 && mu[1] <= 1.0 && p->l1 <= 1.0 && az <= 1.0))
+    if (!(mu[1] >= FFE_TOL_ROOTS_MIN && mu[0] >= mu[1] && p->l2 >= FFE_TOL_ROOTS_MIN
+          && az >= FFE_TOL_ROOTS_MIN && mu[0] <= 1.0 && p->l1 <= 1.0 && az <= 2.0))
         return 0;
     if (!(lo[0] > 0.0 && lo[0] <= mu[0] && mu[0] <= hi[0] && lo[1] > 0.0 && lo[1] <= mu[1]
           && mu[1] <= hi[1]))

@@ -124,7 +124,7 @@
 #define FFE_TOL_PLAIN_COORD_RADIUS 0x1p-49 /* proofs/certify.md C-10: the plain double coordinates x = c.a, y = c.b, z = c.fl(a x b) of the scaled center (|c_i| < 1, |a|^2, |b|^2 <= 1 + 1.1e-6) are within gamma_5 sqrt(6)(1 + 1.1e-6) + 10 * 2^-1075 < 12.3 u of the exact ones, below 16 u = 2^-49 (exact rationals and sampled exact errors, proofs/check.py). */
 #define FFE_TOL_PLAIN_COORD_SHARE 0x1p-6 /* proofs/certify.md C-10: the tol entry uses the plain coordinates when their radius is at most delta/64 of the smallest |x|, |y|, |z| (so each is proved nonzero and the height's share of the tangents' bound is below delta/64); tuning, not soundness: otherwise the accurate coordinates. */
 #define FFE_TOL_TANGENT_ROUNDING 0x1.8p-51 /* proofs/certify.md C-11: the five roundings of each of solve_generic's S-3 tangent formulas, gamma_5 = 5u/(1 - 5u) < 6u = 0x1.8p-51. */
-#define FFE_TOL_ROOTS_MIN 0x1p-500 /* proofs/certify.md C-11: with mu2, l2 and |z| at least 2^-500 (and at most 1, scaled) no operation of the S-3 formulas underflows or overflows, so each rounding is relative. */
+#define FFE_TOL_ROOTS_MIN 0x1p-500 /* proofs/certify.md C-11: with mu1 >= mu2, l2 and |z| at least 2^-500 (and mu1, l1 at most 1, |z| at most 2, scaled) every intermediate of the S-3 formulas is at least 2^-751 (normal: each rounding relative) and the product below 2^1000 (a final overflow is an infinite tangent, refused). */
 
 /* ---- sampling (src/sample.c) ---- */
 

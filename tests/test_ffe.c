@@ -642,6 +642,83 @@ static void test_tolerance(void)
           == FFE_ERR_NULL_POINTER, "batch bounds NULL");
 }
 
+/* The tolerance entry's cheaper proof (proofs/certify.md, C-10, C-11): the
+ * plain coordinates are within their radius of the accurate ones (which are
+ * within 1 ulp of the exact ones), and the bound of C-11 is never below the
+ * worst relative error over the enclosures (the exact tangents may be
+ * anywhere in the range they imply: a C-11 below it would be wrong) nor far
+ * above C-4's interval evaluation on the same enclosures. Centers near an
+ * axis or near the plane force cancellation. */
+static void test_tolerance_fast_bounds(void)
+{
+    enum { N = 4000 };
+    int plain = 0, fast = 0, coords_ok = 1, not_below = 1, not_loose = 1;
+    double worst_ratio = 0.0;
+    for (int i = 0; i < N; ++i) {
+        double vx[3], vy[3], cc[3], n[3];
+        random_frame(certify_uniform, vx, vy);
+        n[0] = vx[1] * vy[2] - vx[2] * vy[1];
+        n[1] = vx[2] * vy[0] - vx[0] * vy[2];
+        n[2] = vx[0] * vy[1] - vx[1] * vy[0];
+        double h = i % 3 == 0 ? 1e-3 : i % 3 == 1 ? 1e-6 : 1.0;
+        double lx = 0.1 + certify_uniform(), ly = lx * (0.05 + 0.9 * certify_uniform());
+        double s1 = 4.0 * certify_uniform() - 2.0, s2 = i % 2 ? 1e-4 * certify_uniform() : 1.0;
+        for (int k = 0; k < 3; ++k)
+            cc[k] = s1 * vx[k] + s2 * (2.0 * certify_uniform() - 1.0) * vy[k]
+                    + h * (certify_uniform() + 0.5) * n[k];
+        double delta = ldexp(1.0, -(4 + (int)(40.0 * certify_uniform())));
+        ffe_cone o;
+        ffei_local_problem pt, pd;
+        ffei_local_cone lt, ld;
+        ffei_robust_local_tol(cc, vx, vy, lx, ly, FFE_WANT_TANGENTS, delta, &o, &pt, &lt);
+        ffei_robust_local_tol(cc, vx, vy, lx, ly, FFE_WANT_TANGENTS, 0.0, &o, &pd, &ld);
+        if (pt.coord_radius > 0.0) {
+            ++plain;
+            const double tv[3] = {pt.x, pt.y, pt.z}, dv[3] = {pd.x, pd.y, pd.z};
+            for (int k = 0; k < 3; ++k)
+                if (!(fabs(tv[k] - dv[k]) <= pt.coord_radius + 0x1p-52 * fabs(dv[k])))
+                    coords_ok = 0;
+        }
+        if (!lt.from_roots)
+            continue;
+        /* enclosures of half-width w around the roots, as the solver makes them */
+        double w = ldexp(1.0, -(10 + (int)(30.0 * certify_uniform())));
+        double mu[2] = {lt.mu1, lt.mu2}, lo[2], hi[2];
+        for (int k = 0; k < 2; ++k) {
+            lo[k] = mu[k] * (1.0 - w);
+            hi[k] = mu[k] * (1.0 + w);
+        }
+        double f1, f2, i1, i2;
+        if (!ffei_tangent_bounds_at_roots(&pt, mu, lo, hi, &f1, &f2)
+            || !ffei_tangent_bounds(&pt, lt.tan_major, lt.tan_minor, lo, hi, &i1, &i2))
+            continue;
+        ++fast;
+        double ratio = fmax(f1 / i1, f2 / i2);
+        /* the worst case over the enclosures (and the height's radius r):
+         * the exact tangents range over [T_lo, T_hi], the computed ones are
+         * within 6u of the formulas at mu (test arithmetic: within 2^-40) */
+        double az = fabs(pt.z), r = pt.coord_radius > 0.0 ? pt.coord_radius
+                                                          : 0x1p-52 * az + 0x1p-1000;
+        double den_lo = pt.l1 * pt.l2 * (az - r), den_hi = pt.l1 * pt.l2 * (az + r);
+        double t_lo[2] = {lo[0] * sqrt(lo[1]) / den_hi, lo[1] * sqrt(lo[0]) / den_hi};
+        double t_hi[2] = {hi[0] * sqrt(hi[1]) / den_lo, hi[1] * sqrt(hi[0]) / den_lo};
+        double t[2] = {lt.tan_major, lt.tan_minor}, f[2] = {f1, f2};
+        for (int k = 0; k < 2; ++k) {
+            double worst = fmax(t[k] / t_lo[k] - 1.0, 1.0 - t[k] / t_hi[k]);
+            if (!(f[k] >= worst * (1.0 - 0x1p-20) - 0x1p-40))
+                not_below = 0;
+        }
+        if (!(f1 <= i1 * (1.0 + 0x1p-6) + 0x1p-48 && f2 <= i2 * (1.0 + 0x1p-6) + 0x1p-48))
+            not_loose = 0;
+        worst_ratio = fmax(worst_ratio, ratio);
+    }
+    CHECK(plain >= N / 4, "plain coordinates used on %d of %d inputs", plain, N);
+    CHECK(fast >= N / 4, "C-11 applied on %d of %d inputs", fast, N);
+    CHECK(coords_ok, "a plain coordinate farther than its radius from the accurate one (C-10)");
+    CHECK(not_below, "C-11's bound below the worst error over its enclosures");
+    CHECK(not_loose, "C-11's bound more than 2^-6 above C-4's (worst ratio %g)", worst_ratio);
+}
+
 /* ---- sampling (src/sample.c, proofs/sampling.md) ---- */
 
 static double sample_lcg_state = 0.0;
@@ -741,6 +818,7 @@ int main(void)
     test_batch();
     test_certify();
     test_tolerance();
+    test_tolerance_fast_bounds();
     test_vec3();
     test_sampling();
     printf("%d passed, %d failed\n", passed, failed);
