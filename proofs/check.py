@@ -1435,6 +1435,10 @@ def tol_root_bound_checks(rounding_claim=None, samples=3000):
     import random
     u = Fraction(1, 2 ** 53)
     g = Fraction(K["FFE_TOL_TANGENT_ROUNDING"]) if rounding_claim is None else rounding_claim
+    r_ = sp.symbols("r", nonnegative=True)
+    c12 = sp.factor((1 + 2 * r_) * (1 - r_) - 1)
+    check("C-12", "(1 + 2r)(1 - r) - 1 = %s >= 0 for 0 <= r <= 1/2: 1/(1 - r) <= 1 + 2r" % c12,
+          sp.expand(c12 - r_ * (1 - 2 * r_)))
     check("C-11", "gamma_5 = 5u/(1 - 5u) <= FFE_TOL_TANGENT_ROUNDING = %s u" % float(g / u),
           bool(5 * u / (1 - 5 * u) <= g), tool="fractions")
     # the range: mu1 >= mu2 >= m, l2 >= m, |z| >= m, mu1, l1 <= 1 and |z| <= 2 keep every intermediate of

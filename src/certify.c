@@ -173,6 +173,66 @@ int ffei_enclose_eigenvalue(const secular_data *s, double candidate, int which, 
     return 1;
 }
 
+/* The tolerance mode's count test for a test point mu strictly inside the
+ * pole interval of root which (0: (alpha2, alpha1), 1: (0, alpha2)), where
+ * C-1's pole count is k - 1 and the count is decided by the sign of f alone:
+ * 1 if f(mu) > 0 is proved (positive = 1) or f(mu) < 0 (positive = 0), 0 if
+ * not, -1 if mu may lie outside that interval (the caller then runs
+ * count_test). The radius is count_test's (C-3) with 1/(1 - r) bounded by
+ * 1 + 2r, r < 1/2 (C-12): no division beyond the three reciprocals. */
+static int inside_sign(const secular_data *s, double mu, int which, int positive)
+{
+    double den[3] = {s->d[0] - mu, s->d[1] - mu, -mu};
+    if (!(den[0] > 0.0 && (which == 0 ? den[1] < 0.0 : den[1] > 0.0) && mu > 0.0))
+        return -1;
+    double sum = 0.0, abs_sum = 0.0, rad = 0.0;
+    for (int i = 0; i < 3; ++i) {
+        double den_rad = i < 2 ? (s->d_rad[i] + FFE_UNIT_ROUNDOFF * fabs(den[i])) * radius_inflation
+                               : 0.0;
+        double inv = 1.0 / den[i];
+        double ainv = fabs(inv);
+        double rel_den = den_rad * ainv * (1.0 + 0x1p-52); /* (1 + 2u): proofs/certify.md, C-3 */
+        if (!(rel_den < 0.5))
+            return -1; /* a pole's sign is not proved */
+        double t = s->w[i] * inv;
+        /* C-12: (w_rad + w rel_den) / (|den| (1 - rel_den)) <= (...) (1 + 2 rel_den) / |den| */
+        rad += (s->w_rad[i] + s->w[i] * rel_den) * ainv * (1.0 + 0x1p-52) * (1.0 + 2.0 * rel_den);
+        sum += t;
+        abs_sum += fabs(t);
+    }
+    /* the pole signs are now proved (rel_den < 1/2 < 1): mu is between the root's poles */
+    double f = 1.0 - sum;
+    rad = (rad + FFE_UNIT_ROUNDOFF * (FFE_CERTIFY_TERM_ROUNDINGS * abs_sum + FFE_CERTIFY_SUM_ROUNDINGS))
+          * radius_inflation;
+    if (!(rad < INFINITY) || !(f == f))
+        return 0;
+    return positive ? f > rad : f < -rad;
+}
+
+/* N(mu) <= bound (at_most) or >= bound: inside_sign where it applies, else count_test. */
+static int count_inside(const secular_data *s, double mu, int which, int bound, int at_most)
+{
+    int r = inside_sign(s, mu, which, at_most);
+    return r >= 0 ? r : count_test(s, mu, bound, at_most);
+}
+
+int ffei_enclose_eigenvalue_inside(const secular_data *s, double candidate, int which,
+                                   double delta, double *lo, double *hi, unsigned *work)
+{
+    double a = candidate * (1.0 - delta), b = candidate * (1.0 + delta);
+    /* lambda_k in [a, b) iff N(a) <= k - 1 and N(b) >= k; at a point in the
+     * root's pole interval (count k - 1) iff f(a) > 0, f(b) < 0 (C-1) */
+    int k = which == 0 ? 3 : 2;
+    int ok = count_inside(s, a, which, k - 1, 1);
+    if (work)
+        *work += ok ? 2u : 1u;
+    if (!ok || !count_inside(s, b, which, k, 0))
+        return 0;
+    *lo = a;
+    *hi = b;
+    return 1;
+}
+
 static int enclose_eigenvalues(const secular_data *s, const double candidate[2], double delta,
                                interval lambda[2])
 {

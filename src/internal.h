@@ -196,6 +196,15 @@ FFEI_HIDDEN void ffei_secular_data_init(const ffei_local_problem *p, ffei_secula
 FFEI_HIDDEN int ffei_enclose_eigenvalue(const ffei_secular_data *s, double candidate, int which,
                                         double delta, double *lo, double *hi, unsigned *work);
 
+/* ffei_enclose_eigenvalue for test points strictly inside the root's pole
+ * interval (C-12: the sign of f alone, with count_test's radius and no
+ * division beyond the reciprocals); 0 also when a test point may lie outside
+ * it. The tolerance mode's iteration uses it (src/secular.c). Defined in
+ * src/certify.c. */
+FFEI_HIDDEN int ffei_enclose_eigenvalue_inside(const ffei_secular_data *s, double candidate,
+                                               int which, double delta, double *lo, double *hi,
+                                               unsigned *work);
+
 /* C-2's test-point centres: the solver's roots if both are > 0 (roots may be
  * NULL), else the eigenvalues implied by the tangents t1 >= t2 > 0 (S-3);
  * 0 if they are not finite and positive. Defined in src/certify.c. */

@@ -1154,8 +1154,8 @@ static void step_to_enclosure(const ffei_local_problem *p, const ffei_secular_da
     /* at most two tests per root (the caller tries the final root at wider
      * widths), so the failures cost at most two evaluations */
     out->enclosed[which] -= 1;
-    if (ffei_enclose_eigenvalue(s, mu, which, p->tol_delta, &out->lambda_lo[which],
-                                &out->lambda_hi[which], &out->work)) {
+    if (ffei_enclose_eigenvalue_inside(s, mu, which, p->tol_delta, &out->lambda_lo[which],
+                                       &out->lambda_hi[which], &out->work)) {
         out->enclosed[which] = 1;
         out->shortcut |= !it->done; /* stopped before the default rule would have */
         it->done = 1;

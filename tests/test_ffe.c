@@ -653,6 +653,7 @@ static void test_tolerance_fast_bounds(void)
 {
     enum { N = 4000 };
     int plain = 0, fast = 0, coords_ok = 1, not_below = 1, not_loose = 1;
+    int inside_tests = 0, inside_proved = 0, general_proved = 0, inside_ok = 1;
     double worst_ratio = 0.0;
     for (int i = 0; i < N; ++i) {
         double vx[3], vy[3], cc[3], n[3];
@@ -681,6 +682,22 @@ static void test_tolerance_fast_bounds(void)
         }
         if (!lt.from_roots)
             continue;
+        /* C-12 against C-1..C-3's general test at perturbed candidates: the
+         * inside test proves only what the general one proves (its radius is
+         * looser), with the same end points, and proves most of it */
+        ffei_secular_data sd;
+        ffei_secular_data_init(&pt, &sd);
+        for (int k = 0; k < 2; ++k) {
+            double cand = (k == 0 ? lt.mu1 : lt.mu2) * (1.0 + delta * (4.0 * certify_uniform() - 2.0));
+            double a1, b1, a2, b2;
+            int in = ffei_enclose_eigenvalue_inside(&sd, cand, k, delta, &a1, &b1, NULL);
+            int gen = ffei_enclose_eigenvalue(&sd, cand, k, delta, &a2, &b2, NULL);
+            inside_tests += 1;
+            inside_proved += in;
+            general_proved += gen;
+            if (in && !(gen && a1 == a2 && b1 == b2))
+                inside_ok = 0;
+        }
         /* enclosures of half-width w around the roots, as the solver makes them */
         double w = ldexp(1.0, -(10 + (int)(30.0 * certify_uniform())));
         double mu[2] = {lt.mu1, lt.mu2}, lo[2], hi[2];
@@ -712,6 +729,10 @@ static void test_tolerance_fast_bounds(void)
             not_loose = 0;
         worst_ratio = fmax(worst_ratio, ratio);
     }
+    CHECK(inside_ok, "the inside count test (C-12) proved an enclosure the general one does not");
+    CHECK(inside_proved >= general_proved * 9 / 10 && general_proved >= inside_tests / 4,
+          "inside count test: %d proved, general %d, of %d", inside_proved, general_proved,
+          inside_tests);
     CHECK(plain >= N / 4, "plain coordinates used on %d of %d inputs", plain, N);
     CHECK(fast >= N / 4, "C-11 applied on %d of %d inputs", fast, N);
     CHECK(coords_ok, "a plain coordinate farther than its radius from the accurate one (C-10)");
