@@ -195,7 +195,8 @@ static int inside_sign(const secular_data *s, double mu, int which, int positive
         if (!(rel_den < 0.5))
             return -1; /* a pole's sign is not proved */
         double t = s->w[i] * inv;
-        /* C-12: (w_rad + w rel_den) / (|den| (1 - rel_den)) <= (...) (1 + 2 rel_den) / |den| */
+        /* C-12: (w_rad + w rel_den) / (|den| (1 - rel_den)) <= (...) (1 + 2 rel_den) / |den|,
+         * with (1 + 2u) for the roundings of the bound (proofs/certify.md, C-3, C-12) */
         rad += (s->w_rad[i] + s->w[i] * rel_den) * ainv * (1.0 + 0x1p-52) * (1.0 + 2.0 * rel_den);
         sum += t;
         abs_sum += fabs(t);
@@ -267,6 +268,7 @@ void ffei_secular_data_init(const ffei_local_problem *p, secular_data *s)
                        ? p->coord_radius /* C-10: a proved constant */
                        : (coordinate_rel_error * ax + coordinate_abs_error) * radius_inflation;
         s->w[i] = coord[i] * coord[i];
+        /* |x* - x| <= e: |x*^2 - fl(x^2)| <= e (2|x| + e) + u x^2 + 2^-1074 (proofs/certify.md, C-3) */
         s->w_rad[i] = (e * (2.0 * ax + e) + FFE_UNIT_ROUNDOFF * s->w[i] + 0x1p-1074) * radius_inflation;
     }
     /* l1, l2 exact unless subnormal (error < 2^-1075): |l*^2 - fl(l^2)| <= u l^2 + 2^-1070
