@@ -74,6 +74,32 @@ def test_contract_against_the_oracle(family):
         assert certified[tol] >= 0.9 * finite, (family, tol, certified, finite)
 
 
+LOOSE_TOLS = (2.0 ** -3, 2.0 ** -5, 2.0 ** -7)
+
+
+@pytest.mark.parametrize("family", sorted(GENERATORS))
+def test_loose_tols_against_the_oracle(family):
+    """The loosest tolerances, where the iteration is tested after one or two
+    steps and the cheaper proof (plain coordinates C-10, the bound at the roots
+    C-11, the inside count test C-12) is used: error <= bound (mpmath) on every
+    family, bound <= tol when certified, and most finite cones certified. An
+    iteration that stopped at its test without proving the enclosure returns
+    iterates several times farther than their bound here."""
+    cases = sample(family, 40, seed=23)
+    certified = {tol: 0 for tol in LOOSE_TOLS}
+    finite = 0
+    for case in cases:
+        refs = _reference(case)
+        default = ffe.front_facing(*case)
+        finite += default.kind in ("generic", "circular_cone") and refs is not None
+        for tol in LOOSE_TOLS:
+            res = ffe.front_facing(*case, tol=tol)
+            assert res.kind == default.kind or {res.kind, default.kind} == {"generic", "circular_cone"}
+            certified[tol] += _check(res, refs, tol, default)
+    for tol in LOOSE_TOLS:
+        assert certified[tol] >= 0.9 * finite, (family, tol, certified, finite)
+
+
 def test_tangents_only_and_the_bound_of_what_is_not_selected():
     case = sample("generic", 1, seed=3)[0]
     res = ffe.front_facing(*case, tol=2.0 ** -20, want="tangents")
