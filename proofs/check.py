@@ -1369,12 +1369,14 @@ def tol_plain_coordinate_checks(radius_claim=None, samples=4000):
     gamma = lambda n: n * u / (1 - n * u)
     # |a|^2 as checked (fl(|a|^2) within gamma_3 of it) is at most (1 + 1e-6)/(1 - gamma_3)
     norm2 = (1 + tol_axis) / (1 - gamma(3))
-    under = 10 * Fraction(1, 2 ** 1075)
+    # underflow: 2^-1075 per product that underflows (at most 9 for z) and per subnormal scaled center
+    # component (3, each times |a_i| or |n_i| < 1.01): below 16 * 2^-1075
+    under = 16 * Fraction(1, 2 ** 1075)
     # x: gamma_3 |c| |a| <= gamma_3 sqrt(3 norm2); z: gamma_5 |c| sqrt(2) |a| |b| <= gamma_5 sqrt(6) norm2
     ok_x = R > under and (R - under) ** 2 >= gamma(3) ** 2 * 3 * norm2
     ok_z = R > under and (R - under) ** 2 >= gamma(5) ** 2 * 6 * norm2 ** 2
     check("C-10", "gamma_3 sqrt(3 (1 + 1e-6)/(1 - gamma_3)) and gamma_5 sqrt(6) (1 + 1e-6)/(1 - gamma_3), plus "
-          "10 * 2^-1075 of underflow, are at most FFE_TOL_PLAIN_COORD_RADIUS = %s" % p2(R), bool(ok_x and ok_z),
+          "16 * 2^-1075 of underflow, are at most FFE_TOL_PLAIN_COORD_RADIUS = %s" % p2(R), bool(ok_x and ok_z),
           tool="fractions")
     rng = random.Random(19)
     worst = Fraction(0)
