@@ -181,7 +181,7 @@ FFE_API ffe_status ffe_front_facing_bounded(const double center[3], const double
                                     const double axis_y[3], double len_x, double len_y,
                                     ffe_cone *out, ffe_error_bound *bound);
 
-/* Accuracy on demand (README, "Tolerance"; proofs/certify.md, C-7..C-9): the
+/* Accuracy on demand (README, "Tolerance"; proofs/certify.md, C-7..C-12): the
  * range of tol. */
 #define FFE_TOL_MIN 0x1p-52
 #define FFE_TOL_MAX 0x1p-3
@@ -191,9 +191,10 @@ FFE_API ffe_status ffe_front_facing_bounded(const double center[3], const double
  * FFE_WANT_ALL): the cheapest evaluation the library can prove within tol for
  * the tangents and (if selected) the solid angle: the secular iteration
  * stopped at the first proved eigenvalue enclosure of relative half-width
- * tol/4, the far-field closed form as soon as its model error allows, and
- * otherwise the default evaluation (ffe_front_facing_want's values, bit for
- * bit). *bound is what was proved for the values written: |computed - exact|
+ * tol/4 (from local coordinates in plain double with a proved radius where
+ * tol leaves room for it), the far-field closed form as soon as its model
+ * error allows, and otherwise the default evaluation (ffe_front_facing_want's
+ * values, bit for bit). *bound is what was proved for the values written: |computed - exact|
  * <= bound * exact for tan_major, tan_minor and, if selected, solid_angle
  * (+inf if not selected); certified = 1 iff every selected bound is proved and
  * <= tol. Proved: the finite cones (generic, circular_cone) with both

@@ -1,12 +1,14 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * ffe_front_facing_tol: accuracy on demand (proofs/certify.md, C-7..C-9).
+ * ffe_front_facing_tol: accuracy on demand (proofs/certify.md, C-7..C-12).
  *
- * One pass solves in the tolerance mode (the secular iteration stopped at
- * its first proved eigenvalue enclosure of relative half-width delta = tol/4,
- * the far-field closed form tried as soon as S-11's model error is small
- * against delta) and proves the result with the certificate's enclosures
- * (C-2..C-5): the bound returned is the one proved, whatever evaluation
+ * One pass solves in the tolerance mode (the local coordinates in plain
+ * double with a proved radius where delta leaves room for it, C-10; the
+ * secular iteration stopped at its first proved eigenvalue enclosure of
+ * relative half-width delta = tol/4, C-12; the far-field closed form tried
+ * as soon as S-11's model error is small against delta, C-9) and proves the
+ * result with the certificate's enclosures (C-2..C-5; the tangents by C-11
+ * where they are the S-3 formulas at the solver's roots): the bound returned is the one proved, whatever evaluation
  * produced the values. If it is not within tol, a second pass runs the
  * default evaluation (bit for bit ffe_front_facing_want's values) and proves
  * it the same way. Below tol = 2^-44 (delta < FFE_TOL_MIN_DELTA) only the
