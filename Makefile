@@ -36,7 +36,7 @@ OBJ := $(SRC:src/%.c=build/obj/%.o)
 PIC_OBJ := $(SRC:src/%.c=build/pic/%.o)
 
 .PHONY: .deps-exact all lib python setup demo proofs test test-c test-python test-example test-thorough bench-room \
-        accuracy bench bench-batch bench-cr bench-quick bench-sampling report stress coverage sanitize sanitize-python tsan fuzz fuzz-exact fuzz-regressions install uninstall clean help
+        accuracy bench bench-batch bench-cr bench-quick instr-tol bench-sampling report stress coverage sanitize sanitize-python tsan fuzz fuzz-exact fuzz-regressions install uninstall clean help
 
 all: lib python
 
@@ -252,6 +252,17 @@ bench-cr: setup build/bench/bench_cr
 	./build/bench/bench_cr build/bench $(BENCH_CR_N) $(BENCH_CR_ROUNDS)
 
 # A small run of the same pipeline (a smoke test, not for figures).
+# Instructions per call of the tolerance entry (issue 19) against the default call,
+# by callgrind (deterministic, unlike timing): every scene, default, bounded, tol = 2^-3 .. 2^-52.
+build/bench/instr_tol: bench/instr_tol.c bench/scenes.h tests/random_frame.h build/libffe.a
+	@mkdir -p build/bench
+	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Itests -Ibench $< build/libffe.a -lm -pthread -o $@
+instr-tol: build/bench/instr_tol
+	@for s in 0 1 2 3 4 5; do for m in 0 -1 3 10 20 30 40 52; do \
+	  ir=$$(valgrind --tool=callgrind --toggle-collect=run_all --callgrind-out-file=/dev/null \
+	        build/bench/instr_tol $$m $$s 2000 2>&1 | sed -n 's/.*Collected : //p'); \
+	  echo "scene $$s mode $$m: $$((ir / 2000)) instructions per call"; done; done
+
 bench-quick: setup build/bench/bench_ffe
 	@mkdir -p build/bench-quick
 	./build/bench/bench_ffe build/bench-quick 2000 3
