@@ -130,8 +130,10 @@ class Oracle:
                 pts[(u1, u2)] = ffe.sample(c, [[min(u1, 1 - U), u2]])[0]
         worst = mpmath.mpf(0)
         if self.kind == "circular_cone":
-            # the image is {phi in [phi_a, phi_b], 1 - cos theta in [h_a, h_b]}: check and measure
-            pa, ha = self.coords(pts[(u1a, u2a)])
+            # the image is {phi in [phi_a, phi_b], 1 - cos theta in [h_a, h_b]}: check and measure;
+            # the azimuths from the corners at u2b (u2 = 0 is the axis, where every u1 maps
+            # to one direction and its azimuth is not defined)
+            pa, ha = self.coords(pts[(u1a, u2b)])[0], self.coords(pts[(u1a, u2a)])[1]
             pb, hb = self.coords(pts[(u1b, u2b)])
             if u1b == 1.0:
                 pb = 2 * mpmath.pi
@@ -280,8 +282,12 @@ def test_monotone_in_each_coordinate(family, data):
     d2 = ffe.sample(c, np.column_stack([np.full(len(grid), fixed), grid]))
     first, _ = _frame_coords(c, d1)
     _, second = _frame_coords(c, d2)
-    assert (np.diff(first) >= 0).all()
-    assert (np.diff(second) >= 0).all()
+    # monotone to within the root's resolution: SA-5 stops on a step of one ulp
+    # of X, so two samples whose exact slab angles are within an ulp (at the
+    # cone's edge, u1 = 3.5e-191 and 3.9e-28 of a far cone both round to X = -a)
+    # may come out an ulp apart either way
+    assert (np.diff(first) >= -4 * U * np.abs(first[1:])).all(), first
+    assert (np.diff(second) >= -4 * U * np.abs(second[1:])).all(), second
 
 
 @pytest.mark.parametrize("family", FAMILIES)
@@ -305,7 +311,9 @@ def test_bijective(family, data):
     assert (X / c.tan_major) ** 2 + (Y / c.tan_minor) ** 2 <= 1 + 1e-12
     back = ffe.sample_inverse(c, again)
     cond = 1.0 / max((1 - abs(X) / c.tan_major) * (1 + abs(X) / c.tan_major), 1e-300)
-    assert abs(back[0] - u[0]) <= 8 * U and abs(back[1] - u[1]) <= 8 * U * cond, (u, back)
+    # (u2 = 0 of the polar map is its pole, the axis: one direction for every u1)
+    pole = c.kind == "circular_cone" and u[1] == 0
+    assert (pole or abs(back[0] - u[0]) <= 8 * U) and abs(back[1] - u[1]) <= 8 * U * cond, (u, back)
 
 
 @pytest.mark.parametrize("family", FAMILIES)
