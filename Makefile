@@ -36,7 +36,7 @@ OBJ := $(SRC:src/%.c=build/obj/%.o)
 PIC_OBJ := $(SRC:src/%.c=build/pic/%.o)
 
 .PHONY: .deps-exact all lib python setup demo proofs test test-c test-python test-example test-thorough bench-room \
-        accuracy bench bench-batch bench-cr bench-quick instr-tol bench-sampling report stress coverage sanitize sanitize-python tsan fuzz fuzz-exact fuzz-regressions install uninstall clean help
+        accuracy bench bench-batch bench-cr bench-cr-count bench-quick instr-tol bench-sampling report stress coverage sanitize sanitize-python tsan fuzz fuzz-exact fuzz-regressions install uninstall clean help
 
 all: lib python
 
@@ -60,6 +60,7 @@ help:
 	@echo "make report     the degenerate-case report (sweeps) in build/report"
 	@echo "make bench      the benchmark: build/bench/results.md, results.json, pareto.png (about 4 min)"
 	@echo "make bench-cr   the correctly rounded path: fraction of inputs per stage and time against the robust call (about a minute)"
+	@echo "make bench-cr-count  callgrind instruction counts of the robust call and of stages (a) and (b) (a few minutes)"
 	@echo "make install    install headers, libraries and ffe.pc (PREFIX, DESTDIR)"
 	@echo "make clean      remove build/ and the Python extension"
 
@@ -250,6 +251,15 @@ build/bench/bench_cr: bench/bench_cr.c bench/scenes.h tests/random_frame.h build
 	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Itests -Ibench $< -Lbuild -lffe_exact -lffe -Wl,-rpath,$(CURDIR)/build -lm -o $@
 bench-cr: setup build/bench/bench_cr
 	./build/bench/bench_cr build/bench $(BENCH_CR_N) $(BENCH_CR_ROUNDS)
+
+# Instruction counts (callgrind) of the robust call and of stages (a) and (b),
+# per call, on the same scenes (bench/cr_count.c, bench/cr_count.sh; a few minutes)
+BENCH_CR_COUNT_N ?= 2000
+build/bench/cr_count: bench/cr_count.c bench/scenes.h tests/random_frame.h build/libffe.a
+	@mkdir -p build/bench
+	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Isrc -Itests -Ibench $< build/libffe.a -lm -pthread -o $@
+bench-cr-count: build/bench/cr_count
+	sh bench/cr_count.sh build/bench/cr_count $(BENCH_CR_COUNT_N)
 
 # A small run of the same pipeline (a smoke test, not for figures).
 # Instructions per call of the tolerance entry (issue 19) against the default call,

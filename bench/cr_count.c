@@ -1,0 +1,66 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * Instruction counts of the stages of the correctly rounded path, for
+ * valgrind --tool=callgrind (libffe_exact cannot run under valgrind: CGAL's
+ * rounding-mode self-test aborts there, so the stages are called here on the
+ * core's sources directly, as ffe_front_facing_correctly_rounded_want calls
+ * them).
+ *
+ *   cr_count MODE SCENE N
+ *
+ * MODE: none (the inputs only), robust (ffe_front_facing), tangents (the
+ * robust tangents alone, ffe_front_facing_want TANGENTS, as the correctly
+ * rounded entry now starts), bounded (stage (a): ffe_front_facing_bounded),
+ * dd (the robust tangents and stage (b), ffei_cr_tangents_dd). SCENE: an index
+ * into bench/scenes.h. Per-call instructions: (Ir(MODE) - Ir(none)) / N, as
+ * bench/cr_count.sh computes them.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "ffe.h"
+#include "internal.h"
+#include "scenes.h"
+
+int main(int argc, char **argv)
+{
+    if (argc < 4) {
+        fprintf(stderr, "usage: %s none|robust|tangents|bounded|dd SCENE N\n", argv[0]);
+        return 2;
+    }
+    const char *mode = argv[1];
+    int scene = atoi(argv[2]);
+    long n = atol(argv[3]);
+    if (scene < 0 || scene >= NSCENES || n < 1)
+        return 2;
+    double sum = 0.0;
+    long decided = 0;
+    for (long i = 0; i < n; ++i) {
+        input in;
+        make_input(scene, &in);
+        ffe_cone c;
+        ffe_error_bound b;
+        ffei_cr_values v;
+        if (!strcmp(mode, "robust")) {
+            if (ffe_front_facing(in.c, in.vx, in.vy, in.lx, in.ly, &c) == FFE_OK)
+                sum += c.tan_major;
+        } else if (!strcmp(mode, "tangents")) {
+            if (ffe_front_facing_want(in.c, in.vx, in.vy, in.lx, in.ly, FFE_WANT_TANGENTS, &c) == FFE_OK)
+                sum += c.tan_major;
+        } else if (!strcmp(mode, "bounded")) {
+            if (ffe_front_facing_bounded(in.c, in.vx, in.vy, in.lx, in.ly, &c, &b) == FFE_OK)
+                sum += c.tan_major + b.tan_major;
+        } else if (!strcmp(mode, "dd")) {
+            if (ffe_front_facing_want(in.c, in.vx, in.vy, in.lx, in.ly, FFE_WANT_TANGENTS, &c) == FFE_OK &&
+                c.kind == FFE_KIND_GENERIC) {
+                ffei_cr_tangents_dd(in.c, in.vx, in.vy, in.lx, in.ly, c.tan_major, c.tan_minor, &v);
+                decided += v.tan_major_decided + v.tan_minor_decided + v.solid_angle_decided;
+                sum += v.tan_major;
+            }
+        } else if (strcmp(mode, "none")) {
+            return 2;
+        }
+    }
+    printf("%s %s %ld decided %ld checksum %g\n", mode, scenes[scene], n, decided, sum);
+    return 0;
+}

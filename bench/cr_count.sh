@@ -1,0 +1,23 @@
+#!/bin/sh
+# SPDX-License-Identifier: MIT
+# Instruction counts (callgrind) of the robust call and of the stages of the
+# correctly rounded path, per call, on every scene of bench/scenes.h
+# (bench/cr_count.c; make bench-cr-count). Usage: bench/cr_count.sh BINARY [N]
+set -e
+bin=$1
+n=${2:-2000}
+ir() {
+    valgrind --tool=callgrind --callgrind-out-file=/dev/null "$bin" "$1" "$2" "$n" 2>&1 >/dev/null |
+        sed -n 's/.*Collected : \([0-9]*\).*/\1/p'
+}
+printf 'scene\trobust\ttangents\tbounded\tdd\tdd/robust\n'
+s=0
+for name in generic far near_edge_on disks near_circles thin; do
+    base=$(ir none $s)
+    r=$(( ($(ir robust $s) - base) / n ))
+    t=$(( ($(ir tangents $s) - base) / n ))
+    b=$(( ($(ir bounded $s) - base) / n ))
+    d=$(( ($(ir dd $s) - base) / n ))
+    printf '%s\t%d\t%d\t%d\t%d\t%s\n' "$name" "$r" "$t" "$b" "$d" "$(echo "scale=2; $d / $r" | bc)"
+    s=$((s + 1))
+done
