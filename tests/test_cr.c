@@ -100,8 +100,58 @@ int main(void)
         expect(ok, "sample: bit-equal to the exact path");
         expect(info.directions == e.directions, "sample: info.directions");
     }
+    /* every want (0..15) on every kind: the kind is the exact one (also for want 0, the
+     * kind alone, which may be proved by stage (a)), each selected value the full call's
+     * (itself checked against the exact path above), and where the exact path defines no
+     * direction (directions 0) the directions are the robust call's */
+    {
+        static const double scenes[][5] = {
+            {0.3, 0.2, 2.0, 1.0, 0.5},   /* generic */
+            {0.0, 0.0, 3.0, 1.0, 1.0},   /* circular cone (frontal disk) */
+            {0.4, 0.1, 2.0, 0.7, 0.7},   /* disk, oblique */
+            {1.5, 0.5, 0.0, 1.0, 0.5},   /* observer in the plane, outside */
+            {0.2, 0.1, 0.0, 1.0, 0.5},   /* observer in the plane, inside */
+            {0.3, 0.2, 1e-300, 1.0, 0.5}, /* near the plane */
+            {0.3, 0.2, 2.0, 1.0, 0.0},   /* segment */
+        };
+        for (size_t s = 0; s < sizeof scenes / sizeof scenes[0]; ++s) {
+            const double *sc = scenes[s];
+            ffe_cone full, robust;
+            ffe_cr_info fi;
+            if (ffe_front_facing_correctly_rounded(sc, ex, ey, sc[3], sc[4], &full, &fi) != FFE_OK ||
+                ffe_exact_front_facing(sc, ex, ey, sc[3], sc[4], FFE_EXACT_DEFAULT_MAX_BITS, &e) != FFE_OK ||
+                ffe_front_facing(sc, ex, ey, sc[3], sc[4], &robust) != FFE_OK) {
+                expect(0, "kinds: call");
+                continue;
+            }
+            expect(full.kind == e.kind, "kinds: the exact kind (want all)");
+            for (int j = 0; j < 3 && e.directions == 0; ++j)
+                expect(same(full.dir[j], robust.dir[j]) && same(full.major[j], robust.major[j]) &&
+                           same(full.minor[j], robust.minor[j]),
+                       "kinds: directions 0 are the robust call's");
+            for (unsigned want = 0; want <= FFE_WANT_ALL; ++want) {
+                memset(&got, 0x7f, sizeof got);
+                if (ffe_front_facing_correctly_rounded_want(sc, ex, ey, sc[3], sc[4], want, &got, &info) != FFE_OK) {
+                    expect(0, "kinds: want call");
+                    continue;
+                }
+                int ok = got.kind == e.kind && info.kind != FFE_CR_STAGE_NONE;
+                if (want & FFE_WANT_TANGENTS)
+                    ok = ok && same(got.tan_major, full.tan_major) && same(got.tan_minor, full.tan_minor);
+                if (want & FFE_WANT_SOLID_ANGLE)
+                    ok = ok && same(got.solid_angle, full.solid_angle);
+                for (int j = 0; j < 3; ++j) {
+                    if (want & FFE_WANT_DIR)
+                        ok = ok && same(got.dir[j], full.dir[j]);
+                    if (want & FFE_WANT_AXES)
+                        ok = ok && same(got.major[j], full.major[j]) && same(got.minor[j], full.minor[j]);
+                }
+                expect(ok, "kinds: every want gives the exact kind and the full call's values");
+            }
+        }
+    }
     if (failures)
         return 1;
-    printf("test_cr: correctly rounded entry: statuses, want, info, aliasing, 200 inputs bit-equal to the exact path\n");
+    printf("test_cr: correctly rounded entry: statuses, want, info, aliasing, 200 inputs bit-equal to the exact path, every want on every kind\n");
     return 0;
 }

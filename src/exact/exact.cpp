@@ -881,38 +881,20 @@ extern "C" FFE_API ffe_status ffe_front_facing_certified(const double center[3],
 
 // ---- Correctly rounded results in stages (include/ffe_exact.h; proofs/cr.md) ----
 
-namespace {
-
-// CR-1: an enclosure [lo, hi] of an exact value decides its rounding to
-// nearest when both ends round to the same double; the set of reals that
-// round to a given double is an interval, so every value between them does
-// too. For double ends (stage a) that means lo == hi.
-bool float_decides(double lo, double hi) { return lo == hi; }
-
-// CR-1 for stage (a): |t - t*| <= e t* (ffe_front_facing_bounded) gives
-// t* in [t / (1 + e), t / (1 - e)]; the ends are rounded outward by two ulps
-// (each of the two roundings of the quotients moves by at most half an ulp).
-bool float_stage_decides(double t, double e)
-{
-    if (!(e < 0.5) || !(t > 0.0) || !(t < INFINITY))
-        return false;
-    double lo = std::nextafter(std::nextafter(t / (1.0 + e), 0.0), 0.0);
-    double hi = std::nextafter(std::nextafter(t / (1.0 - e), INFINITY), INFINITY);
-    return float_decides(lo, hi);
-}
-
-}  // namespace
 
 extern "C" FFE_API ffe_status ffe_front_facing_correctly_rounded_want(
     const double center[3], const double axis_x[3], const double axis_y[3], double len_x,
     double len_y, unsigned want, ffe_cone *out, ffe_cr_info *info)
 {
-    // the bounded entry validates the inputs and out first (the statuses of
-    // every entry, in the same order); want comes after them
+    // the robust call validates the inputs and out first (the statuses of every
+    // entry, in the same order); want comes after them. Only the tangents (the
+    // starts of stage (b)) and the directions asked for: the robust solid angle
+    // is never returned (stage (b) or (c) decides it), nor are the robust
+    // directions of the generic kind (the exact stage's are)
     ffe_cone cone;
-    ffe_error_bound b;
-    ffe_status st = ffe_front_facing_bounded(center, axis_x, axis_y, len_x, len_y,
-                                             out ? &cone : nullptr, &b);
+    const unsigned robust_want = FFE_WANT_TANGENTS | (want & (FFE_WANT_DIR | FFE_WANT_AXES));
+    ffe_status st = ffe_front_facing_want(center, axis_x, axis_y, len_x, len_y, robust_want,
+                                          out ? &cone : nullptr);
     if (st != FFE_OK)
         return st;
     if (want & ~FFE_WANT_ALL)
@@ -921,35 +903,34 @@ extern "C" FFE_API ffe_status ffe_front_facing_correctly_rounded_want(
                       FFE_CR_STAGE_NONE, FFE_CR_STAGE_NONE, 0};
     const bool tangents = want & FFE_WANT_TANGENTS, omega = want & FFE_WANT_SOLID_ANGLE,
                vectors = want & (FFE_WANT_DIR | FFE_WANT_AXES);
-    // stage (a): the certificate proves the kind generic (C-6) and bounds the values
-    if (b.certified) {
-        in.kind = FFE_CR_STAGE_FLOAT;
-        if (tangents && float_stage_decides(cone.tan_major, b.tan_major))
-            in.tan_major = FFE_CR_STAGE_FLOAT;
-        if (tangents && float_stage_decides(cone.tan_minor, b.tan_minor))
-            in.tan_minor = FFE_CR_STAGE_FLOAT;
-        if (omega && float_stage_decides(cone.solid_angle, b.solid_angle))
-            in.solid_angle = FFE_CR_STAGE_FLOAT;
-    }
-    // stage (b): the local problem in double-double (src/cr_stage.c, proofs/cr.md)
-    // when the robust kind is generic and the kind or a tangent is still open
-    if (cone.kind == FFE_KIND_GENERIC &&
-        (!in.kind || (tangents && (!in.tan_major || !in.tan_minor)) || (omega && !in.solid_angle))) {
+    // stage (b) first (proofs/cr.md CR-1): stage (a)'s enclosures are doubles at least
+    // 2^-46 wide, so they decide no value; (b) proves the kind generic as well. The
+    // local problem in double-double (src/cr_stage.c) when the robust kind is generic
+    if (cone.kind == FFE_KIND_GENERIC) {
         ffei_cr_values v;
         ffei_cr_tangents_dd(center, axis_x, axis_y, len_x, len_y, cone.tan_major, cone.tan_minor, &v);
-        if (v.kind_generic && !in.kind)
+        if (v.kind_generic)
             in.kind = FFE_CR_STAGE_DD;
-        if (v.kind_generic && tangents && v.tan_major_decided && !in.tan_major) {
+        if (v.kind_generic && tangents && v.tan_major_decided) {
             cone.tan_major = v.tan_major;
             in.tan_major = FFE_CR_STAGE_DD;
         }
-        if (v.kind_generic && tangents && v.tan_minor_decided && !in.tan_minor) {
+        if (v.kind_generic && tangents && v.tan_minor_decided) {
             cone.tan_minor = v.tan_minor;
             in.tan_minor = FFE_CR_STAGE_DD;
         }
-        if (v.kind_generic && omega && v.solid_angle_decided && !in.solid_angle) {
+        if (v.kind_generic && omega && v.solid_angle_decided) {
             cone.solid_angle = v.solid_angle;
             in.solid_angle = FFE_CR_STAGE_DD;
+        }
+        // stage (a), only where it can still spare the exact stage: the kind is the
+        // one thing left and (b) did not prove it (C-6 certifies the generic kind)
+        if (!in.kind && !(tangents || omega || vectors)) {
+            ffe_cone a;
+            ffe_error_bound b;
+            if (ffe_front_facing_bounded(center, axis_x, axis_y, len_x, len_y, &a, &b) == FFE_OK &&
+                b.certified)
+                in.kind = FFE_CR_STAGE_FLOAT;
         }
     }
     // stage (c): the exact path, for the kind and for whatever is left
