@@ -31,7 +31,7 @@ FFE_SO_LDFLAGS := -Wl,--version-script=ffe.map
 # transformations and the error bounds in proofs/ assume it). No -ffast-math.
 CFLAGS ?= -O2 -g
 FFE_CFLAGS := -std=c99 -Wall -Wextra -Wpedantic -ffp-contract=off -fvisibility=hidden -Iinclude
-SRC := src/ffe.c src/secular.c src/solid_angle.c src/seed.c src/bounds.c src/batch.c src/batch_simd.c src/certify.c src/tolerance.c src/sample.c src/cr_stage.c
+SRC := src/ffe.c src/secular.c src/solid_angle.c src/seed.c src/bounds.c src/batch.c src/batch_simd.c src/certify.c src/tolerance.c src/sample.c src/cr_stage.c src/cr_stage_fma.c
 OBJ := $(SRC:src/%.c=build/obj/%.o)
 PIC_OBJ := $(SRC:src/%.c=build/pic/%.o)
 
@@ -79,7 +79,9 @@ build/exact/exact.o: src/exact/exact.cpp src/ffe_constants.h src/internal.h incl
 # stage (b) of the correctly rounded path (src/cr_stage.c, hidden ffei_* in
 # libffe) is linked into libffe_exact as well: the exact library sees only
 # libffe's public ffe_* symbols
-EXACT_CORE_OBJ := build/pic/cr_stage.o
+EXACT_CORE_OBJ := build/pic/cr_stage.o build/pic/cr_stage_fma.o
+# src/cr_stage_fma.c is src/cr_stage.c built for the FMA instruction
+build/obj/cr_stage_fma.o build/pic/cr_stage_fma.o: src/cr_stage.c
 build/libffe_exact.so.$(VERSION): build/exact/exact.o $(EXACT_CORE_OBJ) build/libffe.so | ffe.map
 	$(CXX) -shared -Wl,-soname,libffe_exact.so.$(SOVERSION) -o $@ build/exact/exact.o $(EXACT_CORE_OBJ) \
 	    -Lbuild -lffe -lmpfr -lgmp -lm -Wl,-rpath,'$$ORIGIN' $(FFE_SO_LDFLAGS)
@@ -136,10 +138,15 @@ build/test_cr: tests/test_cr.c build/libffe.so build/libffe_exact.so include/ffe
 build/test_batch_simd: tests/test_batch_simd.c tests/random_frame.h build/libffe.a
 	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Isrc -Itests $< build/libffe.a -lm -pthread -o $@
 
-test-c: build/test_ffe build/test_aliasing build/test_batch_simd build/test_cr build/stress/stress
+# Stage (b)'s two builds (libm's fma, the FMA instruction) against each other, bit for bit.
+build/test_cr_variants: tests/test_cr_variants.c tests/random_frame.h build/libffe.a
+	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Isrc -Itests $< build/libffe.a -lm -pthread -o $@
+
+test-c: build/test_ffe build/test_aliasing build/test_batch_simd build/test_cr build/test_cr_variants build/stress/stress
 	./build/test_ffe
 	./build/test_aliasing
 	./build/test_cr
+	./build/test_cr_variants
 	@# the batch (every ISA here, want, thread count) against the single call, bit for bit
 	./build/test_batch_simd
 	@# a short stress run: consistency, the bounded entry, and the certified path against the exact path

@@ -11,7 +11,9 @@
  * MODE: none (the inputs only), robust (ffe_front_facing), tangents (the
  * robust tangents alone, ffe_front_facing_want TANGENTS, as the correctly
  * rounded entry now starts), bounded (stage (a): ffe_front_facing_bounded),
- * dd (the robust tangents and stage (b), ffei_cr_tangents_dd). SCENE: an index
+ * dd (the robust tangents and stage (b), ffei_cr_tangents_dd, the FMA build
+ * where the processor has FMA), dd_portable (the same with the portable build,
+ * libm's fma). SCENE: an index
  * into bench/scenes.h. Per-call instructions: (Ir(MODE) - Ir(none)) / N, as
  * bench/cr_count.sh computes them.
  */
@@ -25,7 +27,7 @@
 int main(int argc, char **argv)
 {
     if (argc < 4) {
-        fprintf(stderr, "usage: %s none|robust|tangents|bounded|dd SCENE N\n", argv[0]);
+        fprintf(stderr, "usage: %s none|robust|tangents|bounded|dd|dd_portable SCENE N\n", argv[0]);
         return 2;
     }
     const char *mode = argv[1];
@@ -54,6 +56,13 @@ int main(int argc, char **argv)
             if (ffe_front_facing_want(in.c, in.vx, in.vy, in.lx, in.ly, FFE_WANT_TANGENTS, &c) == FFE_OK &&
                 c.kind == FFE_KIND_GENERIC) {
                 ffei_cr_tangents_dd(in.c, in.vx, in.vy, in.lx, in.ly, c.tan_major, c.tan_minor, &v);
+                decided += v.tan_major_decided + v.tan_minor_decided + v.solid_angle_decided;
+                sum += v.tan_major;
+            }
+        } else if (!strcmp(mode, "dd_portable")) {
+            if (ffe_front_facing_want(in.c, in.vx, in.vy, in.lx, in.ly, FFE_WANT_TANGENTS, &c) == FFE_OK &&
+                c.kind == FFE_KIND_GENERIC) {
+                ffei_cr_tangents_dd_portable(in.c, in.vx, in.vy, in.lx, in.ly, c.tan_major, c.tan_minor, &v);
                 decided += v.tan_major_decided + v.tan_minor_decided + v.solid_angle_decided;
                 sum += v.tan_major;
             }

@@ -11,10 +11,26 @@
  * Nothing here changes a default result: the values are either proved to be
  * the correctly rounded ones or not returned (decided = 0), and the exact
  * stage then answers. No allocation, no global state.
+ *
+ * Two builds of this file (proofs/cr.md CR-2): here, with the fma() calls of
+ * src/eft.h and src/dd.h through libm (ffei_cr_tangents_dd_portable), and in
+ * src/cr_stage_fma.c, which includes this file with the hardware FMA
+ * instruction enabled (x86 with GNU C: ffei_cr_tangents_dd_fma). fma is
+ * correctly rounded either way, and the two builds perform the same
+ * operations in the same order (-ffp-contract=off: no other product is
+ * fused), so they return identical results; ffei_cr_tangents_dd chooses the
+ * FMA build at run time when the processor has FMA (tests/test_cr_variants.c
+ * checks both give the same bits).
  */
 #include <math.h>
 #include "dd.h"
 #include "internal.h"
+
+#ifdef FFEI_CR_STAGE_FMA_BUILD
+#define CR_STAGE_ENTRY ffei_cr_tangents_dd_fma
+#else
+#define CR_STAGE_ENTRY ffei_cr_tangents_dd_portable
+#endif
 
 /* proofs/cr.md CR-2: the relative error of one double-double operation (src/dd.h). */
 static const double dd_op_error = FFE_DD_OP_ERROR;
@@ -281,9 +297,9 @@ static void small_cone_solid_angle(dd A, dd B, double rel, ffei_cr_values *out)
     }
 }
 
-void ffei_cr_tangents_dd(const double center[3], const double axis_x[3], const double axis_y[3],
-                         double len_x, double len_y, double tan_major, double tan_minor,
-                         ffei_cr_values *out)
+void CR_STAGE_ENTRY(const double center[3], const double axis_x[3], const double axis_y[3],
+                    double len_x, double len_y, double tan_major, double tan_minor,
+                    ffei_cr_values *out)
 {
     out->kind_generic = 0;
     out->tan_major_decided = out->tan_minor_decided = out->solid_angle_decided = 0;
@@ -498,3 +514,27 @@ void ffei_cr_tangents_dd(const double center[3], const double axis_x[3], const d
     }
     small_cone_solid_angle(tmaj, tmin, rel, out);
 }
+
+#ifndef FFEI_CR_STAGE_FMA_BUILD
+int ffei_cr_fma_available(void)
+{
+#ifdef FFEI_CR_HAVE_FMA_BUILD
+    return __builtin_cpu_supports("fma") != 0;
+#else
+    return 0;
+#endif
+}
+
+void ffei_cr_tangents_dd(const double center[3], const double axis_x[3], const double axis_y[3],
+                         double len_x, double len_y, double tan_major, double tan_minor,
+                         ffei_cr_values *out)
+{
+#ifdef FFEI_CR_HAVE_FMA_BUILD
+    if (__builtin_cpu_supports("fma")) {
+        ffei_cr_tangents_dd_fma(center, axis_x, axis_y, len_x, len_y, tan_major, tan_minor, out);
+        return;
+    }
+#endif
+    ffei_cr_tangents_dd_portable(center, axis_x, axis_y, len_x, len_y, tan_major, tan_minor, out);
+}
+#endif

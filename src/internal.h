@@ -265,6 +265,20 @@ typedef struct ffei_cr_values {
 FFEI_HIDDEN void ffei_cr_tangents_dd(const double center[3], const double axis_x[3],
                                      const double axis_y[3], double len_x, double len_y,
                                      double tan_major, double tan_minor, ffei_cr_values *out);
+/* The two builds of stage (b) (src/cr_stage.c, src/cr_stage_fma.c; identical
+ * results, proofs/cr.md CR-2): libm's fma() and, on x86 with GNU C, the FMA
+ * instruction. ffei_cr_tangents_dd calls the FMA build when
+ * ffei_cr_fma_available() (the processor has FMA), else the portable one. */
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+#define FFEI_CR_HAVE_FMA_BUILD 1
+FFEI_HIDDEN void ffei_cr_tangents_dd_fma(const double center[3], const double axis_x[3],
+                                         const double axis_y[3], double len_x, double len_y,
+                                         double tan_major, double tan_minor, ffei_cr_values *out);
+#endif
+FFEI_HIDDEN void ffei_cr_tangents_dd_portable(const double center[3], const double axis_x[3],
+                                              const double axis_y[3], double len_x, double len_y,
+                                              double tan_major, double tan_minor, ffei_cr_values *out);
+FFEI_HIDDEN int ffei_cr_fma_available(void);
 /* The batch entry (src/batch.c, src/batch_simd.c). */
 
 /* Instruction sets of the batch kernel: SCALAR is the reference loop (one
