@@ -7,9 +7,10 @@
  *
  *   bench_cr OUTDIR [N] [ROUNDS] [N_FULL]
  *
- * N inputs per scene (default 20000) for the tangents (want = TANGENTS);
- * N_FULL (default 300) for the full result (want = ALL: the solid angle and
- * the directions are decided by the exact stage, about a millisecond each).
+ * N inputs per scene (default 20000) for the tangents (want = TANGENTS) and
+ * for the tangents with the solid angle (want = TANGENTS | SOLID_ANGLE);
+ * N_FULL (default 300) for the full result (want = ALL: the directions are
+ * decided by the exact stage, about a millisecond each).
  * Each round times the robust call and the correctly rounded call on the
  * same inputs back to back; the table gives the median, min and max over the
  * rounds of the per-call time and of the same-round ratio. Writes
@@ -146,21 +147,23 @@ int main(int argc, char **argv)
     for (int s = 0; s < NSCENES; ++s) {
         for (size_t i = 0; i < n; ++i)
             make_input(s, &in[i]);
-        for (int w = 0; w < 2; ++w) {
-            unsigned want = w == 0 ? FFE_WANT_TANGENTS : FFE_WANT_ALL;
-            size_t m = w == 0 ? n : n_full, counts[5][4] = {{0}}, errors = 0;
-            count_stages(in, m, want, counts, &errors);
+        static const unsigned wants[3] = {FFE_WANT_TANGENTS, FFE_WANT_TANGENTS | FFE_WANT_SOLID_ANGLE,
+                                          FFE_WANT_ALL};
+        static const char *const want_names[3] = {"tangents", "tangents+solid_angle", "all"};
+        for (int w = 0; w < 3; ++w) {
+            size_t m = w < 2 ? n : n_full, counts[5][4] = {{0}}, errors = 0;
+            count_stages(in, m, wants[w], counts, &errors);
             for (int k = 0; k < 5; ++k) {
-                if (w == 0 && k >= 3)
+                if ((w == 0 && k >= 3) || (w == 1 && k >= 4))
                     continue;
-                fprintf(sf, "%s\t%s\t%zu\t%s\t%zu\t%zu\t%zu\t%zu\t%zu\n", scenes[s],
-                        w == 0 ? "tangents" : "all", m, outputs[k], counts[k][1], counts[k][2],
-                        counts[k][3], counts[k][0], errors);
+                fprintf(sf, "%s\t%s\t%zu\t%s\t%zu\t%zu\t%zu\t%zu\t%zu\n", scenes[s], want_names[w], m,
+                        outputs[k], counts[k][1], counts[k][2], counts[k][3], counts[k][0], errors);
             }
         }
         fflush(sf);
-        timing_rows(tf, scenes[s], "tangents", in, n, FFE_WANT_TANGENTS, rounds);
-        timing_rows(tf, scenes[s], "all", in, n_full, FFE_WANT_ALL, rounds < 3 ? rounds : 3);
+        timing_rows(tf, scenes[s], want_names[0], in, n, wants[0], rounds);
+        timing_rows(tf, scenes[s], want_names[1], in, n, wants[1], rounds);
+        timing_rows(tf, scenes[s], want_names[2], in, n_full, wants[2], rounds < 3 ? rounds : 3);
         fflush(tf);
     }
     fclose(sf);

@@ -13,7 +13,7 @@
  * rounded entry now starts), bounded (stage (a): ffe_front_facing_bounded),
  * dd (the robust tangents and stage (b), ffei_cr_tangents_dd, the FMA build
  * where the processor has FMA), dd_portable (the same with the portable build,
- * libm's fma). SCENE: an index
+ * libm's fma), dd_omega (dd with the solid angle too, CR-6, CR-7). SCENE: an index
  * into bench/scenes.h. Per-call instructions: (Ir(MODE) - Ir(none)) / N, as
  * bench/cr_count.sh computes them.
  */
@@ -27,7 +27,7 @@
 int main(int argc, char **argv)
 {
     if (argc < 4) {
-        fprintf(stderr, "usage: %s none|robust|tangents|bounded|dd|dd_portable SCENE N\n", argv[0]);
+        fprintf(stderr, "usage: %s none|robust|tangents|bounded|dd|dd_portable|dd_omega SCENE N\n", argv[0]);
         return 2;
     }
     const char *mode = argv[1];
@@ -52,17 +52,18 @@ int main(int argc, char **argv)
         } else if (!strcmp(mode, "bounded")) {
             if (ffe_front_facing_bounded(in.c, in.vx, in.vy, in.lx, in.ly, &c, &b) == FFE_OK)
                 sum += c.tan_major + b.tan_major;
-        } else if (!strcmp(mode, "dd")) {
+        } else if (!strcmp(mode, "dd") || !strcmp(mode, "dd_omega")) {
+            int omega = mode[2] != '\0';
             if (ffe_front_facing_want(in.c, in.vx, in.vy, in.lx, in.ly, FFE_WANT_TANGENTS, &c) == FFE_OK &&
                 c.kind == FFE_KIND_GENERIC) {
-                ffei_cr_tangents_dd(in.c, in.vx, in.vy, in.lx, in.ly, c.tan_major, c.tan_minor, &v);
+                ffei_cr_tangents_dd(in.c, in.vx, in.vy, in.lx, in.ly, c.tan_major, c.tan_minor, omega, &v);
                 decided += v.tan_major_decided + v.tan_minor_decided + v.solid_angle_decided;
                 sum += v.tan_major;
             }
         } else if (!strcmp(mode, "dd_portable")) {
             if (ffe_front_facing_want(in.c, in.vx, in.vy, in.lx, in.ly, FFE_WANT_TANGENTS, &c) == FFE_OK &&
                 c.kind == FFE_KIND_GENERIC) {
-                ffei_cr_tangents_dd_portable(in.c, in.vx, in.vy, in.lx, in.ly, c.tan_major, c.tan_minor, &v);
+                ffei_cr_tangents_dd_portable(in.c, in.vx, in.vy, in.lx, in.ly, c.tan_major, c.tan_minor, 0, &v);
                 decided += v.tan_major_decided + v.tan_minor_decided + v.solid_angle_decided;
                 sum += v.tan_major;
             }

@@ -4,7 +4,8 @@
 # correctly rounded path, per call, on every scene of bench/scenes.h
 # (bench/cr_count.c; make bench-cr-count). Columns: the robust call, the robust
 # tangents alone, stage (a), and the robust tangents + stage (b) (portable build
-# with libm's fma; the build the dispatcher chooses). Usage: bench/cr_count.sh BINARY [N]
+# with libm's fma; the build the dispatcher chooses), and the latter with the
+# solid angle (CR-6, CR-7). Usage: bench/cr_count.sh BINARY [N]
 set -e
 bin=$1
 n=${2:-2000}
@@ -12,7 +13,7 @@ ir() {
     valgrind --tool=callgrind --callgrind-out-file=/dev/null "$bin" "$1" "$2" "$n" 2>&1 >/dev/null |
         sed -n 's/.*Collected : \([0-9]*\).*/\1/p'
 }
-printf 'scene\trobust\ttangents\tbounded\tdd_portable\tdd\tdd/robust\n'
+printf 'scene\trobust\ttangents\tbounded\tdd_portable\tdd\tdd/robust\tdd_omega\n'
 s=0
 for name in generic far near_edge_on disks near_circles thin; do
     base=$(ir none $s)
@@ -21,6 +22,7 @@ for name in generic far near_edge_on disks near_circles thin; do
     b=$(( ($(ir bounded $s) - base) / n ))
     p=$(( ($(ir dd_portable $s) - base) / n ))
     d=$(( ($(ir dd $s) - base) / n ))
-    printf '%s\t%d\t%d\t%d\t%d\t%d\t%s\n' "$name" "$r" "$t" "$b" "$p" "$d" "$(echo "scale=2; $d / $r" | bc)"
+    o=$(( ($(ir dd_omega $s) - base) / n ))
+    printf '%s\t%d\t%d\t%d\t%d\t%d\t%s\t%d\n' "$name" "$r" "$t" "$b" "$p" "$d" "$(echo "scale=2; $d / $r" | bc)" "$o"
     s=$((s + 1))
 done

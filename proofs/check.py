@@ -13,6 +13,7 @@ of src/, and the self-test writes a copy of that header with one value changed
 and reruns the checks that read it against the copy.
 """
 import math
+import functools
 import os
 import sys
 from fractions import Fraction
@@ -835,6 +836,55 @@ def rounding_count_checks(claimed=5):
           bool(claimed * u / (1 - claimed * u) <= K.q("FFE_DET_ERROR_FACTOR") * (1 - u) ** claimed))
 
 
+def agm_propagation(u, n_max, tail_bound, term_bound, gap_bound):
+    """W-8 (d)'s propagation of omega_agm's rounding errors (agm_rounding_checks),
+    for operations each within u relatively: u = 2^-53 for solid_angle.c's
+    binary64 loop, u = FFE_DD_OP_ERROR for stage (b)'s double-double one (CR-7,
+    the same operations in the same order); tail_bound, term_bound, gap_bound:
+    the loop's stopping tests. Returns the bound for n = 1..n_max steps."""
+    F = Fraction
+    mul = functools.partial(err_mul, u=u)
+    quo = functools.partial(err_quo, u=u)
+    root = functools.partial(err_root, u=u)
+    add = functools.partial(err_add, u=u)
+    bounds = []
+    for steps in range(1, n_max + 1):
+        ra = rg = root(add(u, F(0)))     # a0 = fl(sqrt(fl(1 + fl(A A)))), g0 alike
+        rp, eq, es = F(0), F(0), F(0)    # p0 = 1, Q0 = 1, sum = 1: exact
+        for j in range(steps):
+            rG = mul(ra, rg)                                  # ag = fl(a g)
+            rP = mul(rp, rp)                                  # pp = fl(p p)
+            e0 = (rP + rG) / (2 * (1 - max(rP, rG)))          # R-eps, before eps's own roundings
+            E = e0 + (1 + e0) * ((1 + u) ** 2 / (1 - u) - 1)  # eps = fl(fl(pp - ag)/fl(pp + ag))
+            rp = (1 + max((1 + rp) * (1 + u) - 1, (1 + rG) / (1 - rp) - 1)) * (1 + u) ** 2 - 1  # R-p
+            q_mag = F(1, 2 ** j)                              # |Q_j| <= 2^-j (|eps| < 1)
+            eq = (eq * (1 + E) + q_mag * E) / 2 + u * (q_mag + eq) * (1 + E) / 2   # q *= 0.5 eps
+            es = es + eq + u * (2 + es + eq)                  # sum += q, |sum| <= 2
+            ra, rg = add(ra, rg), root(rG)                    # a = fl(a + g)/2, g = fl(sqrt(ag))
+        # the stopping test, evaluated in floating point: |q||pp - ag| <= 2^-57 sum (pp + ag)
+        # and |q| <= 2^-20 sum on the computed values; the tail is at most |Q eps| (W-7)
+        rG, rP = mul(ra, rg), mul(rp, rp)
+        e0 = (rP + rG) / (2 * (1 - max(rP, rG)))
+        test = tail_bound * (1 + u) ** 2 / (1 - u) ** 2
+        # the exact sum is at least 1 + eps_0 >= 1/2 (W-7) for (1 + A^2)(1 + B^2) <= 9; the
+        # region test is itself rounded (three roundings), which moves eps_0 by at most 4u
+        inv_sum = 1 / (F(1, 2) - 4 * u)
+        s_hi = 1 + inv_sum * es + F(1, 2 ** 50)               # computed sum / exact sum (tail included)
+        tail = (test + term_bound * (1 + u) * e0) * s_hi + inv_sum * eq * (1 + e0)
+        rel_sum = inv_sum * es + tail
+        # M: the computed a, g within ra, rg of the exact AGM iterates (homogeneity and
+        # monotonicity carry that to M = M(a_n, g_n)). The test fl(a - g) <= 2^-27 a gives
+        # d = (a - g)/a <= 2^-27 (1 + ra)/(1 - u) + ra + rg for the exact iterates, and then
+        # (a + g)/2 - M <= a' - g' = (a - g)^2 / (2 (sqrt a + sqrt g)^2) <= (a - g)^2 / (8 g) with
+        # M >= g: relatively at most (d / (1 - d))^2 / 8; m = fl(a + g)/2
+        d = gap_bound * (1 + ra) / (1 - u) + ra + rg
+        rm = (1 + add(ra, rg)) * (1 + (d / (1 - d)) ** 2 / 8) - 1
+        # Omega = fl(fl(fl(fl(pi) A) B) sum) / m: fl(pi) within u of pi, four roundings
+        total = (1 + u) ** 5 * (1 + rel_sum) / (1 - rm) - 1
+        bounds.append(total)
+    return bounds
+
+
 def agm_rounding_checks(claim=None):
     """W-8 (d), the AGM branch of solid_angle.c, as rigorous error propagation:
     every quantity carries a bound on its relative error (positive quantities)
@@ -864,53 +914,94 @@ def agm_rounding_checks(claim=None):
     rr = sp.symbols("r", positive=True)
     check("W-8", "R-sqrt: sqrt(1 - r) >= 1 - r on [0, 1], so |sqrt(1 + t) - 1| <= r/(2 - r) for |t| <= r",
           sp.simplify(sp.expand((1 - rr) - (1 - rr) ** 2 - rr * (1 - rr))) == 0)
-    u, mul, quo, root, add = U, err_mul, err_quo, err_root, err_add
     claim = claim or (lambda n: (K["FFE_AGM_ERROR_QUADRATIC"] * n * n + K["FFE_AGM_ERROR_LINEAR"] * n
-                                 + K["FFE_AGM_ERROR_BASE"]) * u + K["FFE_AGM_ERROR_TAIL"])
+                                 + K["FFE_AGM_ERROR_BASE"]) * U + K["FFE_AGM_ERROR_TAIL"])
     n_max = K["FFE_AGM_MAX_STEPS"]
-    worst, margins, bounds = F(0), [], []
-    for steps in range(1, n_max + 1):
-        ra = rg = root(add(u, F(0)))     # a0 = fl(sqrt(fl(1 + fl(A A)))), g0 alike
-        rp, eq, es = F(0), F(0), F(0)    # p0 = 1, Q0 = 1, sum = 1: exact
-        for j in range(steps):
-            rG = mul(ra, rg)                                  # ag = fl(a g)
-            rP = mul(rp, rp)                                  # pp = fl(p p)
-            e0 = (rP + rG) / (2 * (1 - max(rP, rG)))          # R-eps, before eps's own roundings
-            E = e0 + (1 + e0) * ((1 + u) ** 2 / (1 - u) - 1)  # eps = fl(fl(pp - ag)/fl(pp + ag))
-            rp = (1 + max((1 + rp) * (1 + u) - 1, (1 + rG) / (1 - rp) - 1)) * (1 + u) ** 2 - 1  # R-p
-            q_mag = F(1, 2 ** j)                              # |Q_j| <= 2^-j (|eps| < 1)
-            eq = (eq * (1 + E) + q_mag * E) / 2 + u * (q_mag + eq) * (1 + E) / 2   # q *= 0.5 eps
-            es = es + eq + u * (2 + es + eq)                  # sum += q, |sum| <= 2
-            ra, rg = add(ra, rg), root(rG)                    # a = fl(a + g)/2, g = fl(sqrt(ag))
-        # the stopping test, evaluated in floating point: |q||pp - ag| <= 2^-57 sum (pp + ag)
-        # and |q| <= 2^-20 sum on the computed values; the tail is at most |Q eps| (W-7)
-        rG, rP = mul(ra, rg), mul(rp, rp)
-        e0 = (rP + rG) / (2 * (1 - max(rP, rG)))
-        test = K["FFE_AGM_TAIL_BOUND"] * (1 + u) ** 2 / (1 - u) ** 2
-        # the exact sum is at least 1 + eps_0 >= 1/2 (W-7) for (1 + A^2)(1 + B^2) <= 9; the
-        # region test is itself rounded (three roundings), which moves eps_0 by at most 4u
-        inv_sum = 1 / (F(1, 2) - 4 * u)
-        s_hi = 1 + inv_sum * es + F(1, 2 ** 50)               # computed sum / exact sum (tail included)
-        tail = (test + K["FFE_AGM_TERM_BOUND"] * (1 + u) * e0) * s_hi + inv_sum * eq * (1 + e0)
-        rel_sum = inv_sum * es + tail
-        # M: the computed a, g within ra, rg of the exact AGM iterates (homogeneity and
-        # monotonicity carry that to M = M(a_n, g_n)). The test fl(a - g) <= 2^-27 a gives
-        # d = (a - g)/a <= 2^-27 (1 + ra)/(1 - u) + ra + rg for the exact iterates, and then
-        # (a + g)/2 - M <= a' - g' = (a - g)^2 / (2 (sqrt a + sqrt g)^2) <= (a - g)^2 / (8 g) with
-        # M >= g: relatively at most (d / (1 - d))^2 / 8; m = fl(a + g)/2
-        d = K["FFE_AGM_GAP_BOUND"] * (1 + ra) / (1 - u) + ra + rg
-        rm = (1 + add(ra, rg)) * (1 + (d / (1 - d)) ** 2 / 8) - 1
-        # Omega = fl(fl(fl(fl(pi) A) B) sum) / m: fl(pi) within u of pi, four roundings
-        total = (1 + u) ** 5 * (1 + rel_sum) / (1 - rm) - 1
-        worst = max(worst, total / claim(steps))
-        margins.append(total / claim(steps))
-        bounds.append(total)
+    bounds = agm_propagation(U, n_max, K["FFE_AGM_TAIL_BOUND"], K["FFE_AGM_TERM_BOUND"], K["FFE_AGM_GAP_BOUND"])
+    u = U
+    worst = max(b / claim(n + 1) for n, b in enumerate(bounds))
     check("W-8", "(d) AGM: the propagated bound for n = 1..%d steps (FFE_AGM_MAX_STEPS) lies below agm_error(n) "
           "= (%d n^2 + %d n + %d) u + %s (n = 1: %.1f u, 4: %.1f u, %d: %.1f u; at most %.3f of the code's)"
           % (n_max, K["FFE_AGM_ERROR_QUADRATIC"], K["FFE_AGM_ERROR_LINEAR"], K["FFE_AGM_ERROR_BASE"],
              p2(K["FFE_AGM_ERROR_TAIL"]), float(bounds[0] / u), float(bounds[min(3, n_max - 1)] / u), n_max,
              float(bounds[-1] / u), float(worst)),
           worst <= 1)
+
+
+def cr_agm_checks(claim=None, sensitivity_claim=1):
+    """CR-7 (proofs/cr.md): stage (b)'s AGM for moderate cones. (i) The data:
+    Omega(A, B) = int over the unit disk of A B (1 + A^2 u^2 + B^2 v^2)^(-3/2)
+    (the cone's solid angle through its section z = 1; mpmath against W-2's
+    4 A B R_J(0, 1 + A^2, 1 + B^2, 1)/3); A d/dA of the integrand is the integrand
+    times 1 - 3 A^2 u^2/D <= 1 (sympy), and Omega grows with A (nested cones),
+    so 0 <= d log Omega / d log A <= 1 (measured on a grid of the region by
+    mpmath; the self-test claims 1/2), and A, B within rel relatively move
+    Omega by at most 2.01 rel (rel <= 2^-60, exact rationals). (ii) The
+    operations: W-8 (d)'s propagation (agm_propagation) with u = eps =
+    FFE_DD_OP_ERROR and the tests at FFE_CR_AGM_TAIL_BOUND and
+    FFE_CR_AGM_GAP_BOUND lies below (6 n^2 + 50 n + 60) eps + FFE_CR_AGM_ERROR_TAIL
+    for n = 1..FFE_AGM_MAX_STEPS (the self-test claims (n^2 + 5 n + 10) eps +
+    2^-103). (iii) The tests evaluated in binary64 on the hi parts: at most
+    eight factors (1 + 2^-52) (a hi part against its dd, a rounding), which the
+    margin 1 - FFE_CR_STOP_MARGIN covers."""
+    F = Fraction
+    Av, Bv, uv, vv = sp.symbols("A B u v", positive=True)
+    D = 1 + Av ** 2 * uv ** 2 + Bv ** 2 * vv ** 2
+    integrand = Av * Bv * D ** sp.Rational(-3, 2)
+    check("CR-7", "A d/dA [A B D^(-3/2)] = A B D^(-3/2) (1 - 3 A^2 u^2 / D), D = 1 + A^2 u^2 + B^2 v^2",
+          sp.simplify(Av * sp.diff(integrand, Av) - integrand * (1 - 3 * Av ** 2 * uv ** 2 / D)) == 0)
+
+    def omega(a, b):
+        return 4 * a * b * mp.elliprj(0, 1 + a * a, 1 + b * b, 1) / 3
+
+    def omega_disk(a, b):  # the section z = 1 in polar coordinates, integrated in r
+        def f(t):
+            c = a * a * mp.cos(t) ** 2 + b * b * mp.sin(t) ** 2
+            return a * b * (1 - 1 / mp.sqrt(1 + c)) / c
+        return mp.quad(f, [0, mp.pi / 2, mp.pi, 3 * mp.pi / 2, 2 * mp.pi])
+
+    worst_rep, lo_sens, hi_sens = mp.mpf(0), mp.mpf(1), mp.mpf(0)
+    with mp.workdps(30):
+        grid = []
+        for a in (mp.mpf(2) ** -12, mp.mpf("0.01"), mp.mpf("0.1"), mp.mpf("0.5"), 1, mp.mpf("1.5"), 2,
+                  mp.mpf("2.5"), mp.mpf("2.8")):
+            for frac in (mp.mpf(1) / 1000, mp.mpf("0.1"), mp.mpf("0.5"), mp.mpf("0.9"), 1):
+                b = a * frac
+                if (1 + a * a) * (1 + b * b) <= 9:
+                    grid.append((a, b))
+        for a, b in grid[::3]:
+            worst_rep = max(worst_rep, abs(omega_disk(a, b) / omega(a, b) - 1))
+        for a, b in grid:
+            for x, y, which in ((a, b, 0), (b, a, 1)):  # the log-derivative in either tangent
+                sens = mp.diff(lambda s_: mp.log(omega(x * mp.exp(s_), y) if which == 0 else
+                                                 omega(y, x * mp.exp(s_))), 0)
+                lo_sens, hi_sens = min(lo_sens, sens), max(hi_sens, sens)
+    check("CR-7", "Omega(A, B) is the integral over the unit disk of A B (1 + A^2 u^2 + B^2 v^2)^(-3/2): "
+          "within %s of W-2's R_J form on the grid (mpmath)" % mp.nstr(worst_rep, 3),
+          worst_rep < mp.mpf(10) ** -20, tool="mpmath")
+    check("CR-7", "0 <= d log Omega / d log A, d log Omega / d log B <= %s on a grid of the AGM region "
+          "(measured: %s .. %s; mpmath)" % (sensitivity_claim, mp.nstr(lo_sens, 4), mp.nstr(hi_sens, 4)),
+          lo_sens >= 0 and hi_sens <= sensitivity_claim, tool="mpmath")
+    rel = F(1, 2 ** 60)
+    x = 2 * rel / (1 - rel)  # |log A*/A| + |log B*/B|, each log-derivative at most 1
+    check("CR-7", "the data: exp(x) - 1 <= x/(1 - x) <= 2.01 rel for x = 2 rel/(1 - rel), rel <= 2^-60",
+          x / (1 - x) <= F(201, 100) * rel)
+    eps = K["FFE_DD_OP_ERROR"]
+    claim = claim or (lambda n: (K["FFE_AGM_ERROR_QUADRATIC"] * n * n + K["FFE_AGM_ERROR_LINEAR"] * n
+                                 + K["FFE_AGM_ERROR_BASE"]) * eps + K["FFE_CR_AGM_ERROR_TAIL"])
+    n_max = K["FFE_AGM_MAX_STEPS"]
+    bounds = agm_propagation(eps, n_max, K["FFE_CR_AGM_TAIL_BOUND"], K["FFE_AGM_TERM_BOUND"],
+                             K["FFE_CR_AGM_GAP_BOUND"])
+    worst = max(b / claim(n + 1) for n, b in enumerate(bounds))
+    check("CR-7", "the dd AGM: the propagated bound for n = 1..%d steps at eps = %s lies below "
+          "(%d n^2 + %d n + %d) eps + %s (n = 1: %.1f eps, %d: %.1f eps; at most %.3f of it)"
+          % (n_max, p2(eps), K["FFE_AGM_ERROR_QUADRATIC"], K["FFE_AGM_ERROR_LINEAR"], K["FFE_AGM_ERROR_BASE"],
+             p2(K["FFE_CR_AGM_ERROR_TAIL"]), float(bounds[0] / eps), n_max, float(bounds[-1] / eps),
+             float(worst)),
+          worst <= 1)
+    margin = K["FFE_CR_STOP_MARGIN"]
+    check("CR-7", "the stopping and region tests on the hi parts: (1 + 2^-52)^8 (1 - %s) <= 1" % p2(margin),
+          (1 + F(1, 2 ** 52)) ** 8 * (1 - margin) <= 1)
 
 
 def carlson_rounding_checks(claim=None):
@@ -1013,27 +1104,27 @@ def _up(r):
 # Rigorous propagation rules for relative error bounds r >= 0 (x~ = x (1 + t), |t| <= r),
 # each followed by the operation's own rounding (1 + delta), |delta| <= U: the shared
 # machinery of agm_rounding_checks and carlson_rounding_checks (W-8).
-def err_mul(*rs):
-    """a product, rounded"""
-    out = 1 + U
+def err_mul(*rs, u=U):
+    """a product, rounded (u: the unit of one operation; U for binary64)"""
+    out = 1 + u
     for r in rs:
         out *= 1 + r
     return _up(out - 1)
 
 
-def err_quo(r1, r2):
+def err_quo(r1, r2, u=U):
     """a quotient, rounded"""
-    return _up((1 + r1) * (1 + U) / (1 - r2) - 1)
+    return _up((1 + r1) * (1 + u) / (1 - r2) - 1)
 
 
-def err_root(r1):
+def err_root(r1, u=U):
     """a square root, rounded (R-sqrt: |sqrt(1 + t) - 1| <= r/(2 - r))"""
-    return _up((1 + r1 / (2 - r1)) * (1 + U) - 1)
+    return _up((1 + r1 / (2 - r1)) * (1 + u) - 1)
 
 
-def err_add(*rs):
+def err_add(*rs, u=U):
     """a sum of positive terms, rounded"""
-    return _up((1 + max(rs)) * (1 + U) - 1)
+    return _up((1 + max(rs)) * (1 + u) - 1)
 
 
 def certify_checks(rule_shift=0, widen=None, power=2):
@@ -1752,7 +1843,7 @@ CHECKS = (symbolic_checks, derivation_checks, circle_checks, deflation_scale_che
           exact_truncation_checks,
           same_cone_checks, numeric_checks, bounds_checks,
           far_field_checks, certify_checks, tolerance_checks, tol_plain_coordinate_checks,
-          tol_root_bound_checks, cr_checks, shipped_constant_checks, agm_rounding_checks,
+          tol_root_bound_checks, cr_checks, cr_agm_checks, shipped_constant_checks, agm_rounding_checks,
           carlson_rounding_checks, rounding_count_checks, eft5_model_checks, sampling_checks, gappa_checks, coq_checks)
 
 # For the self-test: changes of *shipped* values, each written into a copy of
@@ -1768,6 +1859,7 @@ SHIPPED_MUTATIONS = (
     ("FFE_NEGLIGIBLE_SQUARE", "0x1p-1100"),     # weights into the subnormal range (S-6, Gappa)
     ("FFE_EXACT_MAX_RATIONAL_BITS", "4000"),    # below the exact path's products (X-4)
     ("FFE_DD_OP_ERROR", "0x1p-106"),            # below the dd operations' measured errors (CR-2)
+    ("FFE_CR_AGM_TAIL_BOUND", "0x1p-90"),       # the dd AGM stopping with a tail above its bound (CR-7)
 )
 
 
@@ -1853,6 +1945,8 @@ def main():
         tol_root_bound_checks(rounding_claim=Fraction(0), samples=300)
         cr_checks(op_claim=Fraction(2, 2 ** 106), half_gap=Fraction(1), data_claim=0)
         agm_rounding_checks(claim=lambda n: (n * n + 5 * n + 10) * U + Fraction(1, 2 ** 56))
+        cr_agm_checks(claim=lambda n: (n * n + 5 * n + 10) * Fraction(1, 2 ** 101) + Fraction(1, 2 ** 103),
+                      sensitivity_claim=0.5)
         carlson_rounding_checks(claim=lambda m: (10 * m + 20) * U + Fraction(1, 2 ** 58))
         rounding_count_checks(claimed=4)
         eft5_model_checks(dot_claim=sp.Rational(69, 10), det_claim=sp.Rational(211, 10))

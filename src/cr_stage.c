@@ -1,11 +1,12 @@
 /* SPDX-License-Identifier: MIT */
 /*
  * Stage (b) of the correctly rounded path (include/ffe_exact.h,
- * ffe_front_facing_correctly_rounded; proofs/cr.md CR-1..CR-6): the local
+ * ffe_front_facing_correctly_rounded; proofs/cr.md CR-1..CR-7): the local
  * problem in double-double with proved radii, the secular roots refined by
  * Newton's method and enclosed by sign tests of the secular function (the
  * method of src/certify.c at about 2^-100 instead of 2^-43), the tangents
- * from the enclosed roots, and the rounding decided when the enclosure of an
+ * from the enclosed roots, the solid angle from them (the series of small
+ * cones, W-7's AGM for moderate ones), and the rounding decided when the enclosure of an
  * exact tangent holds no rounding midpoint (CR-1).
  *
  * Nothing here changes a default result: the values are either proved to be
@@ -297,8 +298,86 @@ static void small_cone_solid_angle(dd A, dd B, double rel, ffei_cr_values *out)
     }
 }
 
+/* proofs/solid_angle.md W-7 and proofs/cr.md CR-7: the AGM of moderate cones in dd. */
+static const double agm_region = FFE_AGM_REGION;
+static const double agm_term_bound = FFE_AGM_TERM_BOUND;
+static const double cr_agm_tail_bound = FFE_CR_AGM_TAIL_BOUND;
+static const double cr_agm_gap_bound = FFE_CR_AGM_GAP_BOUND;
+static const double stop_strict = 1.0 - FFE_CR_STOP_MARGIN;
+
+/* 0, or of a magnitude inside CR-2's range (the dd bounds hold) */
+static int dd_in_range_or_zero(dd x) { return x.hi == 0.0 || in_range(x.hi); }
+
+static dd dd_half(dd x)
+{
+    dd r = {0.5 * x.hi, 0.5 * x.lo}; /* exact: no operand here is near the subnormals (CR-2's range) */
+    return r;
+}
+
+/*
+ * CR-7: the solid angle of a moderate cone, (1 + A*^2)(1 + B*^2) <= 9, by
+ * W-7's AGM (solid_angle.c's omega_agm, operation for operation) in dd, from
+ * the tangents' dd values A, B (each within rel of the exact one,
+ * relatively). The rounding bound of n steps, (6 n^2 + 50 n + 60) eps +
+ * 2^-103 (W-8 (d)'s propagation at eps, with the stopping tests at 2^-106 and
+ * 2^-52), plus the data's 2.01 rel (0 <= d log Omega / d log A <= 1).
+ */
+static void moderate_cone_solid_angle(dd A, dd B, double rel, ffei_cr_values *out)
+{
+    if (!(rel < 0x1p-60) || !in_range(A.hi) || !in_range(B.hi)) /* proofs/cr.md CR-7 (as CR-6) */
+        return;
+    /* the region of the dd values A, B themselves: the hi parts within 2^-52 and
+     * three roundings, covered by the margin */
+    if (!((1.0 + A.hi * A.hi) * (1.0 + B.hi * B.hi) <= agm_region * stop_strict))
+        return;
+    dd a = dd_sqrt(dd_add_d(dd_mul(A, A), 1.0)), g = dd_sqrt(dd_add_d(dd_mul(B, B), 1.0));
+    dd pp = dd_from(1.0), p = dd_from(1.0), q = dd_from(1.0), sum = dd_from(1.0);
+    dd ag = dd_mul(a, g);
+    int steps = 0;
+    for (int n = 0; n < FFE_AGM_MAX_STEPS; ++n) {
+        dd dif = dd_sub(pp, ag), tot = dd_add(pp, ag);
+        if (!dd_in_range_or_zero(dif))
+            return;
+        dd eps = dd_div(dif, tot);
+        dd twice_p = {2.0 * p.hi, 2.0 * p.lo};
+        p = dd_div(tot, twice_p);
+        pp = dd_mul(p, p);
+        q = dd_half(dd_mul(q, eps));
+        if (!dd_in_range_or_zero(eps) || !dd_in_range_or_zero(q))
+            return;
+        sum = dd_add(sum, q);
+        dd an = dd_half(dd_add(a, g));
+        g = dd_sqrt(ag);
+        a = an;
+        ag = dd_mul(a, g);
+        /* W-7's three tests at dd precision, in binary64 on the hi parts, made
+         * stricter by the margin (CR-7) */
+        double next_dif = fabs(dd_sub(pp, ag).hi), next_tot = dd_add(pp, ag).hi;
+        int term_small = fabs(q.hi) <= agm_term_bound * stop_strict * sum.hi;
+        int tail_small = fabs(q.hi) * next_dif <= cr_agm_tail_bound * stop_strict * sum.hi * next_tot;
+        int gap_small = dd_sub(a, g).hi <= cr_agm_gap_bound * stop_strict * a.hi;
+        if (term_small && tail_small && gap_small) {
+            steps = n + 1;
+            break;
+        }
+    }
+    if (!steps)
+        return;
+    dd m = dd_half(dd_add(a, g));
+    dd pi = {FFE_PI, FFE_PI_LO};
+    dd om = dd_div(dd_mul(dd_mul(dd_mul(pi, A), B), sum), m);
+    double ops = (FFE_AGM_ERROR_QUADRATIC * (double)steps * steps + FFE_AGM_ERROR_LINEAR * (double)steps +
+                  FFE_AGM_ERROR_BASE) * dd_op_error + FFE_CR_AGM_ERROR_TAIL;
+    /* the data (2.01 rel) and the operations, their product absorbed by the inflation */
+    double rad = (ops + 2.01 * rel) * (1.0 + 0x1p-40) * radius_inflation; /* proofs/cr.md CR-7 */
+    if (rounds_to_hi(om, rad * dd_abs_up(om))) {
+        out->solid_angle = om.hi;
+        out->solid_angle_decided = 1;
+    }
+}
+
 void CR_STAGE_ENTRY(const double center[3], const double axis_x[3], const double axis_y[3],
-                    double len_x, double len_y, double tan_major, double tan_minor,
+                    double len_x, double len_y, double tan_major, double tan_minor, int solid_angle,
                     ffei_cr_values *out)
 {
     out->kind_generic = 0;
@@ -512,7 +591,11 @@ void CR_STAGE_ENTRY(const double center[3], const double axis_x[3], const double
         out->tan_minor = tmin.hi;
         out->tan_minor_decided = 1;
     }
+    if (!solid_angle)
+        return;
     small_cone_solid_angle(tmaj, tmin, rel, out);
+    if (!out->solid_angle_decided)
+        moderate_cone_solid_angle(tmaj, tmin, rel, out);
 }
 
 #ifndef FFEI_CR_STAGE_FMA_BUILD
@@ -526,15 +609,15 @@ int ffei_cr_fma_available(void)
 }
 
 void ffei_cr_tangents_dd(const double center[3], const double axis_x[3], const double axis_y[3],
-                         double len_x, double len_y, double tan_major, double tan_minor,
+                         double len_x, double len_y, double tan_major, double tan_minor, int solid_angle,
                          ffei_cr_values *out)
 {
 #ifdef FFEI_CR_HAVE_FMA_BUILD
     if (__builtin_cpu_supports("fma")) {
-        ffei_cr_tangents_dd_fma(center, axis_x, axis_y, len_x, len_y, tan_major, tan_minor, out);
+        ffei_cr_tangents_dd_fma(center, axis_x, axis_y, len_x, len_y, tan_major, tan_minor, solid_angle, out);
         return;
     }
 #endif
-    ffei_cr_tangents_dd_portable(center, axis_x, axis_y, len_x, len_y, tan_major, tan_minor, out);
+    ffei_cr_tangents_dd_portable(center, axis_x, axis_y, len_x, len_y, tan_major, tan_minor, solid_angle, out);
 }
 #endif

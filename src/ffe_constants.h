@@ -101,6 +101,10 @@
 #define FFE_PI_LO 0x1.1a62633145c07p-53 /* proofs/cr.md CR-6: pi - (FFE_PI + FFE_PI_LO) is below 2^-109 pi (mpmath): pi as a double-double. */
 #define FFE_SMALL_CONE_TRUNCATION 0x1p-100 /* proofs/solid_angle.md W-6: for A <= 2^-26 the series pi A B (1 - 3 (A^2 + B^2)/8) is within 2^-100 of Omega, relatively (mpmath at the threshold): the truncation term of stage (b)'s solid angle (proofs/cr.md CR-6). */
 #define FFE_DD_MAX_MAGNITUDE 0x1p+300 /* proofs/cr.md CR-2: and <= 2^300, so that a product of up to three stays below 2^900 (no overflow). */
+#define FFE_CR_AGM_TAIL_BOUND 0x1p-106 /* proofs/cr.md CR-7: stage (b)'s AGM stops only once its tail estimate |Q_{n+1} eps_{n+1}| <= 2^-106 sum (W-7's second test at double-double precision). */
+#define FFE_CR_AGM_GAP_BOUND 0x1p-52 /* proofs/cr.md CR-7: and a - g <= 2^-52 a: one more mean is M to within 2^-107 (W-7's third test). */
+#define FFE_CR_AGM_ERROR_TAIL 0x1p-103 /* proofs/cr.md CR-7: the tail term of stage (b)'s AGM bound (6 n^2 + 50 n + 60) eps + 2^-103, above the propagated bound for n = 1..FFE_AGM_MAX_STEPS (cr_agm_checks, exact rationals). */
+#define FFE_CR_STOP_MARGIN 0x1p-40 /* proofs/cr.md CR-7: the relative margin by which stage (b)'s AGM stopping tests, evaluated in binary64 on the hi parts (a few roundings of 2^-53 each), are made stricter than the tests the bound assumes. */
 
 /* ---- the exact path (src/exact/exact.cpp); its range of max_bits is public: FFE_EXACT_MIN_BITS in include/ffe_exact.h ---- */
 

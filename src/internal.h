@@ -255,7 +255,8 @@ FFEI_HIDDEN ffe_status ffei_front_facing_tol_work(const double center[3], const 
  * method): kind_generic = 1 if the exact kind is proved generic, and
  * tan_*_decided = 1 with tan_* the exact value rounded to nearest where that
  * rounding is proved (CR-1), and the same for the solid angle of small cones
- * (CR-6); 0 leaves the decision to the exact stage.
+ * (CR-6) and of moderate cones by the AGM (CR-7) when solid_angle is nonzero;
+ * 0 leaves the decision to the exact stage.
  * Defined in src/cr_stage.c (used by src/exact/exact.cpp). */
 typedef struct ffei_cr_values {
     int kind_generic;
@@ -264,7 +265,8 @@ typedef struct ffei_cr_values {
 } ffei_cr_values;
 FFEI_HIDDEN void ffei_cr_tangents_dd(const double center[3], const double axis_x[3],
                                      const double axis_y[3], double len_x, double len_y,
-                                     double tan_major, double tan_minor, ffei_cr_values *out);
+                                     double tan_major, double tan_minor, int solid_angle,
+                                     ffei_cr_values *out);
 /* The two builds of stage (b) (src/cr_stage.c, src/cr_stage_fma.c; identical
  * results, proofs/cr.md CR-2): libm's fma() and, on x86 with GNU C, the FMA
  * instruction. ffei_cr_tangents_dd calls the FMA build when
@@ -273,11 +275,13 @@ FFEI_HIDDEN void ffei_cr_tangents_dd(const double center[3], const double axis_x
 #define FFEI_CR_HAVE_FMA_BUILD 1
 FFEI_HIDDEN void ffei_cr_tangents_dd_fma(const double center[3], const double axis_x[3],
                                          const double axis_y[3], double len_x, double len_y,
-                                         double tan_major, double tan_minor, ffei_cr_values *out);
+                                         double tan_major, double tan_minor, int solid_angle,
+                                     ffei_cr_values *out);
 #endif
 FFEI_HIDDEN void ffei_cr_tangents_dd_portable(const double center[3], const double axis_x[3],
                                               const double axis_y[3], double len_x, double len_y,
-                                              double tan_major, double tan_minor, ffei_cr_values *out);
+                                              double tan_major, double tan_minor, int solid_angle,
+                                     ffei_cr_values *out);
 FFEI_HIDDEN int ffei_cr_fma_available(void);
 /* The batch entry (src/batch.c, src/batch_simd.c). */
 

@@ -8,7 +8,8 @@
  * inputs at the edges of stage (b)'s ranges (scaled by 2^-1000 .. 2^1000,
  * subnormal and zero coordinates, tiny heights, frontal observers). Without
  * the FMA instruction (or without GNU C on x86) only the dispatcher is
- * compared with the portable build. Exit status 1 on a difference.
+ * compared with the portable build. Half the calls ask for the solid angle
+ * (CR-6, CR-7). Exit status 1 on a difference.
  *
  *   test_cr_variants [N]   N inputs per family (default 20000)
  */
@@ -113,7 +114,7 @@ int main(int argc, char **argv)
 {
     long n = argc > 1 ? atol(argv[1]) : 20000;
     int fma = ffei_cr_fma_available();
-    long failures = 0, compared = 0, decided = 0, generic = 0;
+    long failures = 0, compared = 0, decided = 0, omega_decided = 0, generic = 0;
     for (int f = 0; f < FAMILIES; ++f) {
         for (long i = 0; i < n; ++i) {
             double c[3], vx[3], vy[3], lx, ly;
@@ -123,19 +124,21 @@ int main(int argc, char **argv)
                 cone.kind != FFE_KIND_GENERIC)
                 continue;
             ++generic;
+            int omega = (int)(i & 1); /* with and without the solid angle */
             ffei_cr_values portable, chosen;
-            ffei_cr_tangents_dd_portable(c, vx, vy, lx, ly, cone.tan_major, cone.tan_minor, &portable);
-            ffei_cr_tangents_dd(c, vx, vy, lx, ly, cone.tan_major, cone.tan_minor, &chosen);
-            int ok = same_values(&portable, &chosen);
+            ffei_cr_tangents_dd_portable(c, vx, vy, lx, ly, cone.tan_major, cone.tan_minor, omega, &portable);
+            ffei_cr_tangents_dd(c, vx, vy, lx, ly, cone.tan_major, cone.tan_minor, omega, &chosen);
+            int ok = same_values(&portable, &chosen) && (omega || !portable.solid_angle_decided);
 #ifdef FFEI_CR_HAVE_FMA_BUILD
             if (fma) {
                 ffei_cr_values hw;
-                ffei_cr_tangents_dd_fma(c, vx, vy, lx, ly, cone.tan_major, cone.tan_minor, &hw);
+                ffei_cr_tangents_dd_fma(c, vx, vy, lx, ly, cone.tan_major, cone.tan_minor, omega, &hw);
                 ok = ok && same_values(&portable, &hw);
             }
 #endif
             ++compared;
             decided += portable.tan_major_decided;
+            omega_decided += portable.solid_angle_decided;
             if (!ok && failures++ < 10)
                 fprintf(stderr,
                         "test_cr_variants: FAILED (%s): the builds differ at center %a %a %a, "
@@ -153,9 +156,9 @@ int main(int argc, char **argv)
         fprintf(stderr, "test_cr_variants: %ld of %ld inputs differ\n", failures, compared);
         return 1;
     }
-    printf("test_cr_variants: %ld generic inputs of %d families (tan_major decided by stage (b) for %ld): "
-           "%s identical bit for bit\n",
-           compared, FAMILIES, decided,
+    printf("test_cr_variants: %ld generic inputs of %d families (tan_major decided by stage (b) for %ld, "
+           "the solid angle for %ld of the half that asks for it): %s identical bit for bit\n",
+           compared, FAMILIES, decided, omega_decided,
            fma ? "the portable build, the FMA build and the dispatcher" : "the portable build and the dispatcher "
                                                                            "(no FMA instruction here)");
     return 0;

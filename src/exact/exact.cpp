@@ -908,7 +908,7 @@ extern "C" FFE_API ffe_status ffe_front_facing_correctly_rounded_want(
     // local problem in double-double (src/cr_stage.c) when the robust kind is generic
     if (cone.kind == FFE_KIND_GENERIC) {
         ffei_cr_values v;
-        ffei_cr_tangents_dd(center, axis_x, axis_y, len_x, len_y, cone.tan_major, cone.tan_minor, &v);
+        ffei_cr_tangents_dd(center, axis_x, axis_y, len_x, len_y, cone.tan_major, cone.tan_minor, omega, &v);
         if (v.kind_generic)
             in.kind = FFE_CR_STAGE_DD;
         if (v.kind_generic && tangents && v.tan_major_decided) {

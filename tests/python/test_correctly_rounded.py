@@ -129,3 +129,25 @@ def test_small_cones_at_the_series_threshold():
         got = check_against_exact((center, EX, EY, lx, ly))
         decided += got.solid_angle_stage == "double_double"
     assert decided >= 30
+
+
+def test_moderate_cones_by_the_agm():
+    """Cones across the AGM region (1 + A^2)(1 + B^2) <= 9, where stage (b)
+    evaluates W-7's AGM in double-double (CR-7): every solid angle must equal
+    the exact path's, and most must be decided by stage (b). Pi taken as a
+    double instead of a double-double there (2^-54 off, under the dd radius)
+    changes the rounding of about a fifth of these."""
+    import random
+    rng = random.Random(7)
+    decided = total = 0
+    for _ in range(150):
+        lx = rng.choice((rng.uniform(0.01, 0.3), rng.uniform(0.3, 2.7)))
+        ly = lx * rng.uniform(0.05, 1.0)
+        center = (rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.choice((1.0, -1.0)) * rng.uniform(0.8, 1.5))
+        ref = exact.front_facing(center, EX, EY, lx, ly)
+        if (1 + ref.tan_major ** 2) * (1 + ref.tan_minor ** 2) > 8.9:
+            continue
+        got = check_against_exact((center, EX, EY, lx, ly))
+        total += 1
+        decided += got.solid_angle_stage == "double_double"
+    assert total >= 80 and decided >= 0.9 * total, (decided, total)
