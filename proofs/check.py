@@ -836,12 +836,13 @@ def rounding_count_checks(claimed=5):
           bool(claimed * u / (1 - claimed * u) <= K.q("FFE_DET_ERROR_FACTOR") * (1 - u) ** claimed))
 
 
-def agm_propagation(u, n_max, tail_bound, term_bound, gap_bound):
+def agm_propagation(u, n_max, tail_bound, term_bound, gap_bound, sum_low=Fraction(1, 2)):
     """W-8 (d)'s propagation of omega_agm's rounding errors (agm_rounding_checks),
     for operations each within u relatively: u = 2^-53 for solid_angle.c's
     binary64 loop, u = FFE_DD_OP_ERROR for stage (b)'s double-double one (CR-7,
     the same operations in the same order); tail_bound, term_bound, gap_bound:
-    the loop's stopping tests. Returns the bound for n = 1..n_max steps."""
+    the loop's stopping tests; sum_low: a lower bound of the exact sum of the Q_n
+    (1/2 in W-7's region). Returns the bound for n = 1..n_max steps."""
     F = Fraction
     mul = functools.partial(err_mul, u=u)
     quo = functools.partial(err_quo, u=u)
@@ -868,7 +869,7 @@ def agm_propagation(u, n_max, tail_bound, term_bound, gap_bound):
         test = tail_bound * (1 + u) ** 2 / (1 - u) ** 2
         # the exact sum is at least 1 + eps_0 >= 1/2 (W-7) for (1 + A^2)(1 + B^2) <= 9; the
         # region test is itself rounded (three roundings), which moves eps_0 by at most 4u
-        inv_sum = 1 / (F(1, 2) - 4 * u)
+        inv_sum = 1 / (sum_low - 4 * u)
         s_hi = 1 + inv_sum * es + F(1, 2 ** 50)               # computed sum / exact sum (tail included)
         tail = (test + term_bound * (1 + u) * e0) * s_hi + inv_sum * eq * (1 + e0)
         rel_sum = inv_sum * es + tail
@@ -939,8 +940,9 @@ def cr_agm_checks(claim=None, sensitivity_claim=1):
     Omega by at most 2.01 rel (rel <= 2^-60, exact rationals). (ii) The
     operations: W-8 (d)'s propagation (agm_propagation) with u = eps =
     FFE_DD_OP_ERROR and the tests at FFE_CR_AGM_TAIL_BOUND and
-    FFE_CR_AGM_GAP_BOUND lies below (6 n^2 + 50 n + 60) eps + FFE_CR_AGM_ERROR_TAIL
-    for n = 1..FFE_AGM_MAX_STEPS (the self-test claims (n^2 + 5 n + 10) eps +
+    FFE_CR_AGM_GAP_BOUND lies below ((6 n^2 + 50 n + 60) eps + FFE_CR_AGM_ERROR_TAIL) 2^k
+    for n = 1..FFE_CR_AGM_MAX_STEPS on the regions (1 + A^2)(1 + B^2) <= 9 * 4^k,
+    k = 0..FFE_CR_AGM_REGION_STEPS (the self-test claims (n^2 + 5 n + 10) eps +
     2^-103). (iii) The tests evaluated in binary64 on the hi parts: at most
     eight factors (1 + 2^-52) (a hi part against its dd, a rounding), which the
     margin 1 - FFE_CR_STOP_MARGIN covers."""
@@ -964,10 +966,10 @@ def cr_agm_checks(claim=None, sensitivity_claim=1):
     with mp.workdps(30):
         grid = []
         for a in (mp.mpf(2) ** -12, mp.mpf("0.01"), mp.mpf("0.1"), mp.mpf("0.5"), 1, mp.mpf("1.5"), 2,
-                  mp.mpf("2.5"), mp.mpf("2.8")):
+                  mp.mpf("2.5"), mp.mpf("2.8"), 10, 100, 1000):
             for frac in (mp.mpf(1) / 1000, mp.mpf("0.1"), mp.mpf("0.5"), mp.mpf("0.9"), 1):
                 b = a * frac
-                if (1 + a * a) * (1 + b * b) <= 9:
+                if (1 + a * a) * (1 + b * b) <= 9 * 4 ** K["FFE_CR_AGM_REGION_STEPS"]:
                     grid.append((a, b))
         for a, b in grid[::3]:
             worst_rep = max(worst_rep, abs(omega_disk(a, b) / omega(a, b) - 1))
@@ -979,7 +981,7 @@ def cr_agm_checks(claim=None, sensitivity_claim=1):
     check("CR-7", "Omega(A, B) is the integral over the unit disk of A B (1 + A^2 u^2 + B^2 v^2)^(-3/2): "
           "within %s of W-2's R_J form on the grid (mpmath)" % mp.nstr(worst_rep, 3),
           worst_rep < mp.mpf(10) ** -20, tool="mpmath")
-    check("CR-7", "0 <= d log Omega / d log A, d log Omega / d log B <= %s on a grid of the AGM region "
+    check("CR-7", "0 <= d log Omega / d log A, d log Omega / d log B <= %s on a grid of stage (b)'s AGM regions "
           "(measured: %s .. %s; mpmath)" % (sensitivity_claim, mp.nstr(lo_sens, 4), mp.nstr(hi_sens, 4)),
           lo_sens >= 0 and hi_sens <= sensitivity_claim, tool="mpmath")
     rel = F(1, 2 ** 60)
@@ -989,15 +991,22 @@ def cr_agm_checks(claim=None, sensitivity_claim=1):
     eps = K["FFE_DD_OP_ERROR"]
     claim = claim or (lambda n: (K["FFE_AGM_ERROR_QUADRATIC"] * n * n + K["FFE_AGM_ERROR_LINEAR"] * n
                                  + K["FFE_AGM_ERROR_BASE"]) * eps + K["FFE_CR_AGM_ERROR_TAIL"])
-    n_max = K["FFE_AGM_MAX_STEPS"]
-    bounds = agm_propagation(eps, n_max, K["FFE_CR_AGM_TAIL_BOUND"], K["FFE_AGM_TERM_BOUND"],
-                             K["FFE_CR_AGM_GAP_BOUND"])
-    worst = max(b / claim(n + 1) for n, b in enumerate(bounds))
-    check("CR-7", "the dd AGM: the propagated bound for n = 1..%d steps at eps = %s lies below "
-          "(%d n^2 + %d n + %d) eps + %s (n = 1: %.1f eps, %d: %.1f eps; at most %.3f of it)"
-          % (n_max, p2(eps), K["FFE_AGM_ERROR_QUADRATIC"], K["FFE_AGM_ERROR_LINEAR"], K["FFE_AGM_ERROR_BASE"],
-             p2(K["FFE_CR_AGM_ERROR_TAIL"]), float(bounds[0] / eps), n_max, float(bounds[-1] / eps),
-             float(worst)),
+    n_max = K["FFE_CR_AGM_MAX_STEPS"]
+    # the region (1 + A^2)(1 + B^2) <= 9 * 4^k: R = sqrt of it <= 3 * 2^k, eps_0 = (1 - R)/(1 + R),
+    # and the sum is at least 1 + eps_0 = 2/(1 + R) (W-7: |sum of the Q_n, n >= 1| <= |eps_0|)
+    worst, first = F(0), None
+    for k in range(K["FFE_CR_AGM_REGION_STEPS"] + 1):
+        sum_low = F(2, 1 + 3 * 2 ** k)
+        bounds = agm_propagation(eps, n_max, K["FFE_CR_AGM_TAIL_BOUND"], K["FFE_AGM_TERM_BOUND"],
+                                 K["FFE_CR_AGM_GAP_BOUND"], sum_low)
+        first = first or bounds
+        worst = max([worst] + [b / (claim(n + 1) * 2 ** k) for n, b in enumerate(bounds)])
+    check("CR-7", "the dd AGM: the propagated bound for n = 1..%d steps at eps = %s, on the regions "
+          "(1 + A^2)(1 + B^2) <= 9 * 4^k, k = 0..%d, lies below ((%d n^2 + %d n + %d) eps + %s) 2^k "
+          "(k = 0, n = 1: %.1f eps, n = %d: %.1f eps; at most %.3f of it)"
+          % (n_max, p2(eps), K["FFE_CR_AGM_REGION_STEPS"], K["FFE_AGM_ERROR_QUADRATIC"], K["FFE_AGM_ERROR_LINEAR"],
+             K["FFE_AGM_ERROR_BASE"], p2(K["FFE_CR_AGM_ERROR_TAIL"]), float(first[0] / eps), n_max,
+             float(first[-1] / eps), float(worst)),
           worst <= 1)
     margin = K["FFE_CR_STOP_MARGIN"]
     check("CR-7", "the stopping and region tests on the hi parts: (1 + 2^-52)^8 (1 - %s) <= 1" % p2(margin),

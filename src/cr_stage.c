@@ -6,8 +6,9 @@
  * Newton's method and enclosed by sign tests of the secular function (the
  * method of src/certify.c at about 2^-100 instead of 2^-43), the tangents
  * from the enclosed roots, the solid angle from them (the series of small
- * cones, W-7's AGM for moderate ones), and the rounding decided when the enclosure of an
- * exact tangent holds no rounding midpoint (CR-1).
+ * cones, W-7's AGM for the others up to (1 + A^2)(1 + B^2) = 9 * 4^20), and
+ * the rounding decided when the enclosure of an exact value holds no rounding
+ * midpoint (CR-1).
  *
  * Nothing here changes a default result: the values are either proved to be
  * the correctly rounded ones or not returned (decided = 0), and the exact
@@ -298,7 +299,7 @@ static void small_cone_solid_angle(dd A, dd B, double rel, ffei_cr_values *out)
     }
 }
 
-/* proofs/solid_angle.md W-7 and proofs/cr.md CR-7: the AGM of moderate cones in dd. */
+/* proofs/solid_angle.md W-7 and proofs/cr.md CR-7: the AGM in dd, inside W-7's region and beyond. */
 static const double agm_region = FFE_AGM_REGION;
 static const double agm_term_bound = FFE_AGM_TERM_BOUND;
 static const double cr_agm_tail_bound = FFE_CR_AGM_TAIL_BOUND;
@@ -315,26 +316,35 @@ static dd dd_half(dd x)
 }
 
 /*
- * CR-7: the solid angle of a moderate cone, (1 + A*^2)(1 + B*^2) <= 9, by
- * W-7's AGM (solid_angle.c's omega_agm, operation for operation) in dd, from
+ * CR-7: the solid angle of a cone with (1 + A^2)(1 + B^2) <= 9 * 4^k, k <= 20,
+ * by W-7's AGM (solid_angle.c's omega_agm, operation for operation) in dd, from
  * the tangents' dd values A, B (each within rel of the exact one,
- * relatively). The rounding bound of n steps, (6 n^2 + 50 n + 60) eps +
- * 2^-103 (W-8 (d)'s propagation at eps, with the stopping tests at 2^-106 and
- * 2^-52), plus the data's 2.01 rel (0 <= d log Omega / d log A <= 1).
+ * relatively). The rounding bound of n steps, ((6 n^2 + 50 n + 60) eps +
+ * 2^-103) 2^k (W-8 (d)'s propagation at eps, with the stopping tests at 2^-106
+ * and 2^-52; 2^k for the cancellation in the sum beyond W-7's region), plus the
+ * data's 2.01 rel (0 <= d log Omega / d log A <= 1).
  */
-static void moderate_cone_solid_angle(dd A, dd B, double rel, ffei_cr_values *out)
+static void agm_solid_angle(dd A, dd B, double rel, ffei_cr_values *out)
 {
     if (!(rel < 0x1p-60) || !in_range(A.hi) || !in_range(B.hi)) /* proofs/cr.md CR-7 (as CR-6) */
         return;
-    /* the region of the dd values A, B themselves: the hi parts within 2^-52 and
-     * three roundings, covered by the margin */
-    if (!((1.0 + A.hi * A.hi) * (1.0 + B.hi * B.hi) <= agm_region * stop_strict))
-        return;
+    /* the region of the dd values A, B themselves, (1 + A^2)(1 + B^2) <= 9 * 4^k
+     * for the least k (the hi parts within 2^-52 and three roundings, covered by
+     * the margin): the exact sum is then at least 2/(1 + 3 * 2^k) and the bound
+     * of the operations 2^k times that of k = 0 (CR-7) */
+    double region = (1.0 + A.hi * A.hi) * (1.0 + B.hi * B.hi), region_bound = agm_region * stop_strict;
+    double cancellation = 1.0;
+    for (int k = 0; !(region <= region_bound); ++k) {
+        if (k == FFE_CR_AGM_REGION_STEPS)
+            return;
+        region_bound *= 4.0; /* proofs/cr.md CR-7: the next region, 9 * 4^(k + 1) */
+        cancellation *= 2.0;
+    }
     dd a = dd_sqrt(dd_add_d(dd_mul(A, A), 1.0)), g = dd_sqrt(dd_add_d(dd_mul(B, B), 1.0));
     dd pp = dd_from(1.0), p = dd_from(1.0), q = dd_from(1.0), sum = dd_from(1.0);
     dd ag = dd_mul(a, g);
     int steps = 0;
-    for (int n = 0; n < FFE_AGM_MAX_STEPS; ++n) {
+    for (int n = 0; n < FFE_CR_AGM_MAX_STEPS; ++n) {
         dd dif = dd_sub(pp, ag), tot = dd_add(pp, ag);
         if (!dd_in_range_or_zero(dif))
             return;
@@ -367,7 +377,7 @@ static void moderate_cone_solid_angle(dd A, dd B, double rel, ffei_cr_values *ou
     dd pi = {FFE_PI, FFE_PI_LO};
     dd om = dd_div(dd_mul(dd_mul(dd_mul(pi, A), B), sum), m);
     double ops = (FFE_AGM_ERROR_QUADRATIC * (double)steps * steps + FFE_AGM_ERROR_LINEAR * (double)steps +
-                  FFE_AGM_ERROR_BASE) * dd_op_error + FFE_CR_AGM_ERROR_TAIL;
+                  FFE_AGM_ERROR_BASE) * dd_op_error * cancellation + FFE_CR_AGM_ERROR_TAIL * cancellation;
     /* the data (2.01 rel) and the operations, their product absorbed by the inflation */
     double rad = (ops + 2.01 * rel) * (1.0 + 0x1p-40) * radius_inflation; /* proofs/cr.md CR-7 */
     if (rounds_to_hi(om, rad * dd_abs_up(om))) {
@@ -595,7 +605,7 @@ void CR_STAGE_ENTRY(const double center[3], const double axis_x[3], const double
         return;
     small_cone_solid_angle(tmaj, tmin, rel, out);
     if (!out->solid_angle_decided)
-        moderate_cone_solid_angle(tmaj, tmin, rel, out);
+        agm_solid_angle(tmaj, tmin, rel, out);
 }
 
 #ifndef FFEI_CR_STAGE_FMA_BUILD

@@ -255,7 +255,8 @@ FFEI_HIDDEN ffe_status ffei_front_facing_tol_work(const double center[3], const 
  * method): kind_generic = 1 if the exact kind is proved generic, and
  * tan_*_decided = 1 with tan_* the exact value rounded to nearest where that
  * rounding is proved (CR-1), and the same for the solid angle of small cones
- * (CR-6) and of moderate cones by the AGM (CR-7) when solid_angle is nonzero;
+ * (CR-6) and of the others by the AGM up to (1 + A^2)(1 + B^2) = 9 * 4^20 (CR-7)
+ * when solid_angle is nonzero;
  * 0 leaves the decision to the exact stage.
  * Defined in src/cr_stage.c (used by src/exact/exact.cpp). */
 typedef struct ffei_cr_values {

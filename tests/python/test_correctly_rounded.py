@@ -151,3 +151,26 @@ def test_moderate_cones_by_the_agm():
         total += 1
         decided += got.solid_angle_stage == "double_double"
     assert total >= 80 and decided >= 0.9 * total, (decided, total)
+
+
+def test_large_cones_by_the_agm():
+    """Cones beyond W-7's region, (1 + A^2)(1 + B^2) up to 9 * 4^20, where the
+    sum of the AGM cancels by up to 2^k (CR-7, stage (b)'s bound times 2^k):
+    observers close above the ellipse (and some beyond 9 * 4^20, left to the
+    exact stage). Every solid angle must equal the exact path's, and most of
+    those inside must be decided by stage (b)."""
+    import random
+    rng = random.Random(9)
+    decided = total = 0
+    for _ in range(100):
+        lx = rng.uniform(0.3, 1.5)
+        ly = lx * rng.uniform(0.05, 1.0)
+        height = 10.0 ** rng.uniform(-4, 0)
+        center = (rng.uniform(-0.5, 0.5) * lx, rng.uniform(-0.5, 0.5) * ly, rng.choice((1.0, -1.0)) * height)
+        ref = exact.front_facing(center, EX, EY, lx, ly)
+        region = (1 + ref.tan_major ** 2) * (1 + ref.tan_minor ** 2)
+        got = check_against_exact((center, EX, EY, lx, ly))
+        if 9 < region < 9 * 4.0 ** 20 * 0.99:  # beyond: the exact stage
+            total += 1
+            decided += got.solid_angle_stage == "double_double"
+    assert total >= 60 and decided >= 0.9 * total, (decided, total)
