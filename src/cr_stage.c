@@ -28,11 +28,6 @@
 #include "dd.h"
 #include "internal.h"
 
-#ifdef FFEI_CR_STAGE_FMA_BUILD
-#define CR_STAGE_ENTRY ffei_cr_tangents_dd_fma
-#else
-#define CR_STAGE_ENTRY ffei_cr_tangents_dd_portable
-#endif
 
 /* proofs/cr.md CR-2: the relative error of one double-double operation (src/dd.h). */
 static const double dd_op_error = FFE_DD_OP_ERROR;
@@ -386,9 +381,8 @@ static void agm_solid_angle(dd A, dd B, double rel, ffei_cr_values *out)
     }
 }
 
-void CR_STAGE_ENTRY(const double center[3], const double axis_x[3], const double axis_y[3],
-                    double len_x, double len_y, double tan_major, double tan_minor, int solid_angle,
-                    ffei_cr_values *out)
+static void cr_stage(const double center[3], const double axis_x[3], const double axis_y[3], double len_x,
+                     double len_y, double tan_major, double tan_minor, int solid_angle, ffei_cr_values *out)
 {
     out->kind_generic = 0;
     out->tan_major_decided = out->tan_minor_decided = out->solid_angle_decided = 0;
@@ -608,7 +602,21 @@ void CR_STAGE_ENTRY(const double center[3], const double axis_x[3], const double
         agm_solid_angle(tmaj, tmin, rel, out);
 }
 
-#ifndef FFEI_CR_STAGE_FMA_BUILD
+#ifdef FFEI_CR_STAGE_FMA_BUILD
+void ffei_cr_tangents_dd_fma(const double center[3], const double axis_x[3], const double axis_y[3],
+                             double len_x, double len_y, double tan_major, double tan_minor, int solid_angle,
+                             ffei_cr_values *out)
+{
+    cr_stage(center, axis_x, axis_y, len_x, len_y, tan_major, tan_minor, solid_angle, out);
+}
+#else
+void ffei_cr_tangents_dd_portable(const double center[3], const double axis_x[3], const double axis_y[3],
+                                  double len_x, double len_y, double tan_major, double tan_minor,
+                                  int solid_angle, ffei_cr_values *out)
+{
+    cr_stage(center, axis_x, axis_y, len_x, len_y, tan_major, tan_minor, solid_angle, out);
+}
+
 int ffei_cr_fma_available(void)
 {
 #ifdef FFEI_CR_HAVE_FMA_BUILD

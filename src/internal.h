@@ -277,12 +277,12 @@ FFEI_HIDDEN void ffei_cr_tangents_dd(const double center[3], const double axis_x
 FFEI_HIDDEN void ffei_cr_tangents_dd_fma(const double center[3], const double axis_x[3],
                                          const double axis_y[3], double len_x, double len_y,
                                          double tan_major, double tan_minor, int solid_angle,
-                                     ffei_cr_values *out);
+                                         ffei_cr_values *out);
 #endif
 FFEI_HIDDEN void ffei_cr_tangents_dd_portable(const double center[3], const double axis_x[3],
                                               const double axis_y[3], double len_x, double len_y,
                                               double tan_major, double tan_minor, int solid_angle,
-                                     ffei_cr_values *out);
+                                              ffei_cr_values *out);
 FFEI_HIDDEN int ffei_cr_fma_available(void);
 /* The batch entry (src/batch.c, src/batch_simd.c). */
 
