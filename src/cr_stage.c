@@ -27,6 +27,7 @@
 #include <math.h>
 #include "dd.h"
 #include "internal.h"
+#include "vec3.h"
 
 
 /* proofs/cr.md CR-2: the relative error of one double-double operation (src/dd.h). */
@@ -247,6 +248,24 @@ static dd test_point(dd mu, double delta, int side)
     return side > 0 ? dd_add(mu, step) : dd_sub(mu, step);
 }
 
+/* The neighbours of a positive finite double below DBL_MAX, from its bits:
+ * nextafter(v, INFINITY) and nextafter(v, 0), without the call into libm. */
+static double next_up(double v)
+{
+    union { unsigned long long u; double d; } b;
+    b.d = v;
+    b.u += 1;
+    return b.d;
+}
+
+static double next_down(double v)
+{
+    union { unsigned long long u; double d; } b;
+    b.d = v;
+    b.u -= 1;
+    return b.d;
+}
+
 /*
  * CR-1 for a dd ball: the exact value within rad of v (normalized, v.hi
  * positive and normal) rounds to v.hi when v.lo + rad is below half the gap
@@ -258,8 +277,8 @@ static int rounds_to_hi(dd v, double rad)
 {
     if (!(v.hi > 0.0) || !in_range(v.hi) || !(rad >= 0.0) || !(rad < INFINITY))
         return 0;
-    double up_half = 0.5 * (nextafter(v.hi, INFINITY) - v.hi);
-    double down_half = 0.5 * (v.hi - nextafter(v.hi, 0.0));
+    double up_half = 0.5 * (next_up(v.hi) - v.hi);
+    double down_half = 0.5 * (v.hi - next_down(v.hi));
     double r = rad * (1.0 + 0x1p-50); /* proofs/cr.md CR-1: the margin for the two additions below */
     return v.lo + r < up_half * (1.0 - 0x1p-50) && r - v.lo < down_half * (1.0 - 0x1p-50);
 }
@@ -394,16 +413,16 @@ static void cr_stage(const double center[3], const double axis_x[3], const doubl
      * inputs as given, the coordinates of the center scaled by a power of two
      * (exact: every scaled value is checked to stay normal below) */
     ffei_principal_frame fr = ffei_principal_frame_of(axis_x, axis_y, len_x, len_y);
-    double m = fmax(fmax(fabs(center[0]), fabs(center[1])), fmax(fabs(center[2]), fr.l1));
+    double m = vec3_max2(vec3_max_abs(center), fr.l1); /* the inputs are finite (checked): fmax's value */
     int e;
     frexp(m, &e);
     double c[3];
     for (int i = 0; i < 3; ++i) {
-        c[i] = ldexp(center[i], -e);
+        c[i] = scale1(center[i], -e); /* ldexp's value, by an exact power of two where it can */
         if (c[i] != 0.0 && !in_range(c[i]))
             return;
     }
-    double l1 = ldexp(fr.l1, -e), l2 = ldexp(fr.l2, -e);
+    double l1 = scale1(fr.l1, -e), l2 = scale1(fr.l2, -e);
     if (!in_range(l2) || !in_range(l1))
         return;
     dd_ball coord[3];
