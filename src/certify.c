@@ -91,6 +91,15 @@ typedef ffei_secular_data secular_data;
  * operations, each within u; proofs/certify.md, C-3). */
 static const double radius_inflation = FFE_RADIUS_INFLATION;
 
+/* The radius of f(mu) = 1 - sum t_i from the terms' radius rad: plus the two
+ * roundings of t_i (2.01 u |t_i|), the summation and the final subtraction
+ * (3 u (1 + sum |t_i|)), inflated (proofs/certify.md, C-3). */
+static double evaluation_radius(double rad, double abs_sum)
+{
+    return (rad + FFE_UNIT_ROUNDOFF * (FFE_CERTIFY_TERM_ROUNDINGS * abs_sum + FFE_CERTIFY_SUM_ROUNDINGS))
+           * radius_inflation;
+}
+
 /*
  * Is N(mu), the number of exact eigenvalues of P below mu, <= bound (at_most
  * = 1) or >= bound (at_most = 0)? Returns 1 if proved, 0 if not (C-1: N(mu) is
@@ -133,10 +142,7 @@ static int count_test(const secular_data *s, double mu, int bound, int at_most)
         abs_sum += fabs(t);
     }
     double f = 1.0 - sum;
-    /* the two roundings of t_i (2.01 u |t_i|), the summation and the final
-     * subtraction (3 u (1 + sum |t_i|)) */
-    rad = (rad + FFE_UNIT_ROUNDOFF * (FFE_CERTIFY_TERM_ROUNDINGS * abs_sum + FFE_CERTIFY_SUM_ROUNDINGS))
-          * radius_inflation;
+    rad = evaluation_radius(rad, abs_sum);
     if (!(rad < INFINITY) || !(f == f))
         return 0;
     if (at_most)
@@ -203,8 +209,7 @@ static int inside_sign(const secular_data *s, double mu, int which, int positive
     }
     /* the pole signs are now proved (rel_den < 1/2 < 1): mu is between the root's poles */
     double f = 1.0 - sum;
-    rad = (rad + FFE_UNIT_ROUNDOFF * (FFE_CERTIFY_TERM_ROUNDINGS * abs_sum + FFE_CERTIFY_SUM_ROUNDINGS))
-          * radius_inflation;
+    rad = evaluation_radius(rad, abs_sum);
     if (!(rad < INFINITY) || !(f == f))
         return 0;
     return positive ? f > rad : f < -rad;
