@@ -421,7 +421,9 @@ def run_sampling(all_sweeps):
     lines = ["## Sampling along the sweeps", "",
              "`ffe.sample` on every sweep point (an 8 x 8 grid of stratum centers and four "
              "points 2^-40 from the square's edges): points sampled (the others have no solid "
-             "angle: `edge_on`, `segment`, `point`, refused as documented), samples not finite, "
+             "angle: `edge_on`, `segment`, `point`; \"refused\" counts the cones the sampler refuses "
+             "with `FFE_ERR_BAD_CONE`, their tangents outside its documented range 2^-960 .. 2^250), "
+             "samples not finite, "
              "the worst round trip |inverse(sample(u)) - u1| in units of 2^-53, in the cone's own frame "
              "(u1 within 1e-3 of 0 or 1 left out: the edge slabs' width is ill-conditioned there), "
              "the worst |norm - 1| of a world-frame sample, and the worst sqrt((x/lx)^2 + (y/ly)^2) - 1 "
