@@ -276,7 +276,6 @@ typedef struct ffe_sampler {
     double alpha, beta;   /* 1 + a^2, 1 + b^2 (strip map) */
     double rj_center;     /* R_J(0, alpha, beta, 1): half the cone's measure is (2/3) a b rj_center */
     double rj_center_error; /* the written relative rounding bound of rj_center (W-8) */
-    double edge_angle;    /* atan(a): the slab angle of the cone's edge (strip map) */
     double cap_height;    /* circular: 1 - 1/sqrt(1 + a^2), written cancellation-free (SA-8) */
     /* strip map, the start of the iteration (SA-10; not part of any bound):
      * the cosine series of the slab measure in 2 chi, its sine coefficients */

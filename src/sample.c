@@ -64,12 +64,14 @@ static double rj_error(int steps)
 }
 
 /* The slab measure's density in chi (SA-10), up to the factor 3/R_J(0, alpha, beta, 1):
- * f = cos^2 chi / ((1 + a^2 sin^2 chi) sqrt(1 + a^2 sin^2 chi + b^2 cos^2 chi)), from
- * sin^2 chi and cos^2 chi. */
-static double slab_density(double a2, double b2, double sin2, double cos2)
+ * f = cos^2 chi / (e sqrt(g)), e = 1 + a^2 sin^2 chi, g = e + b^2 cos^2 chi, from
+ * sin^2 chi and cos^2 chi; e and g in *e_out, *g_out (for f'/f). */
+static double slab_density(double a2, double b2, double sin2, double cos2, double *e_out, double *g_out)
 {
-    double e = 1.0 + a2 * sin2;
-    return cos2 / (e * sqrt(e + b2 * cos2));
+    double e = 1.0 + a2 * sin2, g = e + b2 * cos2;
+    *e_out = e;
+    *g_out = g;
+    return cos2 / (e * sqrt(g));
 }
 
 typedef char series_size_matches[sizeof(((ffe_sampler *)0)->series) == (FFE_SAMPLE_SERIES_MAX_TERMS + 1) * sizeof(double) ? 1 : -1];
@@ -101,7 +103,8 @@ static void series_init(ffe_sampler *t)
     double f[FFE_SAMPLE_SERIES_MAX_TERMS + 1];
     for (int j = 0; j <= n; ++j) {
         double ct = j < n ? cosines[j] : -1.0; /* cos(theta_j), theta = 2 chi */
-        f[j] = slab_density(a2, b2, 0.5 * (1.0 - ct), fmax(0.5 * (1.0 + ct), 0.0));
+        double e, g;
+        f[j] = slab_density(a2, b2, 0.5 * (1.0 - ct), fmax(0.5 * (1.0 + ct), 0.0), &e, &g);
     }
     f[0] *= 0.5;
     f[n] *= 0.5;
@@ -154,7 +157,7 @@ ffe_status ffe_sampler_init(const ffe_cone *cone, ffe_sampler *sampler)
     }
     t.tan_major = a;
     t.tan_minor = b;
-    t.alpha = t.beta = t.rj_center = t.rj_center_error = t.edge_angle = t.cap_height = 0.0;
+    t.alpha = t.beta = t.rj_center = t.rj_center_error = t.cap_height = 0.0;
     t.series_terms = 0;
     t.series_scale = 0.0;
     for (int k = 0; k <= FFE_SAMPLE_SERIES_MAX_TERMS; ++k)
@@ -175,7 +178,6 @@ ffe_status ffe_sampler_init(const ffe_cone *cone, ffe_sampler *sampler)
             int steps;
             t.rj_center = ffei_carlson_rj(0.0, t.alpha, t.beta, 1.0, (a * a) * (b * b), &steps);
             t.rj_center_error = rj_error(steps);
-            t.edge_angle = atan(a);
             series_init(&t);
         }
     } else {
@@ -204,14 +206,23 @@ static double strip_tail(const ffe_sampler *s, double X, int *steps)
     return rj / s->rj_center;
 }
 
+/* cos^2 chi = (1 - sigma)(1 + sigma) at X = a sigma, sigma clamped to at most 1
+ * (SA-2: no cancellation near the edge); sigma in *sigma. */
+static double strip_cos2_chi(const ffe_sampler *s, double X, double *sigma)
+{
+    double r = X / s->tan_major;
+    r = r < 1.0 ? r : 1.0;
+    *sigma = r;
+    return (1.0 - r) * (1.0 + r);
+}
+
 /* The slab geometry at X = tan(xi) >= 0, cos(xi) = cx: q = Y cos(xi) with Y =
  * b cos(chi), cos(chi) = sqrt(1 - (X/a)^2), so that sin(gamma_Y) = q/sqrt(1 + q^2)
  * (SA-2); *cos_chi is cos(chi). */
 static double strip_q(const ffe_sampler *s, double X, double cx, double *cos_chi)
 {
-    double sigma = X / s->tan_major;
-    sigma = sigma < 1.0 ? sigma : 1.0;
-    *cos_chi = sqrt((1.0 - sigma) * (1.0 + sigma));
+    double sigma;
+    *cos_chi = sqrt(strip_cos2_chi(s, X, &sigma));
     return s->tan_minor * *cos_chi * cx;
 }
 
@@ -221,18 +232,16 @@ static double strip_q(const ffe_sampler *s, double X, double cx, double *cos_chi
  * (SA-5, sympy in proofs/check.py). */
 static double strip_slope(const ffe_sampler *s, double X, double *curvature)
 {
-    double a = s->tan_major, b = s->tan_minor;
-    double sigma = X / a;
-    sigma = sigma < 1.0 ? sigma : 1.0;
-    double cos2_chi = (1.0 - sigma) * (1.0 + sigma);
+    double a = s->tan_major, b = s->tan_minor, sigma;
+    double cos2_chi = strip_cos2_chi(s, X, &sigma);
     double e = 1.0 + X * X, g = e + (b * b) * cos2_chi, r = b / a;
     *curvature = -(sigma / a) / cos2_chi - 2.0 * X / e - X * ((1.0 - r) * (1.0 + r)) / g; /* X/a^2 as sigma/a: no underflow */
     return 3.0 * sqrt(cos2_chi) / (a * s->rj_center * e * sqrt(g));
 }
 
-/* The start X for T = w from the series of SA-10: Newton's iteration on the
- * series' tail in chi, from below the root (T is convex and decreasing in
- * chi: the iteration is monotone after its first step), from the tangent at
+/* The start X for T = w from the series of SA-10: Halley's iteration (Newton's
+ * where Halley's denominator is below 1/2) on the series' tail in chi, from
+ * below the root (T is convex and decreasing in chi), from the tangent at
  * the center (w > 0.3) or the edge's cubic T = 2 eps^3/(3 A_0 pi alpha^(3/2)),
  * eps = pi/2 - chi (w <= 0.3); X = a sin chi. Without a series (a large), the
  * lune's law sin xi = sqrt 2 sin((1 - w) pi/4) of SA-9. Only a start: the
@@ -263,8 +272,8 @@ static double strip_start(const ffe_sampler *s, double w)
             b1 = bk;
         }
         double T = (coef[0] * (FFE_PI - 2.0 * chi) - b1 * s2t) * scale;
-        double cs2 = cs * cs, e = 1.0 + a2 * (sn * sn), g = e + b2 * cs2, root_g = sqrt(g);
-        double f = cs2 / (e * root_g); /* slab_density */
+        double cs2 = cs * cs, e, g;
+        double f = slab_density(a2, b2, sn * sn, cs2, &e, &g);
         if (!(f > 0.0))
             return a * sn;
         /* Halley's step: f'/f = -sin chi (2/cos chi + cos chi (2 a^2/e + (a^2 - b^2)/g)) (SA-10) */
