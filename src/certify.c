@@ -162,22 +162,6 @@ static const double bracket_widths[] = {0x1p-46, 0x1p-43, 0x1p-40, 0x1p-34, 0x1p
 /* Enclosures of lambda1 and lambda2 at relative width delta around the
  * candidates; 1 if all four count tests are proved. lambda3 is not needed:
  * S-3 gives the tangents from lambda1, lambda2 and z alone (C-4). */
-int ffei_enclose_eigenvalue(const secular_data *s, double candidate, int which, double delta,
-                            double *lo, double *hi, unsigned *work)
-{
-    double a = candidate * (1.0 - delta), b = candidate * (1.0 + delta);
-    /* ascending order lambda3 <= lambda2 <= lambda1: lambda_k in [a, b) iff
-     * N(a) <= k - 1 and N(b) >= k (k = 2 for lambda2, 3 for lambda1) */
-    int k = which == 0 ? 3 : 2;
-    int ok = count_test(s, a, k - 1, 1);
-    if (work)
-        *work += ok ? 2u : 1u;
-    if (!ok || !count_test(s, b, k, 0))
-        return 0;
-    *lo = a;
-    *hi = b;
-    return 1;
-}
 
 /* The tolerance mode's count test for a test point mu strictly inside the
  * pole interval of root which (0: (alpha2, alpha1), 1: (0, alpha2)), where
@@ -222,21 +206,37 @@ static int count_inside(const secular_data *s, double mu, int which, int bound, 
     return r >= 0 ? r : count_test(s, mu, bound, at_most);
 }
 
-int ffei_enclose_eigenvalue_inside(const secular_data *s, double candidate, int which,
-                                   double delta, double *lo, double *hi, unsigned *work)
+/* C-2's enclosure of the eigenvalue which (0: lambda1, 1: lambda2) in
+ * [candidate (1 - delta), candidate (1 + delta)): in ascending order lambda3 <=
+ * lambda2 <= lambda1, lambda_k in [a, b) iff N(a) <= k - 1 and N(b) >= k (k = 2
+ * for lambda2, 3 for lambda1), each count by count_test or, inside (C-12), by
+ * count_inside (at a point in the root's pole interval, count k - 1, iff
+ * f(a) > 0 and f(b) < 0). */
+static int enclose(const secular_data *s, double candidate, int which, double delta, int inside,
+                   double *lo, double *hi, unsigned *work)
 {
     double a = candidate * (1.0 - delta), b = candidate * (1.0 + delta);
-    /* lambda_k in [a, b) iff N(a) <= k - 1 and N(b) >= k; at a point in the
-     * root's pole interval (count k - 1) iff f(a) > 0, f(b) < 0 (C-1) */
     int k = which == 0 ? 3 : 2;
-    int ok = count_inside(s, a, which, k - 1, 1);
+    int ok = inside ? count_inside(s, a, which, k - 1, 1) : count_test(s, a, k - 1, 1);
     if (work)
         *work += ok ? 2u : 1u;
-    if (!ok || !count_inside(s, b, which, k, 0))
+    if (!ok || !(inside ? count_inside(s, b, which, k, 0) : count_test(s, b, k, 0)))
         return 0;
     *lo = a;
     *hi = b;
     return 1;
+}
+
+int ffei_enclose_eigenvalue(const secular_data *s, double candidate, int which, double delta,
+                            double *lo, double *hi, unsigned *work)
+{
+    return enclose(s, candidate, which, delta, 0, lo, hi, work);
+}
+
+int ffei_enclose_eigenvalue_inside(const secular_data *s, double candidate, int which,
+                                   double delta, double *lo, double *hi, unsigned *work)
+{
+    return enclose(s, candidate, which, delta, 1, lo, hi, work);
 }
 
 static int enclose_eigenvalues(const secular_data *s, const double candidate[2], double delta,
