@@ -650,7 +650,7 @@ void ffei_cr_tangents_dd(const double center[3], const double axis_x[3], const d
                          ffei_cr_values *out)
 {
 #ifdef FFEI_CR_HAVE_FMA_BUILD
-    if (__builtin_cpu_supports("fma")) {
+    if (ffei_cr_fma_available()) {
         ffei_cr_tangents_dd_fma(center, axis_x, axis_y, len_x, len_y, tan_major, tan_minor, solid_angle, out);
         return;
     }
