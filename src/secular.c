@@ -256,6 +256,7 @@ typedef struct secular_iteration {
     int lo, hi, far, origin, done, steps;
     double gap, pole[3], tau, lower, upper;
     double k_lo, k_hi; /* the pole ratios of the far term's expansion (S-5a) */
+    double unrefined; /* s = |tau| of the start before its refinement (S-5a) */
 } secular_iteration;
 
 /*
@@ -328,6 +329,7 @@ static void secular_start(const pole_table *pt, const double w[3], int lo, int h
     double u_lo = it->pole[lo] - tau0, u_hi = it->pole[hi] - tau0;
     double r_far = 1.0 / (it->pole[far] - tau0);
     double beta_lo, beta_hi, m_lo, m_hi;
+    it->unrefined = s;
     if (far_expansion(it, w[far], u_lo, u_hi, r_far, &beta_lo, &beta_hi, &m_lo, &m_hi)) {
         double c1 = 1.0 - (w[far] * r_far) * ((1.0 - m_lo) - m_hi);
         s = origin == lo ? two_pole_model_root(c1, w[lo] + beta_lo, w[hi] + beta_hi, gap)
@@ -1230,11 +1232,34 @@ static void solve_deflation_y(const ffei_local_problem *p, const double w[3], ff
     }
 }
 
+/* Whether an iterate mu reached by a correction c of the cubic model (S-5a)
+ * is worth an enclosure test at half-width delta: |c|^3 <= FFE_TOL_CHECK_RATIO
+ * delta |mu|^3, since the model's error after the correction is about
+ * |c|^3 / mu^2 (tuning, C-7: a failed test only costs time). */
+static int near_enough(double c, double mu, double delta)
+{
+    double ac = fabs(c), am = fabs(mu);
+    return (ac * ac) * ac <= FFE_TOL_CHECK_RATIO * delta * ((am * am) * am);
+}
+
+/* One enclosure test of root which at the iterate mu (C-7): at most two per
+ * root (the caller tries the final root at wider widths), so the failures
+ * cost at most two evaluations; if proved, the root stops there. */
+static void test_enclosure(const ffei_local_problem *p, const ffei_secular_data *s, double mu,
+                           int which, secular_iteration *it, ffei_local_cone *out)
+{
+    out->enclosed[which] -= 1;
+    if (ffei_enclose_eigenvalue_inside(s, mu, which, p->tol_delta, &out->lambda_lo[which],
+                                       &out->lambda_hi[which], &out->work)) {
+        out->enclosed[which] = 1;
+        out->shortcut |= !it->done; /* stopped before the default rule would have */
+        it->done = 1;
+    }
+}
+
 /* One root's step in the tolerance mode (proofs/certify.md, C-7): the
- * iteration's own step, then, once its correction c satisfies c^2 <=
- * FFE_TOL_CHECK_RATIO delta mu^2 (the iteration converges at least
- * quadratically: such an iterate is normally within delta of the root
- * already) or the default
+ * iteration's own step, then, once its correction is near_enough (such an
+ * iterate is normally within delta of the root already) or the default
  * rule stops the root, the proved enclosure of the new iterate at relative
  * half-width delta (C-2). If it holds, the root is done there (enclosed[which]
  * = 1); a root is tested at most twice (enclosed[which] = -1, -2 after one,
@@ -1251,18 +1276,20 @@ static void step_to_enclosure(const ffei_local_problem *p, const ffei_secular_da
     if (out->enclosed[which] <= -2)
         return;
     double mu = pole_value[it->origin] + it->tau, c = it->tau - before;
-    int ready = it->done || c * c <= FFE_TOL_CHECK_RATIO * p->tol_delta * (mu * mu);
-    if (!ready)
-        return;
-    /* at most two tests per root (the caller tries the final root at wider
-     * widths), so the failures cost at most two evaluations */
-    out->enclosed[which] -= 1;
-    if (ffei_enclose_eigenvalue_inside(s, mu, which, p->tol_delta, &out->lambda_lo[which],
-                                       &out->lambda_hi[which], &out->work)) {
-        out->enclosed[which] = 1;
-        out->shortcut |= !it->done; /* stopped before the default rule would have */
-        it->done = 1;
-    }
+    if (it->done || near_enough(c, mu, p->tol_delta))
+        test_enclosure(p, s, mu, which, it, out);
+}
+
+/* The refined start tested before any step (C-7) where the refinement's move
+ * (S-5a: a step of the cubic model from the first start; 0 where far_expansion
+ * declined it) is near_enough. */
+static void start_to_enclosure(const ffei_local_problem *p, const ffei_secular_data *s,
+                               const double pole_value[3], int which, secular_iteration *it,
+                               ffei_local_cone *out)
+{
+    double mu = pole_value[it->origin] + it->tau;
+    if (near_enough(fabs(it->tau) - it->unrefined, mu, p->tol_delta))
+        test_enclosure(p, s, mu, which, it, out);
 }
 
 /* The tolerance mode of solve_generic (C-7): the two iterations in lockstep,
@@ -1281,6 +1308,10 @@ static void iterate_to_enclosure(const ffei_local_problem *p, const double pole_
         out->enclosed[1] = ffei_enclose_eigenvalue(&s, mu2, 1, p->tol_delta, &out->lambda_lo[1],
                                                    &out->lambda_hi[1], &out->work) ? 1 : -2;
     }
+    if (!i1->done)
+        start_to_enclosure(p, &s, pole_value, 0, i1, out);
+    if (!i2->done)
+        start_to_enclosure(p, &s, pole_value, 1, i2, out);
     while (!i1->done || !i2->done) {
         if (!i1->done)
             step_to_enclosure(p, &s, pole_value, 0, i1, out);
