@@ -93,11 +93,11 @@ build/libffe_exact.so: build/libffe_exact.so.$(VERSION)
 PC_SED = sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@LIBDIR@|$(LIBDIR)|g' \
 	     -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|g' -e 's|@VERSION@|$(VERSION)|g'
 
-build/obj/%.o: src/%.c src/internal.h src/ffe_constants.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h include/ffe.h
+build/obj/%.o: src/%.c src/internal.h src/ffe_constants.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h src/sample_lanes.h include/ffe.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $(FFE_CFLAGS) -c $< -o $@
 
-build/pic/%.o: src/%.c src/internal.h src/ffe_constants.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h include/ffe.h
+build/pic/%.o: src/%.c src/internal.h src/ffe_constants.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h src/sample_lanes.h include/ffe.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $(FFE_CFLAGS) -fPIC -c $< -o $@
 
@@ -117,7 +117,7 @@ build/ffe.pc: ffe.pc.in Makefile
 
 # The cffi extension (API mode) is compiled from the same sources.
 python: setup python/ffe/.built $(EXACT_PY)
-python/ffe/.built: .venv/.requirements-installed $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h include/ffe.h python/ffe/_build_cffi.py
+python/ffe/.built: .venv/.requirements-installed $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h src/sample_lanes.h include/ffe.h python/ffe/_build_cffi.py
 	$(PYTHON) python/ffe/_build_cffi.py
 	@touch $@
 python/ffe/.built-exact: .venv/.requirements-installed build/libffe_exact.so include/ffe_exact.h include/ffe.h python/ffe/_build_exact_cffi.py
@@ -202,7 +202,7 @@ clean:
 # writes build/bench/results.{json,md} and build/bench/pareto.png.
 BENCH_N ?= 100000
 BENCH_REPS ?= 7
-build/bench/bench_ffe: bench/bench.c bench/scenes.h bench/baselines.c bench/baselines.h tests/random_frame.h $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h include/ffe.h build/libffe_exact.so
+build/bench/bench_ffe: bench/bench.c bench/scenes.h bench/baselines.c bench/baselines.h tests/random_frame.h $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h src/sample_lanes.h include/ffe.h build/libffe_exact.so
 	@mkdir -p build/bench
 	bash scripts/setup-bench.sh
 	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Isrc -Itests -Ibench bench/bench.c bench/baselines.c $(SRC) \
@@ -287,12 +287,12 @@ bench-quick: setup build/bench/bench_ffe
 
 # The C tests against an AddressSanitizer + UndefinedBehaviorSanitizer build
 # of the library sources (part of `make test`).
-build/test_ffe_sanitized: tests/test_ffe.c tests/same_cone.h $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h include/ffe.h
+build/test_ffe_sanitized: tests/test_ffe.c tests/same_cone.h $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h src/sample_lanes.h include/ffe.h
 	@mkdir -p build
 	$(CC) -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer \
 	    $(FFE_CFLAGS) -Isrc -Itests tests/test_ffe.c $(SRC) -lm -pthread -o $@
 
-build/test_batch_simd_sanitized: tests/test_batch_simd.c tests/random_frame.h $(SRC) src/internal.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h include/ffe.h
+build/test_batch_simd_sanitized: tests/test_batch_simd.c tests/random_frame.h $(SRC) src/internal.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h src/sample_lanes.h include/ffe.h
 	@mkdir -p build
 	$(CC) -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer \
 	    $(FFE_CFLAGS) -Isrc -Itests tests/test_batch_simd.c $(SRC) -lm -pthread -o $@
@@ -304,7 +304,7 @@ sanitize: build/test_ffe_sanitized build/test_batch_simd_sanitized sanitize-pyth
 # The pytest suite against the extension built with ASan + UBSan (the Python
 # interpreter itself is not instrumented: the ASan runtime is preloaded, leak
 # detection is off because CPython keeps its objects alive at exit).
-build/asan-python/ffe/.built: .venv/.requirements-installed python/ffe/.built-exact $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h include/ffe.h python/ffe/_build_cffi.py python/ffe/*.py
+build/asan-python/ffe/.built: .venv/.requirements-installed python/ffe/.built-exact $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h src/sample_lanes.h include/ffe.h python/ffe/_build_cffi.py python/ffe/*.py
 	$(PYTHON) python/ffe/_build_cffi.py --sanitize --outdir build/asan-python
 	@touch $@
 
@@ -319,7 +319,7 @@ sanitize-python: build/asan-python/ffe/.built
 # libFuzzer harness (clang from Debian) over every public entry; a bounded
 # run, FUZZ_SECONDS (default 60). Findings become regression tests.
 FUZZ_SECONDS ?= 60
-build/fuzz_ffe: tests/fuzz/fuzz_ffe.c tests/same_cone.h $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h include/ffe.h
+build/fuzz_ffe: tests/fuzz/fuzz_ffe.c tests/same_cone.h $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h src/sample_lanes.h include/ffe.h
 	@mkdir -p build
 	bash scripts/setup-fuzz.sh
 	clang -g -O1 -std=c99 -ffp-contract=off -fsanitize=fuzzer,address,undefined \
@@ -327,7 +327,7 @@ build/fuzz_ffe: tests/fuzz/fuzz_ffe.c tests/same_cone.h $(SRC) src/internal.h sr
 
 # The exact path has its own target: under the sanitizers it runs about 20
 # inputs per second (CGAL and GMP arithmetic), far too slow to share the main one.
-build/fuzz_exact: tests/fuzz/fuzz_ffe.c $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h include/ffe.h src/exact/exact.cpp include/ffe_exact.h
+build/fuzz_exact: tests/fuzz/fuzz_ffe.c $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h src/sample_lanes.h include/ffe.h src/exact/exact.cpp include/ffe_exact.h
 	@mkdir -p build/fuzzobj
 	bash scripts/setup-fuzz.sh
 	bash scripts/setup-exact.sh
@@ -349,7 +349,7 @@ fuzz-exact: build/fuzz_exact
 	  || { tail -n 40 build/fuzz-exact.log; echo "fuzz-exact: FAILED, the input is in build/exact-crash-*"; exit 1; }
 	@grep -E '^(stat::number_of_executed_units|Done)' build/fuzz-exact.log; grep -E ' DONE ' build/fuzz-exact.log | tail -n 1
 
-build/fuzz_replay: tests/fuzz/replay.c tests/fuzz/fuzz_ffe.c tests/same_cone.h $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h include/ffe.h
+build/fuzz_replay: tests/fuzz/replay.c tests/fuzz/fuzz_ffe.c tests/same_cone.h $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h src/sample_lanes.h include/ffe.h
 	@mkdir -p build
 	$(CC) -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all $(FFE_CFLAGS) -Isrc \
 	    tests/fuzz/replay.c tests/fuzz/fuzz_ffe.c $(SRC) -lm -pthread -o $@
@@ -393,11 +393,11 @@ coverage:
 	  && gcov -n $(notdir $(SRC:.c=.o)) | grep -A1 "^File '../../src" | grep -v "^--"
 
 # Concurrent calls under ThreadSanitizer, compared bit for bit (part of `make test`).
-build/test_threads: tests/test_threads.c tests/random_frame.h $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h include/ffe.h
+build/test_threads: tests/test_threads.c tests/random_frame.h $(SRC) src/internal.h src/ffe_constants.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h src/sample_lanes.h include/ffe.h
 	@mkdir -p build
 	$(CC) -O1 -g -fsanitize=thread $(FFE_CFLAGS) -Isrc -Itests tests/test_threads.c $(SRC) -lm -lpthread -o $@
 
-build/test_batch_simd_tsan: tests/test_batch_simd.c tests/random_frame.h $(SRC) src/internal.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h include/ffe.h
+build/test_batch_simd_tsan: tests/test_batch_simd.c tests/random_frame.h $(SRC) src/internal.h src/eft.h src/dd.h src/vec3.h src/batch_lanes.h src/sample_lanes.h include/ffe.h
 	@mkdir -p build
 	$(CC) -O1 -g -fsanitize=thread $(FFE_CFLAGS) -Isrc -Itests tests/test_batch_simd.c $(SRC) -lm -lpthread -o $@
 

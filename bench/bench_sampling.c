@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * The sampling benchmark (issue 21): ns per sample of ffe_sample (set-up and
- * per-sample apart) against uniform-area sampling of the ellipse with the pdf
+ * The sampling benchmark (issue 21): ns per sample of ffe_sample_batch (its
+ * lanes) and of one ffe_sample call per sample (set-up and per-sample apart) against uniform-area sampling of the ellipse with the pdf
  * converted to solid angle and against uniform sampling of the bounding
  * spherical cap (rays that miss count 0), in the same run; and the mean
  * squared error of the Lambertian irradiance estimate of an ellipse light
@@ -97,13 +97,27 @@ static void strata(int k, double *u)
         }
 }
 
-static double est_solid_angle(const scene *s, const ffe_sampler *sm, int n, const double *u, double *dirs)
+/* the irradiance estimate from n directions sampled in solid angle */
+static double solid_angle_estimate(const scene *s, const ffe_sampler *sm, int n, const double *dirs)
 {
-    ffe_sample_batch(sm, (size_t)n, u, dirs);
     double sum = 0.0;
     for (int i = 0; i < n; ++i)
         sum += fmax(0.0, dot(dirs + 3 * i, s->recv));
     return sm->solid_angle * sum / n;
+}
+
+static double est_solid_angle(const scene *s, const ffe_sampler *sm, int n, const double *u, double *dirs)
+{
+    ffe_sample_batch(sm, (size_t)n, u, dirs);
+    return solid_angle_estimate(s, sm, n, dirs);
+}
+
+/* the same estimate with one ffe_sample call per sample (no lanes) */
+static double est_solid_angle_single(const scene *s, const ffe_sampler *sm, int n, const double *u, double *dirs)
+{
+    for (int i = 0; i < n; ++i)
+        ffe_sample(sm, u[2 * i], u[2 * i + 1], dirs + 3 * i);
+    return solid_angle_estimate(s, sm, n, dirs);
 }
 
 static double est_area(const scene *s, int n, const double *u)
@@ -205,6 +219,11 @@ static void timing(FILE *out, const char *what, const scene *s, int n)
             ffe_sampler_init(&cone, &sm);
             t0 = now();
             sink += est_solid_angle(s, &sm, n, u, dirs);
+        } else if (!strcmp(what, "sample_single")) {
+            ffe_front_facing(s->c, s->vx, s->vy, s->lx, s->ly, &cone);
+            ffe_sampler_init(&cone, &sm);
+            t0 = now();
+            sink += est_solid_angle_single(s, &sm, n, u, dirs);
         } else if (!strcmp(what, "area")) {
             sink += est_area(s, n, u);
         } else {
@@ -235,6 +254,7 @@ int main(int argc, char **argv)
     timing(out, "setup", &ts, 20000);
     timing(out, "sampler_init", &ts, 20000);
     timing(out, "solid_angle", &ts, 100000);
+    timing(out, "sample_single", &ts, 100000);
     timing(out, "area", &ts, 100000);
     timing(out, "cap", &ts, 100000);
     static const double dists[] = {1.5, 4.0, 16.0, 100.0};

@@ -36,15 +36,19 @@ def main():
     lines += ["## Time", "", "| what | ns (median of 7) | min | max |", "|---|---|---|---|"]
     labels = {"setup": "set-up: ffe_front_facing + ffe_sampler_init, per cone",
               "sampler_init": "ffe_sampler_init alone, per cone",
-              "solid_angle": "ffe_sample_batch, per sample",
+              "solid_angle": "ffe_sample_batch, per sample (lanes: AVX-512, AVX2 or portable, the best here)",
+              "sample_single": "ffe_sample, one call per sample",
               "area": "area sampling + pdf conversion, per sample (estimate included)",
               "cap": "bounding-cap sampling + ray/ellipse test, per sample (estimate included)"}
     for k, lab in labels.items():
         if k in times:
             lines.append("| %s | %.1f | %.1f | %.1f |" % ((lab,) + times[k]))
     ratio = times["solid_angle"][0] / times["area"][0]
-    lines += ["", "Per sample, ffe_sample / area sampling: **%.1fx** (target <= 4x: %s)."
-              % (ratio, "met" if ratio <= 4 else "NOT met"), ""]
+    single = times["sample_single"][0] / times["area"][0] if "sample_single" in times else float("nan")
+    lines += ["", "Per sample, ffe_sample_batch / area sampling: **%.1fx** (target <= 4x: %s); one ffe_sample "
+              "call per sample / area sampling: %.1fx (%s). The area sampler is the scalar loop a renderer "
+              "writes (not in lanes)."
+              % (ratio, "met" if ratio <= 4 else "NOT met", single, "met" if single <= 4 else "NOT met"), ""]
     lines += ["## Mean squared error of the irradiance estimate (relative RMSE in parentheses)", "",
               "Ellipse light 1 x 0.5 (half-lengths), radiance 1, at the distance on the receiver's normal, "
               "tilted about its major axis (tilt 89 = grazing); k x k jittered strata; reference by the "
@@ -71,7 +75,8 @@ def main():
         lines.append("| %g | %g | %d | %s | %s | %s | %.3g | %s (%d) | %.3g |"
                      % (dist, tilt, n, cell(sa[0]), cell(ar[0]), cell(cp[0]), g, cell(at[0]), int(at[2]), gt))
     lines += ["", "## Against the issue's targets", "",
-              "- per sample <= 4x area sampling: %.1fx, %s" % (ratio, "met" if ratio <= 4 else "NOT met"),
+              "- per sample <= 4x area sampling: batch %.1fx, %s; single call %.1fx, %s"
+              % (ratio, "met" if ratio <= 4 else "NOT met", single, "met" if single <= 4 else "NOT met"),
               "- MSE >= 10x lower than area sampling at tilt >= 80 degrees (equal count): smallest gain %.3gx, %s"
               % (min(grazing_gain), "met" if min(grazing_gain) >= 10 else "NOT met"),
               "- never more than 1.2x higher anywhere (equal count): worst ffe / area %.3g, %s"

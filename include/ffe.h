@@ -275,20 +275,21 @@ typedef struct ffe_sampler {
     double solid_angle;   /* Omega of the map's image: the pdf of a sample is 1/solid_angle */
     double alpha, beta;   /* 1 + a^2, 1 + b^2 (strip map) */
     double rj_center;     /* R_J(0, alpha, beta, 1): half the cone's measure is (2/3) a b rj_center */
-    double rj_center_error; /* the written relative rounding bound of rj_center (W-8) */
+    double rj_center_error; /* the written relative rounding bound of rj_center (W-8, SA-6) */
     double cap_height;    /* circular: 1 - 1/sqrt(1 + a^2), written cancellation-free (SA-8) */
     /* strip map, the start of the iteration (SA-10; not part of any bound):
      * the cosine series of the slab measure in 2 chi, its sine coefficients */
-    int series_terms;     /* n: 0 (no series: a too large), else 2..32 */
+    int series_terms;     /* n: 0 (no series: tan_major above about 4.5), else 2..32 */
     double series_scale;  /* 1/(A_0 pi) */
-    double series[33];    /* series[0] = A_0, series[k] = A_k / k for 1 <= k <= n */
+    double series[33];    /* series[0] = A_0, series[k] = A_k / k for 1 <= k <= n; n = 0: series[0] = atan(b) */
 } ffe_sampler;
 
 /* Validates the cone (FFE_ERR_BAD_CONE, FFE_ERR_ZERO_SOLID_ANGLE,
  * FFE_ERR_NULL_POINTER) and fills the sampler. The frame vectors must be unit
  * and orthogonal within FFE_AXIS_TOLERANCE (as ffe_front_facing returns
- * them). No allocation; about one R_J evaluation, and for the strip map
- * the start's series (SA-10: n + 1 closed-form evaluations, n = 2..32). */
+ * them). No allocation; the solid angle's kernel (rj_center is derived from
+ * it, SA-6), and for the strip map the start's series (SA-10: n + 1
+ * closed-form evaluations, n = 2..32). */
 FFE_API ffe_status ffe_sampler_init(const ffe_cone *cone, ffe_sampler *sampler);
 
 /* The direction (unit 3-vector, world frame) of (u1, u2) in [0,1)^2;
@@ -305,14 +306,19 @@ FFE_API ffe_status ffe_sample_inverse(const ffe_sampler *sampler, const double d
 
 /* n samples of one cone: u holds 2n doubles (u1, u2 of sample i at 2i), dirs
  * receives 3n. Every u is checked first: if one is outside [0,1), returns
- * FFE_ERR_SAMPLE_RANGE and writes nothing. dirs may not overlap u. Each
- * direction is identical, bit for bit, to ffe_sample's. */
+ * FFE_ERR_SAMPLE_RANGE and writes nothing. dirs may not overlap u. The strip
+ * map (kind generic, tan_major <= about 4.5) runs in SIMD lanes (AVX-512, AVX2 or
+ * portable C, chosen at run time), about 3x faster per sample than ffe_sample
+ * with AVX2; each direction is identical, bit for bit, to ffe_sample's. No
+ * allocation, no threads. */
 FFE_API ffe_status ffe_sample_batch(const ffe_sampler *sampler, size_t n, const double *u, double *dirs);
 
 /* n inverses: dirs holds 3n doubles, u receives 2n; item_status[i] is
  * ffe_sample_inverse's status for direction i (u[2i], u[2i+1] are written
  * only for FFE_OK), one bad direction does not affect the others. Returns
- * FFE_OK or FFE_ERR_NULL_POINTER. */
+ * FFE_OK or FFE_ERR_NULL_POINTER. The strip map's common case runs in SIMD
+ * lanes (as ffe_sample_batch); values and statuses are ffe_sample_inverse's,
+ * bit for bit. */
 FFE_API ffe_status ffe_sample_inverse_batch(const ffe_sampler *sampler, size_t n, const double *dirs,
                                             double *u, ffe_status *item_status);
 

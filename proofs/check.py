@@ -1137,16 +1137,39 @@ def carlson_rounding_checks(claim=None):
     check("W-8", "R_J's fifth-order series at max |X| = 2^-10: remainder %s <= Carlson's 3 r^6/(1 - r)^(3/2) = %s "
           "< 2^-58 (300 random deviation vectors, mpmath)" % (mp.nstr(worst_rem, 3), mp.nstr(carlson_bound, 3)),
           worst_rem <= carlson_bound < mp.mpf(2) ** -58, tool="mpmath")
-    u, mul, quo, root, add = U, err_mul, err_quo, err_root, err_add
+    u, mul, quo, add = U, err_mul, err_quo, err_add
     claim = claim or (lambda m: (K["FFE_CARLSON_ERROR_PER_STEP"] * m + K["FFE_CARLSON_ERROR_BASE"]) * u
                       + K["FFE_CARLSON_ERROR_TAIL"])
     m_max = K["FFE_CARLSON_MAX_STEPS"]
-    rc_eval = (1 + u / (1 - u)) * (1 + 2 * u) * (1 + u) - 1        # atan branch; the series' 3u + 2^-53.4 is less
     worst, bounds = F(0), []
-    r_arg = {"x": F(0), "y": add(u, F(0)), "z": add(u, F(0)), "p": F(0)}
-    r_delta = mul(u, u)
-    r_a0 = quo(add(add(r_arg["y"], r_arg["z"]), F(0)), F(0))   # fl(fl(fl(y + z) + 2p)/5)
-    r_a, r_sum = r_a0, F(0)
+    r_arg0 = {"x": F(0), "y": add(u, F(0)), "z": add(u, F(0)), "p": F(0)}
+    r_a0 = quo(add(add(r_arg0["y"], r_arg0["z"]), F(0)), F(0))   # fl(fl(fl(y + z) + 2p)/5)
+    for steps, r_arg, r_a, r_sum in _carlson_steps(r_arg0, r_a0, mul(u, u), m_max):
+        r_inv = quo(F(0), r_a)
+        # (the series and the final products, for a loop that stops after this step:)
+        # the stopping test 4^-m dev <= 2^-10 a on computed values: the exact normalized
+        # deviation is at most r_norm; a0 <= dev (x = 0) and y0, z0, p0 <= 2 dev
+        r_norm = K["FFE_RJ_DEVIATION_BOUND"] * (1 + r_a) / (1 - 2 * (r_a0 + r_arg["y"]) - u)
+        dX = r_norm * ((r_a0 + 2 * add(u, F(0))) * (1 + u) * (1 + r_inv) + u * (1 + r_inv) + r_inv) * 2
+        total = (1 + u) ** 4 * (1 + _carlson_final(r_norm, dX, r_a, r_sum)) - 1  # fl(fl(fl(4/3) A) B) rj
+        bounds.append(total)
+        worst = max(worst, total / claim(steps))
+    check("W-8", "(c) Carlson: the propagated bound for m = 0..%d steps (FFE_CARLSON_MAX_STEPS) lies below "
+          "carlson_error(m) = (%d m + %d) u + %s (m = 0: %.1f u, 10: %.1f u, 50: %.1f u, %d: %.1f u; at most %.3f "
+          "of the code's)" % tuple([m_max, K["FFE_CARLSON_ERROR_PER_STEP"], K["FFE_CARLSON_ERROR_BASE"],
+                                   p2(K["FFE_CARLSON_ERROR_TAIL"])]
+                                  + [float(bounds[min(k, m_max)] / u) for k in (0, 10, 50)]
+                                  + [m_max, float(bounds[-1] / u), float(worst)]), worst <= 1)
+
+
+def _carlson_steps(r_arg, r_a0, r_delta, m_max):
+    """W-8's propagation through Carlson's duplication loop (src/solid_angle.c,
+    ffei_carlson_rj): relative error bounds of every positive quantity, from
+    those of the arguments (r_arg), of a0 and of delta; yields (m, r_arg, r_a,
+    r_sum) after m = 0..m_max steps."""
+    u, mul, quo, root, add = U, err_mul, err_quo, err_root, err_add
+    rc_eval = (1 + u / (1 - u)) * (1 + 2 * u) * (1 + u) - 1        # atan branch; the series' 3u + 2^-53.4 is less
+    r_a, r_sum = r_a0, Fraction(0)
     for steps in range(0, m_max + 1):
         if steps > 0:  # one more duplication step
             rs = {k: root(v) for k, v in r_arg.items()}
@@ -1158,28 +1181,70 @@ def carlson_rounding_checks(claim=None):
             r_sum = add(r_sum, quo(r_rc, r_d))                # sum += fl(scale rc / d), positive terms
             r_arg = {k: add(v, r_lambda) for k, v in r_arg.items()}   # v = fl(v + lambda)/4
             r_a = add(r_a, r_lambda)
+        yield steps, r_arg, r_a, r_sum
+
+
+def _carlson_final(r_norm, dX, r_a, r_sum):
+    """W-8's bound of R_J after the loop stops (both argument sets): the fifth-order
+    series at normalized deviations within r_norm, each computed within dX
+    (absolute), scale series / fl(a sqrt a) + 6 sum, and Carlson's truncation."""
+    u, mul, quo, root, add = U, err_mul, err_quo, err_root, err_add
+    F = Fraction
+    # the series: six additions near 1, its terms below 2^-15 in sum, its gradient below 8 r_norm
+    d_series = 6 * u * (1 + F(1, 2 ** 15)) + 20 * u * F(1, 2 ** 15) + 8 * r_norm * dX
+    r_series = d_series / (1 - F(1, 2 ** 15))
+    r_part1 = quo(r_series, mul(r_a, root(r_a)))          # scale series / fl(a sqrt a)
+    r_part2 = (1 + r_sum) * (1 + u) - 1                   # 6 sum
+    r_rj = add(r_part1, r_part2)
+    trunc = F(3) * r_norm ** 6 / (1 - r_norm) ** 2        # (1 - r)^(3/2) >= (1 - r)^2
+    return (1 + r_rj) * (1 + trunc) - 1
+
+
+def carlson_shifted_rounding_checks(claim=None):
+    """W-8 (c) for the sampler's shifted arguments (proofs/sampling.md SA-6):
+    ffei_carlson_rj(omega, fl(fl(1 + fl(a^2)) + omega), fl(fl(1 + fl(b^2)) +
+    omega), fl(1 + omega), fl(fl(a^2) fl(b^2))) against R_J at omega and the
+    exact shifted arguments, by the same propagation as carlson_rounding_checks
+    (every quantity positive), with x = omega > 0: one more addition in a0, and
+    the normalized deviations bounded without W-8's x = 0 relation a0 <= dev.
+    For the exact algorithm the arguments keep their order x <= p <= z <= y,
+    x_m grows (x_(m+1) - x_m = (lambda_m - 3 x_m)/4 >= 0) and a_m - x_m =
+    4^-m (a0 - x0), so with inv = 4^-m/a_m: x0 inv <= 4^-m <= 1, a0 inv <= 1 +
+    |X| and v0 inv <= 1 + 2 r_norm for every argument v. The bound for m steps
+    must lie below carlson_error(m) for m = 0..FFE_CARLSON_MAX_STEPS (no final
+    products: SA-6 counts the quotient by R_J(0, alpha, beta, 1) in its 16 u).
+    The self-test claims (10 m + 20) u + 2^-58."""
+    F = Fraction
+    u, mul, quo, add = U, err_mul, err_quo, err_add
+    claim = claim or (lambda m: (K["FFE_CARLSON_ERROR_PER_STEP"] * m + K["FFE_CARLSON_ERROR_BASE"]) * u
+                      + K["FFE_CARLSON_ERROR_TAIL"])
+    m_max = K["FFE_CARLSON_MAX_STEPS"]
+    r_alpha = add(u, F(0))                                   # fl(1 + fl(a^2))
+    r_arg0 = {"x": F(0), "y": add(r_alpha, F(0)), "z": add(r_alpha, F(0)), "p": add(F(0), F(0))}
+    # a0 = fl(fl(fl(fl(x + y) + z) + 2 p)/5)
+    r_a0 = quo(add(add(add(r_arg0["x"], r_arg0["y"]), r_arg0["z"]), r_arg0["p"]), F(0))
+    r_max = max(r_arg0.values())
+    worst, bounds = F(0), []
+    for steps, r_arg, r_a, r_sum in _carlson_steps(r_arg0, r_a0, mul(u, u), m_max):
         r_inv = quo(F(0), r_a)
-        # (the series and the final products, for a loop that stops after this step:)
-        # the stopping test 4^-m dev <= 2^-10 a on computed values: the exact normalized
-        # deviation is at most r_norm; a0 <= dev (x = 0) and y0, z0, p0 <= 2 dev
-        r_norm = K["FFE_RJ_DEVIATION_BOUND"] * (1 + r_a) / (1 - 2 * (r_a0 + r_arg["y"]) - u)
-        dX = r_norm * ((r_a0 + 2 * add(u, F(0))) * (1 + u) * (1 + r_inv) + u * (1 + r_inv) + r_inv) * 2
-        # the series: six additions near 1, its terms below 2^-15 in sum, its gradient below 8 r_norm
-        d_series = 6 * u * (1 + F(1, 2 ** 15)) + 20 * u * F(1, 2 ** 15) + 8 * r_norm * dX
-        r_series = d_series / (1 - F(1, 2 ** 15))
-        r_part1 = quo(r_series, mul(r_a, root(r_a)))          # scale series / fl(a sqrt a)
-        r_part2 = (1 + r_sum) * (1 + u) - 1                   # 6 sum
-        r_rj = add(r_part1, r_part2)
-        trunc = F(3) * r_norm ** 6 / (1 - r_norm) ** 2        # (1 - r)^(3/2) >= (1 - r)^2
-        total = (1 + u) ** 4 * (1 + r_rj) * (1 + trunc) - 1  # fl(fl(fl(4/3) A) B) rj
+        # the exact normalized deviation, given the computed test 4^-m fl(dev) <= 2^-10 fl(a):
+        # |fl(a0~ - v~) - (a0 - v)| <= (r_a0 a0 + r_v v)(1 + u) + u |a0 - v|, normalized by 4^m a_m
+        e_dev = r_a0 + r_max
+        r_norm = ((K["FFE_RJ_DEVIATION_BOUND"] * (1 + r_a) * (1 + u) / (1 - u) + e_dev * (1 + u))
+                  / (1 - (r_a0 + 2 * r_max) * (1 + u) - u))
+        # the computed deviations X, Y, Z = fl(fl(a0~ - v~) inv~): absolute errors at most dXv; P =
+        # -fl(fl(X + Y) + Z)/2 within 1.5 dXv + 1.5 u (3 r_norm)(1 + u)/2 <= 2 dXv (dXv >= 3 u r_norm)
+        dXv = (((r_a0 * (1 + r_norm) + r_max * (1 + 2 * r_norm)) * (1 + u) + u * r_norm) * (1 + r_inv) * (1 + u)
+               + r_norm * ((1 + r_inv) * (1 + u) - 1))
+        assert dXv >= 3 * u * r_norm * (1 + u)
+        dX = 2 * dXv
+        total = _carlson_final(r_norm, dX, r_a, r_sum)
         bounds.append(total)
         worst = max(worst, total / claim(steps))
-    check("W-8", "(c) Carlson: the propagated bound for m = 0..%d steps (FFE_CARLSON_MAX_STEPS) lies below "
-          "carlson_error(m) = (%d m + %d) u + %s (m = 0: %.1f u, 10: %.1f u, 50: %.1f u, %d: %.1f u; at most %.3f "
-          "of the code's)" % tuple([m_max, K["FFE_CARLSON_ERROR_PER_STEP"], K["FFE_CARLSON_ERROR_BASE"],
-                                   p2(K["FFE_CARLSON_ERROR_TAIL"])]
-                                  + [float(bounds[min(k, m_max)] / u) for k in (0, 10, 50)]
-                                  + [m_max, float(bounds[-1] / u), float(worst)]), worst <= 1)
+    check("W-8", "(c) Carlson with the sampler's shifted arguments (x = omega > 0, SA-6): the propagated bound for "
+          "m = 0..%d steps lies below carlson_error(m) (m = 0: %.1f u, 10: %.1f u, 50: %.1f u; at most %.3f of "
+          "the code's)" % (m_max, float(bounds[0] / u), float(bounds[10] / u), float(bounds[50] / u), float(worst)),
+          worst <= 1)
 
 
 U = Fraction(1, 2 ** 53)
@@ -1837,6 +1902,21 @@ def sampling_checks(tail_claim=None):
           sp.simplify(1 - sg ** 2 - (1 + 4 * u2 * (1 - u2) * q ** 2) / (1 + q ** 2)))
     s_ = sp.sqrt(1 + A ** 2)
     check("SA-8", "cap height 1 - 1/sqrt(1 + a^2) = a^2/(s (1 + s))", sp.simplify(1 - 1 / s_ - A ** 2 / (s_ * (1 + s_))))
+    # SA-6: rj_center = 3 Omega/(4 a b) within K + FFE_SAMPLE_CENTER_ROUNDINGS u for K <= 2^-40
+    uf = Fraction(1, 2 ** 53)
+    n_center = K["FFE_SAMPLE_CENTER_ROUNDINGS"]
+    center_ok = all((1 + kk) * (1 + uf) ** 4 / (1 - uf) <= 1 + kk + n_center * uf
+                    for kk in (Fraction(0), Fraction(1, 2 ** 56), Fraction(1, 2 ** 50), Fraction(1, 2 ** 40)))
+    check("SA-6", "rj_center from the solid angle: (1 + K)(1 + u)^4/(1 - u) <= 1 + K + %d u for K = 0 .. 2^-40 "
+          "(exact rationals; the left side minus K is increasing in K)" % n_center, center_ok, "fractions")
+    uu = B * Xv / sp.sqrt(1 + B ** 2 + Xv ** 2)
+    check("SA-10", "the wide cone's start: d/dX atan(b X/sqrt(1 + b^2 + X^2)) = b/((1 + X^2) sqrt(1 + b^2 + X^2)) "
+          "(the slope of SA-5 as a -> inf, up to its constant)",
+          sp.simplify(sp.diff(sp.atan(uu), Xv) - B / ((1 + Xv ** 2) * sp.sqrt(1 + B ** 2 + Xv ** 2))))
+    tau_w = sp.symbols("tau", positive=True)
+    X_tau = tau_w * sp.sqrt((1 + B ** 2) / (B ** 2 - tau_w ** 2))
+    check("SA-10", "its inverse: u^2 = tau^2 at X = tau sqrt((1 + b^2)/(b^2 - tau^2)) (0 < tau < b; u, tau > 0)",
+          sp.simplify(sp.together(uu.subs(Xv, X_tau) ** 2 - tau_w ** 2)))
     lune = 2 * sp.asin(sp.sin(xi) / sp.sqrt(2))
     check("SA-9", "the lune's slab law: d/dxi 2 asin(sin xi/sqrt 2) = 2 cos xi/sqrt(1 + cos^2 xi)",
           sp.simplify(sp.diff(lune, xi) ** 2 - (2 * sp.cos(xi) / sp.sqrt(1 + sp.cos(xi) ** 2)) ** 2))
@@ -1935,7 +2015,8 @@ CHECKS = (symbolic_checks, derivation_checks, secular_model_checks, circle_check
           same_cone_checks, numeric_checks, bounds_checks,
           far_field_checks, certify_checks, tolerance_checks, tol_plain_coordinate_checks,
           tol_root_bound_checks, cr_checks, cr_agm_checks, shipped_constant_checks, agm_rounding_checks,
-          carlson_rounding_checks, rounding_count_checks, eft5_model_checks, sampling_checks, gappa_checks, coq_checks)
+          carlson_rounding_checks, carlson_shifted_rounding_checks, rounding_count_checks, eft5_model_checks,
+          sampling_checks, gappa_checks, coq_checks)
 
 # For the self-test: changes of *shipped* values, each written into a copy of
 # src/ffe_constants.h; the checks that read the constant run against the copy and at
@@ -2040,6 +2121,7 @@ def main():
         cr_agm_checks(claim=lambda n: (n * n + 5 * n + 10) * Fraction(1, 2 ** 101) + Fraction(1, 2 ** 103),
                       sensitivity_claim=0.5)
         carlson_rounding_checks(claim=lambda m: (10 * m + 20) * U + Fraction(1, 2 ** 58))
+        carlson_shifted_rounding_checks(claim=lambda m: (10 * m + 20) * U + Fraction(1, 2 ** 58))
         rounding_count_checks(claimed=4)
         eft5_model_checks(dot_claim=sp.Rational(69, 10), det_claim=sp.Rational(211, 10))
         # SA-3 without the shift of p: R_J(omega, alpha + omega, beta + omega, 1)

@@ -769,6 +769,9 @@ static KTARGET void KN(range_)(const ffei_batch_job *job, size_t begin, size_t e
         *lanes_total += total;
 }
 
+/* the sampler's lanes share this ISA layer */
+#include "sample_lanes.h"
+
 #undef vd
 #undef vi
 #undef vroot

@@ -219,3 +219,63 @@ void ffei_batch_range(ffei_batch_isa isa, const ffei_batch_job *job, size_t begi
         return;
     }
 }
+
+/* The sampler's lane kernels of one ISA (src/sample_lanes.h); NULL for SCALAR
+ * (and an ISA not compiled here). */
+typedef struct sample_kernels {
+    void (*sample)(const ffe_sampler *, size_t, const double *, double *, size_t *);
+    void (*inverse)(const ffe_sampler *, size_t, const double *, double *, ffe_status *, size_t *);
+} sample_kernels;
+
+static const sample_kernels *sample_kernels_for(ffei_batch_isa isa)
+{
+    switch (isa) {
+#ifdef FFE_BATCH_X86
+    case FFEI_BATCH_ISA_AVX512: {
+        static const sample_kernels k = {sample_batch__avx512, inverse_batch__avx512};
+        return &k;
+    }
+    case FFEI_BATCH_ISA_AVX2: {
+        static const sample_kernels k = {sample_batch__avx2, inverse_batch__avx2};
+        return &k;
+    }
+#endif
+#ifdef FFE_BATCH_LANES_AVAILABLE
+    case FFEI_BATCH_ISA_PORTABLE: {
+        static const sample_kernels k = {sample_batch__portable, inverse_batch__portable};
+        return &k;
+    }
+#endif
+    default:
+        return NULL;
+    }
+}
+
+/* The sampler's batch: the strip map in lanes, the scalar map for the rest;
+ * SCALAR is one ffei_sample_direction per sample. */
+void ffei_sample_batch_isa(ffei_batch_isa isa, const ffe_sampler *sampler, size_t n,
+                           const double *u, double *dirs, size_t *lanes_left)
+{
+    const sample_kernels *k = sample_kernels_for(isa);
+    if (k) {
+        k->sample(sampler, n, u, dirs, lanes_left);
+        return;
+    }
+    for (size_t i = 0; i < n; ++i)
+        ffei_sample_direction(sampler, u[2 * i], u[2 * i + 1], dirs + 3 * i);
+}
+
+/* The sampler's inverse batch: the strip map in lanes, ffe_sample_inverse for
+ * the rest; SCALAR is one ffe_sample_inverse per direction. */
+void ffei_sample_inverse_batch_isa(ffei_batch_isa isa, const ffe_sampler *sampler, size_t n,
+                                   const double *dirs, double *u, ffe_status *item_status,
+                                   size_t *lanes_left)
+{
+    const sample_kernels *k = sample_kernels_for(isa);
+    if (k) {
+        k->inverse(sampler, n, dirs, u, item_status, lanes_left);
+        return;
+    }
+    for (size_t i = 0; i < n; ++i)
+        item_status[i] = ffe_sample_inverse(sampler, dirs + 3 * i, u + 2 * i);
+}

@@ -21,6 +21,7 @@
 /* The proved constants (FFE_PI, FFE_NEGLIGIBLE_SQUARE, the filters, bounds and
  * caps), each with its lemma: src/ffe_constants.h. */
 #include "ffe_constants.h"
+#include <math.h>
 
 #ifdef __cplusplus
 extern "C" {
@@ -130,6 +131,23 @@ FFEI_HIDDEN double ffei_rim_measure(double l1, double l2, double x, double y, do
 /* Solid angle of the cone with tangents a >= b >= 0 (a may be +inf), clamped
  * to fl(2 pi). Defined in src/solid_angle.c (used by ffe_cone_solid_angle). */
 FFEI_HIDDEN double ffei_cone_omega(double tan_major, double tan_minor);
+
+/* R_C(1, 1 + t) for t > -1: atan(sqrt t)/sqrt t, artanh(sqrt -t)/sqrt -t;
+ * the Taylor series 1 - t/3 + t^2/5 - ... for |t| < 2^-10 (truncation after
+ * t^4/9: |t|^5/11 < 2^-53, proofs/solid_angle.md, W-5). Shared by R_J
+ * (src/solid_angle.c) and its lanes (src/sample_lanes.h), which call it for
+ * the lanes outside the series. */
+static inline double ffei_carlson_rc1(double t)
+{
+    if (fabs(t) < FFE_RC_SERIES_THRESHOLD)
+        return 1.0 + t * (-1.0 / 3 + t * (1.0 / 5 + t * (-1.0 / 7 + t * (1.0 / 9)))); /* proofs/solid_angle.md W-5 */
+    if (t > 0.0) {
+        double s = sqrt(t);
+        return atan(s) / s;
+    }
+    double s = sqrt(-t);
+    return atanh(s) / s;
+}
 
 /* Carlson's R_J(x, y, z, p) by duplication (x, y, z >= 0, at most one zero,
  * p > 0), with delta = (p - x)(p - y)(p - z) supplied by the caller, formed
@@ -310,6 +328,41 @@ typedef struct ffei_batch_job {
     double tol;              /* 0: the default evaluation; else ffe_front_facing_tol's tol */
     ffe_error_bound *bounds; /* tol > 0: the bound of each element (written with out[i]) */
 } ffei_batch_job;
+
+/* The Taylor coefficients of the sampler's start_sincos (src/sample.c) and of
+ * its lanes (src/sample_lanes.h): (-1)^k / (2k + 1)! and (-1)^k / (2k)!,
+ * k = 0..8 (proofs/sampling.md SA-10). */
+static const double ffei_start_sin_coef[8] = {
+    1.0, -1.0 / 6, 1.0 / 120, -1.0 / 5040, /* proofs/sampling.md SA-10 */
+    1.0 / 362880, -1.0 / 39916800, 1.0 / 6227020800.0, -1.0 / 1307674368000.0}; /* proofs/sampling.md SA-10 */
+static const double ffei_start_cos_coef[9] = {
+    1.0, -0.5, 1.0 / 24, -1.0 / 720, 1.0 / 40320, /* proofs/sampling.md SA-10 */
+    -1.0 / 3628800, 1.0 / 479001600, -1.0 / 87178291200.0, 1.0 / 20922789888000.0}; /* proofs/sampling.md SA-10 */
+
+/* ffe_sampler.map of the strip map (the generic kind, include/ffe.h). */
+enum { FFEI_SAMPLE_MAP_STRIP = 0 };
+
+/* The sampler's map of (u1, u2) in [0,1)^2 to a world-frame direction, as
+ * ffe_sample writes it (no checks: the caller checked u and the sampler).
+ * Defined in src/sample.c. */
+FFEI_HIDDEN void ffei_sample_direction(const ffe_sampler *sampler, double u1, double u2, double dir[3]);
+
+/* n samples of one sampler with the given ISA (which must be available):
+ * ffei_sample_direction of each (u[2i], u[2i+1]) into dirs + 3i, the strip
+ * map's common path in lanes (src/sample_lanes.h), bit for bit the same
+ * directions. If lanes_left is not NULL, it is incremented by the number of
+ * samples that entered the lanes but were finished by the scalar code.
+ * Defined in src/batch_simd.c. */
+FFEI_HIDDEN void ffei_sample_batch_isa(ffei_batch_isa isa, const ffe_sampler *sampler, size_t n,
+                                       const double *u, double *dirs, size_t *lanes_left);
+
+/* n inverses with the given ISA (which must be available): ffe_sample_inverse
+ * of each direction dirs + 3i into u + 2i and item_status[i], the strip map's
+ * common case in lanes (src/sample_lanes.h), bit for bit the same values and
+ * statuses. lanes_left as for ffei_sample_batch_isa. Defined in src/batch_simd.c. */
+FFEI_HIDDEN void ffei_sample_inverse_batch_isa(ffei_batch_isa isa, const ffe_sampler *sampler, size_t n,
+                                               const double *dirs, double *u, ffe_status *item_status,
+                                               size_t *lanes_left);
 
 /* 1 if the ISA can run on this machine. Defined in src/batch_simd.c. */
 FFEI_HIDDEN int ffei_batch_isa_available(ffei_batch_isa isa);

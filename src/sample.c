@@ -35,7 +35,7 @@
 #include "internal.h"
 #include "vec3.h"
 
-enum { MAP_STRIP = 0, MAP_POLAR = 1, MAP_HEMISPHERE = 2, MAP_LUNE = 3 };
+enum { MAP_STRIP = FFEI_SAMPLE_MAP_STRIP, MAP_POLAR = 1, MAP_HEMISPHERE = 2, MAP_LUNE = 3 };
 
 /* The largest double below 1, 1 - u: inverse coordinates are clamped to [0, 1)
  * (proofs/sampling.md SA-7: directions in the slack map to the boundary). */
@@ -89,30 +89,47 @@ static void series_init(ffe_sampler *t)
     /* acosh(inf) = inf for a tiny: the fewest terms */
     double rho = acosh(1.0 + 2.0 / (a * a));
     double terms = ceil(FFE_SAMPLE_SERIES_NATS / rho);
-    if (!(terms <= FFE_SAMPLE_SERIES_MAX_TERMS))
+    /* a truncated series is still the better start while its first omitted
+     * coefficients are below about e^-14 (SA-10; tuning, measured) */
+    if (!(terms <= FFE_SAMPLE_SERIES_MAX_TERMS) && rho * FFE_SAMPLE_SERIES_MAX_TERMS >= FFE_SAMPLE_SERIES_MIN_NATS)
+        terms = FFE_SAMPLE_SERIES_MAX_TERMS;
+    if (!(terms <= FFE_SAMPLE_SERIES_MAX_TERMS)) {
+        t->series[0] = atan(b); /* no series: the wide cone's start (SA-10) */
         return;
+    }
     int n = terms < 2.0 ? 2 : (int)terms;
     double a2 = a * a, b2 = b * b;
-    /* cos(m pi / n) for 0 <= m < 2n by Chebyshev's recurrence (about m^2 u: a start) */
-    double cosines[2 * FFE_SAMPLE_SERIES_MAX_TERMS];
+    /* cos(j pi / n) for 0 <= j <= n by Chebyshev's recurrence (about j^2 u: a start) */
+    double cosines[FFE_SAMPLE_SERIES_MAX_TERMS + 1];
     double c1 = cos(FFE_PI / n);
     cosines[0] = 1.0;
     cosines[1] = c1;
-    for (int m = 2; m < 2 * n; ++m)
-        cosines[m] = 2.0 * c1 * cosines[m - 1] - cosines[m - 2];
-    double f[FFE_SAMPLE_SERIES_MAX_TERMS + 1];
+    for (int j = 2; j < n; ++j)
+        cosines[j] = 2.0 * c1 * cosines[j - 1] - cosines[j - 2];
+    cosines[n] = -1.0;
+    /* the interpolant's coefficients sum_j f_j cos(k j pi / n) = sum_j f_j T_k(cos(j pi / n)),
+     * T_k by its recurrence for each node (no table of cos(k j pi / n)) */
+    double sums[FFE_SAMPLE_SERIES_MAX_TERMS + 1];
+    for (int k = 0; k <= n; ++k)
+        sums[k] = 0.0;
     for (int j = 0; j <= n; ++j) {
-        double ct = j < n ? cosines[j] : -1.0; /* cos(theta_j), theta = 2 chi */
+        double ct = cosines[j]; /* cos(theta_j), theta = 2 chi */
         double e, g;
-        f[j] = slab_density(a2, b2, 0.5 * (1.0 - ct), fmax(0.5 * (1.0 + ct), 0.0), &e, &g);
+        double fj = slab_density(a2, b2, 0.5 * (1.0 - ct), 0.5 * (1.0 + ct), &e, &g);
+        if (j == 0 || j == n)
+            fj *= 0.5;
+        double t_prev = 1.0, t_k = ct;
+        sums[0] += fj;
+        sums[1] += fj * ct;
+        for (int k = 2; k <= n; ++k) {
+            double t_next = 2.0 * ct * t_k - t_prev;
+            t_prev = t_k;
+            t_k = t_next;
+            sums[k] += fj * t_k;
+        }
     }
-    f[0] *= 0.5;
-    f[n] *= 0.5;
     for (int k = 0; k <= n; ++k) {
-        double sum = 0.0;
-        for (int j = 0, m = 0; j <= n; ++j, m = m + k < 2 * n ? m + k : m + k - 2 * n)
-            sum += f[j] * cosines[m]; /* cos(k j pi / n), k j reduced mod 2n */
-        sum *= 2.0 / n;
+        double sum = sums[k] * (2.0 / n);
         if (k == 0 || k == n)
             sum *= 0.5;
         t->series[k] = k ? sum / k : sum;
@@ -167,7 +184,9 @@ ffe_status ffe_sampler_init(const ffe_cone *cone, ffe_sampler *sampler)
             return FFE_ERR_BAD_CONE;
         if (t.map == MAP_POLAR && a != b)
             return FFE_ERR_BAD_CONE;
-        t.solid_angle = ffei_cone_omega(a, b);
+        double omega_error;
+        /* ffei_cone_omega's value, with the kernel's written bound (W-8) */
+        t.solid_angle = ffei_kind_solid_angle(FFE_KIND_GENERIC, a, b, &omega_error);
         if (t.map == MAP_POLAR) {
             /* 1 - 1/s = a^2/(s (1 + s)), s = sqrt(1 + a^2): no cancellation (SA-8) */
             double s = sqrt(1.0 + a * a);
@@ -175,9 +194,18 @@ ffe_status ffe_sampler_init(const ffe_cone *cone, ffe_sampler *sampler)
         } else {
             t.alpha = 1.0 + a * a;
             t.beta = 1.0 + b * b;
-            int steps;
-            t.rj_center = ffei_carlson_rj(0.0, t.alpha, t.beta, 1.0, (a * a) * (b * b), &steps);
-            t.rj_center_error = rj_error(steps);
+            /* SA-6: R_J(0, alpha, beta, 1) = 3 Omega / (4 a b) (W-3) from the solid
+             * angle just computed, within its bound plus FFE_SAMPLE_CENTER_ROUNDINGS u,
+             * where a b is normal; else its own duplication */
+            double ab = a * b;
+            if (ab >= 0x1p-1000 && omega_error <= 0x1p-40) { /* proofs/sampling.md SA-6 */
+                t.rj_center = (3.0 * t.solid_angle) / (4.0 * ab);
+                t.rj_center_error = omega_error + FFE_SAMPLE_CENTER_ROUNDINGS * FFE_UNIT_ROUNDOFF;
+            } else {
+                int steps;
+                t.rj_center = ffei_carlson_rj(0.0, t.alpha, t.beta, 1.0, (a * a) * (b * b), &steps);
+                t.rj_center_error = rj_error(steps);
+            }
             series_init(&t);
         }
     } else {
@@ -239,21 +267,43 @@ static double strip_slope(const ffe_sampler *s, double X, double *curvature)
     return 3.0 * sqrt(cos2_chi) / (a * s->rj_center * e * sqrt(g));
 }
 
+/* sin x and cos x for 0 <= x <= pi/2, for the start only (SA-10: it enters no
+ * bound): the Taylor polynomials of sin and cos through degrees 15 and 16 on
+ * |y| <= pi/4, y = x or pi/2 - x, whose remainders are below (pi/4)^17/17! <
+ * 2^-53 and (pi/4)^18/18! (relative to y^15, y^16 for small y); about a third
+ * of libm's sincos, and the start calls it once per Halley step. */
+static void start_sincos(double x, double *sin_x, double *cos_x)
+{
+    int upper = x > 0.25 * FFE_PI;
+    double y = upper ? 0.5 * FFE_PI - x : x, y2 = y * y;
+    const double *sc = ffei_start_sin_coef, *cc = ffei_start_cos_coef; /* Horner, written out (a loop is not unrolled) */
+    /* the indices of the coefficients of proofs/sampling.md SA-10 */
+    double sy = y * (sc[0] + y2 * (sc[1] + y2 * (sc[2] + y2 * (sc[3] + y2 * (sc[4] + y2 * (sc[5] + y2 * (sc[6] + y2 * sc[7])))))));
+    double cy = cc[0] + y2 * (cc[1] + y2 * (cc[2] + y2 * (cc[3] + y2 * (cc[4] + y2 * (cc[5] + y2 * (cc[6] + y2 * (cc[7] + y2 * cc[8])))))));
+    *sin_x = upper ? cy : sy;
+    *cos_x = upper ? sy : cy;
+}
+
 /* The start X for T = w from the series of SA-10: Halley's iteration (Newton's
  * where Halley's denominator is below 1/2) on the series' tail in chi, from
  * below the root (T is convex and decreasing in chi), from the tangent at
  * the center (w > 0.3) or the edge's cubic T = 2 eps^3/(3 A_0 pi alpha^(3/2)),
  * eps = pi/2 - chi (w <= 0.3); X = a sin chi. Without a series (a large), the
- * lune's law sin xi = sqrt 2 sin((1 - w) pi/4) of SA-9. Only a start: the
+ * slab law of the limit a -> inf (SA-10). Only a start: the
  * bracket makes any value safe. */
 static double strip_start(const ffe_sampler *s, double w)
 {
     double a = s->tan_major;
     int n = s->series_terms;
     if (n == 0) {
-        /* proofs/sampling.md SA-9: the lune's slab law; 0x1.6a09e667f3bcdp+0 = fl(sqrt 2) */
-        double sx = 0x1.6a09e667f3bcdp+0 * sin((1.0 - w) * (0.25 * FFE_PI));
-        return sx < 1.0 ? sx / sqrt((1.0 - sx) * (1.0 + sx)) : a;
+        /* proofs/sampling.md SA-10: the slab law of the limit a -> inf (b fixed),
+         * T = 1 - atan(u)/atan(b) with u = b X/sqrt(1 + b^2 + X^2), inverted:
+         * X = tau sqrt((1 + b^2)/(b^2 - tau^2)), tau = tan((1 - w) atan b) */
+        double b = s->tan_minor, tau = tan((1.0 - w) * s->series[0]);
+        if (!(tau < b))
+            return a;
+        double X = tau * sqrt((1.0 + b * b) / ((b - tau) * (b + tau)));
+        return X < a ? X : a;
     }
     const double *coef = s->series;
     double scale = s->series_scale, half_pi = 0.5 * FFE_PI;
@@ -263,7 +313,8 @@ static double strip_start(const ffe_sampler *s, double w)
                          : half_pi - cbrt(1.5 * w * s->alpha * sqrt(s->alpha) / scale);
     chi = chi > 0.0 ? (chi < half_pi ? chi : half_pi) : 0.0; /* NaN-free: w in (0, 1) */
     for (int it = 0; it < FFE_SAMPLE_SERIES_MAX_STEPS; ++it) {
-        double sn = sin(chi), cs = cos(chi);
+        double sn, cs;
+        start_sincos(chi, &sn, &cs);
         double c2t = (cs - sn) * (cs + sn), s2t = 2.0 * sn * cs;
         double b1 = 0.0, b2k = 0.0; /* Clenshaw: sum_k coef[k] sin(k theta) = b1 sin(theta) */
         for (int k = n; k >= 1; --k) {
@@ -288,7 +339,9 @@ static double strip_start(const ffe_sampler *s, double w)
             return a * (sn + cs * moved); /* sin(chi + moved), to within moved^2 */
         chi = next;
     }
-    return a * sin(chi);
+    double sn, cs;
+    start_sincos(chi, &sn, &cs);
+    return a * sn;
 }
 
 /* X = tan(xi) in [0, a] with T(X) = w, 0 <= w <= 1 (SA-5). */
@@ -425,15 +478,20 @@ static int in_range(double u)
     return u >= 0.0 && u < 1.0;
 }
 
+void ffei_sample_direction(const ffe_sampler *sampler, double u1, double u2, double dir[3])
+{
+    double d[3];
+    sample_local(sampler, u1, u2, d);
+    to_world(sampler, d, dir);
+}
+
 ffe_status ffe_sample(const ffe_sampler *sampler, double u1, double u2, double dir[3])
 {
     if (!sampler || !dir)
         return FFE_ERR_NULL_POINTER;
     if (!in_range(u1) || !in_range(u2))
         return FFE_ERR_SAMPLE_RANGE;
-    double d[3];
-    sample_local(sampler, u1, u2, d);
-    to_world(sampler, d, dir);
+    ffei_sample_direction(sampler, u1, u2, dir);
     return FFE_OK;
 }
 
@@ -444,11 +502,7 @@ ffe_status ffe_sample_batch(const ffe_sampler *sampler, size_t n, const double *
     for (size_t i = 0; i < 2 * n; ++i)
         if (!in_range(u[i]))
             return FFE_ERR_SAMPLE_RANGE;
-    for (size_t i = 0; i < n; ++i) {
-        double d[3];
-        sample_local(sampler, u[2 * i], u[2 * i + 1], d);
-        to_world(sampler, d, dirs + 3 * i);
-    }
+    ffei_sample_batch_isa(ffei_batch_best_isa(), sampler, n, u, dirs, NULL);
     return FFE_OK;
 }
 
@@ -522,7 +576,6 @@ ffe_status ffe_sample_inverse_batch(const ffe_sampler *sampler, size_t n, const 
 {
     if (!sampler || (n && (!dirs || !u || !item_status)))
         return FFE_ERR_NULL_POINTER;
-    for (size_t i = 0; i < n; ++i)
-        item_status[i] = ffe_sample_inverse(sampler, dirs + 3 * i, u + 2 * i);
+    ffei_sample_inverse_batch_isa(ffei_batch_best_isa(), sampler, n, dirs, u, item_status, NULL);
     return FFE_OK;
 }

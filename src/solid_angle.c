@@ -15,21 +15,7 @@
  */
 #include <math.h>
 #include "internal.h"
-
-/* R_C(1, 1 + t) for t > -1: atan(sqrt t)/sqrt t, artanh(sqrt -t)/sqrt -t;
- * the Taylor series 1 - t/3 + t^2/5 - ... for |t| < 2^-10 (truncation after
- * t^4/9: |t|^5/11 < 2^-53, proofs/solid_angle.md, W-5). */
-static double carlson_rc1(double t)
-{
-    if (fabs(t) < FFE_RC_SERIES_THRESHOLD)
-        return 1.0 + t * (-1.0 / 3 + t * (1.0 / 5 + t * (-1.0 / 7 + t * (1.0 / 9))));
-    if (t > 0.0) {
-        double s = sqrt(t);
-        return atan(s) / s;
-    }
-    double s = sqrt(-t);
-    return atanh(s) / s;
-}
+#include "vec3.h"
 
 /*
  * Duplication stops when 4^-m max|A0 - v| <= 2^-10 |A_m|, i.e. every
@@ -43,7 +29,8 @@ double ffei_carlson_rj(double x, double y, double z, double p, double delta, int
 {
     double a0 = (x + y + z + 2.0 * p) / 5.0;
     double a = a0;
-    double dev = fmax(fmax(fabs(a0 - x), fabs(a0 - y)), fmax(fabs(a0 - z), fabs(a0 - p)));
+    /* the arguments are finite: the plain maximum (libm's fmax is a call) */
+    double dev = vec3_max2(vec3_max2(fabs(a0 - x), fabs(a0 - y)), vec3_max2(fabs(a0 - z), fabs(a0 - p)));
     double x0 = x, y0 = y, z0 = z;
     double sum = 0.0, scale = 1.0; /* scale = 4^-m */
     int m = 0;
@@ -54,7 +41,7 @@ double ffei_carlson_rj(double x, double y, double z, double p, double delta, int
         double lambda = sx * sy + sx * sz + sy * sz;
         double d = (sp + sx) * (sp + sy) * (sp + sz);
         double e = (scale * scale * scale) * delta / (d * d);
-        sum += scale * carlson_rc1(e) / d;
+        sum += scale * ffei_carlson_rc1(e) / d;
         a = 0.25 * (a + lambda);
         x = 0.25 * (x + lambda);
         y = 0.25 * (y + lambda);

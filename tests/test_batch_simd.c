@@ -213,6 +213,76 @@ int main(int argc, char **argv)
         if (!ffei_batch_isa_available((ffei_batch_isa)isa))
             CHECK(ffei_batch_with_isa((ffei_batch_isa)isa, 1, n, c, vx, vy, lx, ly, &opt, out, st)
                   == FFE_ERR_BAD_OPTION, "unavailable ISA refused");
+    /* the sampler's batch (issue 21, src/sample_lanes.h): the cones of these
+     * inputs, 37 samples each (the tip u1 = 0, the center slab u1 = 1/2, the
+     * largest u below 1, tiny and dyadic u, random u), every ISA against
+     * ffe_sample bit for bit, and the public ffe_sample_batch */
+    {
+        enum { PER_CONE = 37 };
+        size_t cones = n < 6000 ? n : 6000, sampled = 0, strip_lanes = 0, left_total = 0;
+        long sample_diff = 0, public_diff = 0, inverse_diff = 0;
+        size_t inverse_left = 0;
+        double u[2 * PER_CONE], d_ref[3 * PER_CONE], d_isa[3 * PER_CONE];
+        for (size_t i = 0; i < cones; ++i) {
+            ffe_cone cone;
+            ffe_sampler sm;
+            if (ffe_front_facing(in[i].c, in[i].vx, in[i].vy, in[i].lx, in[i].ly, &cone) != FFE_OK
+                || ffe_sampler_init(&cone, &sm) != FFE_OK)
+                continue;
+            static const double fixed[] = {0.0, 0.5, 0x1.fffffffffffffp-1, 0x1p-60, 0.25, 0.75, 0x1.0000000000001p-1};
+            for (int k = 0; k < 2 * PER_CONE; ++k)
+                u[k] = k < 14 ? fixed[(k / 2 + k % 2 * 3) % 7] : uniform();
+            for (int k = 0; k < PER_CONE; ++k)
+                ffe_sample(&sm, u[2 * k], u[2 * k + 1], d_ref + 3 * k);
+            ++sampled;
+            if (sm.map == FFEI_SAMPLE_MAP_STRIP && sm.series_terms > 0)
+                strip_lanes += PER_CONE;
+            for (int isa = 0; isa < FFEI_BATCH_NUM_ISAS; ++isa) {
+                if (!ffei_batch_isa_available((ffei_batch_isa)isa))
+                    continue;
+                memset(d_isa, 0xA5, sizeof d_isa);
+                ffei_sample_batch_isa((ffei_batch_isa)isa, &sm, PER_CONE, u, d_isa, &left_total);
+                sample_diff += memcmp(d_isa, d_ref, sizeof d_ref) != 0;
+            }
+            memset(d_isa, 0xA5, sizeof d_isa);
+            public_diff += ffe_sample_batch(&sm, PER_CONE, u, d_isa) != FFE_OK
+                           || memcmp(d_isa, d_ref, sizeof d_ref) != 0;
+            /* the inverses: of these samples, of directions in the slack and
+             * outside (scaled, reflected, perturbed), of the zero vector, NaN
+             * and huge ones; values and statuses against ffe_sample_inverse */
+            double dinv[3 * PER_CONE], u_ref[2 * PER_CONE], u_isa[2 * PER_CONE];
+            ffe_status st_ref[PER_CONE], st_isa[PER_CONE];
+            for (int k = 0; k < PER_CONE; ++k)
+                for (int q = 0; q < 3; ++q) {
+                    double dq = d_ref[3 * k + q];
+                    dinv[3 * k + q] = k % 7 == 1 ? dq * 1e200 : k % 7 == 2 ? dq * (1.0 + 1e-3 * (uniform() - 0.5))
+                                    : k % 7 == 3 ? (q == 2 ? -dq : dq) : k % 11 == 4 ? 0.0
+                                    : k % 13 == 5 ? NAN : k % 7 == 6 ? dq * 0x1p-530 : dq;
+                }
+            memset(u_ref, 0xA5, sizeof u_ref);
+            for (int k = 0; k < PER_CONE; ++k)
+                st_ref[k] = ffe_sample_inverse(&sm, dinv + 3 * k, u_ref + 2 * k);
+            for (int isa = 0; isa < FFEI_BATCH_NUM_ISAS; ++isa) {
+                if (!ffei_batch_isa_available((ffei_batch_isa)isa))
+                    continue;
+                memset(u_isa, 0xA5, sizeof u_isa);
+                ffei_sample_inverse_batch_isa((ffei_batch_isa)isa, &sm, PER_CONE, dinv, u_isa, st_isa,
+                                              &inverse_left);
+                inverse_diff += memcmp(u_isa, u_ref, sizeof u_ref) != 0
+                                || memcmp(st_isa, st_ref, sizeof st_ref) != 0;
+            }
+        }
+        CHECK(sample_diff == 0, "sampler batch: %ld (cone, ISA) pairs differ from ffe_sample", sample_diff);
+        CHECK(public_diff == 0, "ffe_sample_batch: %ld cones differ from ffe_sample", public_diff);
+        CHECK(strip_lanes > 0, "no cone took the sampler's lanes");
+        CHECK(inverse_diff == 0, "sampler inverse batch: %ld (cone, ISA) pairs differ from ffe_sample_inverse",
+              inverse_diff);
+        printf("  sampler: %zu cones x %d samples on every ISA identical to ffe_sample (%zu samples of "
+               "the strip map with a series per ISA; %zu lane samples finished by the scalar code); their "
+               "inverses, with directions outside, zero, NaN and huge, identical to ffe_sample_inverse "
+               "(%zu lane inverses finished by the scalar code)\n",
+               sampled, PER_CONE, strip_lanes, left_total, inverse_left);
+    }
     printf("test_batch_simd: %s (best ISA here: %s)\n", failures ? "FAILED" : "passed",
            isa_names[ffei_batch_best_isa()]);
     free(in); free(c); free(vx); free(vy); free(lx); free(ly); free(ref); free(out); free(ref_st); free(st);

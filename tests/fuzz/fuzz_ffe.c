@@ -298,6 +298,33 @@ static void check_sampler(const ffe_cone *c, double u1, double u2)
     double back[2] = {-1, -1};
     if (ffe_sample_inverse(&s, d, back) != FFE_OK || !(back[0] >= 0 && back[0] < 1 && back[1] >= 0 && back[1] < 1))
         fail("ffe_sample_inverse refused its own sample", c);
+    /* the batch (its lanes, src/sample_lanes.h) is ffe_sample bit for bit: this
+     * u in each lane position of a group of 8, among derived u */
+    double ub[2 * 9], db[3 * 9], ds[3];
+    for (int k = 0; k < 9; ++k) {
+        ub[2 * k] = k % 3 == 0 ? u1 : k % 3 == 1 ? 0.5 * u1 : 1.0 - 0.5 * (1.0 - u1);
+        ub[2 * k + 1] = k % 2 ? u2 : 1.0 - 0.5 * (1.0 - u2);
+        ub[2 * k] = ub[2 * k] < 1.0 ? ub[2 * k] : 0.0;
+        ub[2 * k + 1] = ub[2 * k + 1] < 1.0 ? ub[2 * k + 1] : 0.0;
+    }
+    if (ffe_sample_batch(&s, 9, ub, db) != FFE_OK)
+        fail("ffe_sample_batch refused u in [0,1)", c);
+    for (int k = 0; k < 9; ++k)
+        if (ffe_sample(&s, ub[2 * k], ub[2 * k + 1], ds) != FFE_OK || memcmp(ds, db + 3 * k, sizeof ds) != 0) {
+            fprintf(stderr, "u %a %a: batch %a %a %a, single %a %a %a\n", ub[2 * k], ub[2 * k + 1], db[3 * k],
+                    db[3 * k + 1], db[3 * k + 2], ds[0], ds[1], ds[2]);
+            fail("ffe_sample_batch differs from ffe_sample", c);
+        }
+    /* and the inverse batch is ffe_sample_inverse bit for bit (values and statuses) */
+    double ui[2 * 9], us[2];
+    ffe_status sti[9];
+    if (ffe_sample_inverse_batch(&s, 9, db, ui, sti) != FFE_OK)
+        fail("ffe_sample_inverse_batch refused its arguments", c);
+    for (int k = 0; k < 9; ++k) {
+        ffe_status st1 = ffe_sample_inverse(&s, db + 3 * k, us);
+        if (st1 != sti[k] || (st1 == FFE_OK && memcmp(us, ui + 2 * k, sizeof us) != 0))
+            fail("ffe_sample_inverse_batch differs from ffe_sample_inverse", c);
+    }
 }
 
 static void run_entry(ffe_status (*fn)(const double *, const double *, const double *, double, double, ffe_cone *),

@@ -32,6 +32,7 @@ NOT_MACHINE_CHECKED = {
     # (its truncation term is: exact_truncation_checks)
     "FFE_EXACT_RJ_ROUNDINGS_PER_STEP": "X-3, written",
     "FFE_EXACT_RJ_ROUNDINGS_BASE": "X-3, written",
+    "FFE_SAMPLE_SERIES_MIN_NATS": "tuning: where the start's series is truncated to 32 terms; the start enters no bound (SA-10)",
     "FFE_TOL_CHECK_RATIO": "tuning: when the tolerance mode tests an enclosure; a failed test only costs time (C-7)",
     "FFE_SAMPLE_LOCAL_STEP": "SA-5, a tuning bound (where the local model is used); its effect is measured by test_sampling.py",
 }
