@@ -11,6 +11,8 @@
  * for the tangents with the solid angle (want = TANGENTS | SOLID_ANGLE);
  * N_FULL (default 300) for the full result (want = ALL: the directions are
  * decided by the exact stage, about a millisecond each).
+ * After the scenes of make bench, the scene near_rim of the issue's last
+ * target: the observer within 1e-9 of the rim and of the plane.
  * Each round times the robust call and the correctly rounded call on the
  * same inputs back to back; the table gives the median, min and max over the
  * rounds of the per-call time and of the same-round ratio. Writes
@@ -144,9 +146,14 @@ int main(int argc, char **argv)
     fputs(hs, sf);
     fputs(ht, tf);
     static const char *const outputs[5] = {"kind", "tan_major", "tan_minor", "solid_angle", "dir"};
-    for (int s = 0; s < NSCENES; ++s) {
-        for (size_t i = 0; i < n; ++i)
-            make_input(s, &in[i]);
+    for (int s = 0; s <= NSCENES; ++s) {
+        const char *scene = s < NSCENES ? scenes[s] : "near_rim";
+        for (size_t i = 0; i < n; ++i) {
+            if (s < NSCENES)
+                make_input(s, &in[i]);
+            else
+                make_near_rim_input(&in[i]);
+        }
         static const unsigned wants[3] = {FFE_WANT_TANGENTS, FFE_WANT_TANGENTS | FFE_WANT_SOLID_ANGLE,
                                           FFE_WANT_ALL};
         static const char *const want_names[3] = {"tangents", "tangents+solid_angle", "all"};
@@ -156,14 +163,14 @@ int main(int argc, char **argv)
             for (int k = 0; k < 5; ++k) {
                 if ((w == 0 && k >= 3) || (w == 1 && k >= 4))
                     continue;
-                fprintf(sf, "%s\t%s\t%zu\t%s\t%zu\t%zu\t%zu\t%zu\t%zu\n", scenes[s], want_names[w], m,
+                fprintf(sf, "%s\t%s\t%zu\t%s\t%zu\t%zu\t%zu\t%zu\t%zu\n", scene, want_names[w], m,
                         outputs[k], counts[k][1], counts[k][2], counts[k][3], counts[k][0], errors);
             }
         }
         fflush(sf);
-        timing_rows(tf, scenes[s], want_names[0], in, n, wants[0], rounds);
-        timing_rows(tf, scenes[s], want_names[1], in, n, wants[1], rounds);
-        timing_rows(tf, scenes[s], want_names[2], in, n_full, wants[2], rounds < 3 ? rounds : 3);
+        timing_rows(tf, scene, want_names[0], in, n, wants[0], rounds);
+        timing_rows(tf, scene, want_names[1], in, n, wants[1], rounds);
+        timing_rows(tf, scene, want_names[2], in, n_full, wants[2], rounds < 3 ? rounds : 3);
         fflush(tf);
     }
     fclose(sf);

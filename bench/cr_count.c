@@ -14,7 +14,7 @@
  * dd (the robust tangents and stage (b), ffei_cr_tangents_dd, the FMA build
  * where the processor has FMA), dd_portable (the same with the portable build,
  * libm's fma), dd_omega (dd with the solid angle too, CR-6, CR-7). SCENE: an index
- * into bench/scenes.h. Per-call instructions: (Ir(MODE) - Ir(none)) / N, as
+ * into bench/scenes.h (NSCENES: near_rim). Per-call instructions: (Ir(MODE) - Ir(none)) / N, as
  * bench/cr_count.sh computes them.
  */
 #include <stdio.h>
@@ -33,13 +33,16 @@ int main(int argc, char **argv)
     const char *mode = argv[1];
     int scene = atoi(argv[2]);
     long n = atol(argv[3]);
-    if (scene < 0 || scene >= NSCENES || n < 1)
+    if (scene < 0 || scene > NSCENES || n < 1)
         return 2;
     double sum = 0.0;
     long decided = 0;
     for (long i = 0; i < n; ++i) {
         input in;
-        make_input(scene, &in);
+        if (scene < NSCENES)
+            make_input(scene, &in);
+        else
+            make_near_rim_input(&in); /* SCENE = NSCENES: near_rim (bench/scenes.h) */
         ffe_cone c;
         ffe_error_bound b;
         ffei_cr_values v;
@@ -71,6 +74,7 @@ int main(int argc, char **argv)
             return 2;
         }
     }
-    printf("%s %s %ld decided %ld checksum %g\n", mode, scenes[scene], n, decided, sum);
+    printf("%s %s %ld decided %ld checksum %g\n", mode, scene < NSCENES ? scenes[scene] : "near_rim", n, decided,
+           sum);
     return 0;
 }

@@ -1,7 +1,7 @@
 #!/bin/sh
 # SPDX-License-Identifier: MIT
 # Instruction counts (callgrind) of the robust call and of the stages of the
-# correctly rounded path, per call, on every scene of bench/scenes.h
+# correctly rounded path, per call, on every scene of bench/scenes.h and near_rim
 # (bench/cr_count.c; make bench-cr-count). Columns: the robust call, the robust
 # tangents alone, stage (a), and the robust tangents + stage (b) (portable build
 # with libm's fma; the build the dispatcher chooses), and the latter with the
@@ -15,7 +15,7 @@ ir() {
 }
 printf 'scene\trobust\ttangents\tbounded\tdd_portable\tdd\tdd/robust\tdd_omega\n'
 s=0
-for name in generic far near_edge_on disks near_circles thin; do
+for name in generic far near_edge_on disks near_circles thin near_rim; do
     base=$(ir none $s)
     r=$(( ($(ir robust $s) - base) / n ))
     t=$(( ($(ir tangents $s) - base) / n ))

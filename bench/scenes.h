@@ -38,6 +38,19 @@ static void signed_permutation_frame(double vx[3], double vy[3])
 static const char *const scenes[] = {"generic", "far", "near_edge_on", "disks", "near_circles", "thin"};
 enum { NSCENES = sizeof scenes / sizeof scenes[0] };
 
+/* The observer at `local` in the ellipse's frame (in->vx, in->vy, their
+ * cross product) mapped to world coordinates, with the half-lengths. */
+static void place(input *in, const double local[3], double lx, double ly)
+{
+    double n[3] = {in->vx[1] * in->vy[2] - in->vx[2] * in->vy[1],
+                   in->vx[2] * in->vy[0] - in->vx[0] * in->vy[2],
+                   in->vx[0] * in->vy[1] - in->vx[1] * in->vy[0]};
+    for (int k = 0; k < 3; ++k)
+        in->c[k] = local[0] * in->vx[k] + local[1] * in->vy[k] + local[2] * n[k];
+    in->lx = lx;
+    in->ly = ly;
+}
+
 /* One input of a scene: the ellipse frame, half-lengths, and the observer's
  * position in that frame, mapped to world coordinates. */
 static void make_input(int scene, input *in)
@@ -71,13 +84,27 @@ static void make_input(int scene, input *in)
         signed_permutation_frame(in->vx, in->vy);
     else
         random_frame(uniform, in->vx, in->vy);
-    double n[3] = {in->vx[1] * in->vy[2] - in->vx[2] * in->vy[1],
-                   in->vx[2] * in->vy[0] - in->vx[0] * in->vy[2],
-                   in->vx[0] * in->vy[1] - in->vx[1] * in->vy[0]};
-    for (int k = 0; k < 3; ++k)
-        in->c[k] = local[0] * in->vx[k] + local[1] * in->vy[k] + local[2] * n[k];
-    in->lx = lx;
-    in->ly = ly;
+    place(in, local, lx, ly);
+}
+
+/* near_rim: a point of the rim pushed along the rim's outward normal and off
+ * the plane, each by a signed distance of 1e-15 .. 1e-9 times the major
+ * half-length (log-uniform), in a random frame: the inputs where the
+ * robust path is forward-wrong by its condition number (kappa_dir 1e7 ..
+ * 1e14) and the certified path goes to the exact path. Not one of scenes[]:
+ * bench/bench_cr.c and bench/cr_count.c run it after them (static inline,
+ * so that the programs that do not use it compile without a warning). */
+static inline void make_near_rim_input(input *in)
+{
+    double lx = 0.2 + uniform(), ly = lx * (0.1 + 0.8 * uniform());
+    double phi = 2 * 3.141592653589793 * uniform();
+    double px = lx * cos(phi), py = ly * sin(phi);
+    double nx = ly * cos(phi), ny = lx * sin(phi), nn = sqrt(nx * nx + ny * ny);
+    double out = (uniform() < 0.5 ? -1 : 1) * lx * log_uniform(-15, -9);
+    double local[3] = {px + out * nx / nn, py + out * ny / nn,
+                       (uniform() < 0.5 ? -1 : 1) * lx * log_uniform(-15, -9)};
+    random_frame(uniform, in->vx, in->vy);
+    place(in, local, lx, ly);
 }
 
 #endif /* FFE_BENCH_SCENES_H */

@@ -1499,6 +1499,116 @@ def cr_checks(op_claim=None, half_gap=Fraction(1, 2), data_claim=4):
           "(1681 grid points)", worst5 <= 0, tool="mpmath")
 
 
+def cr_rim_checks(rim_sign=-1, keep=3, bound_rest=True, div_claim=Fraction(201, 100), samples=600):
+    """CR-8 (proofs/cr.md), the rim form. rim_sign, keep/bound_rest and
+    div_claim make the statements wrong for the self-test: E + mu S instead of
+    E - mu S, two kept doubles with the rest not bounded, a quotient bound of
+    1.01 eps."""
+    import random
+    rng = random.Random(8)
+    eps = K["FFE_DD_OP_ERROR"]
+    # (a) the identity: f = 1 - sum w_i / (d_i - mu) = E - mu S + w_n / mu
+    w1, w2, w3, d1, d2, m_ = sp.symbols("w1 w2 w3 d1 d2 mu", positive=True)
+    plain = 1 - w1 / (d1 - m_) - w2 / (d2 - m_) - w3 / (0 - m_)
+    E = 1 - w1 / d1 - w2 / d2
+    S = w1 / (d1 * (d1 - m_)) + w2 / (d2 * (d2 - m_))
+    check("CR-8", "1 - sum w_i/(d_i - mu) - w_n/(0 - mu) = E + (%d) mu S + w_n/mu, E = 1 - sum w_i/d_i, "
+          "S = sum w_i/(d_i (d_i - mu))" % rim_sign,
+          sp.simplify(plain - (E + rim_sign * m_ * S + w3 / m_)) == 0)
+    merged = (1 - (w1 + w2) / d1) - (1 - w1 / d1 - w2 / d2).subs(d2, d1)
+    check("CR-8", "equal poles (CR-4's deflation): the merged weight gives the same E", sp.simplify(merged) == 0)
+
+    # (b) the radii's inequalities, exact rationals at the ends (each side is
+    # increasing in r: checking r = 0 and r at its largest covers the interval)
+    ok_e = ok_q = True
+    for r in (Fraction(0), Fraction(1, 2 ** 60)):
+        lhs = (1 + r) * (1 + eps) / (1 - eps) - 1
+        ok_e &= lhs <= (r + div_claim * eps) * (1 + Fraction(1, 2 ** 50))
+    for r in (Fraction(0), Fraction(1, 2 ** 70), Fraction(1, 4), Fraction(1, 2)):
+        ok_q &= (1 + r) / (1 - eps) - 1 <= (r + eps) * (1 + Fraction(1, 2 ** 50))
+    check("CR-8", "E's relative radius: (1 + rel_N)(1 + eps)/(1 - eps) - 1 <= (rel_N + 2.01 eps)(1 + 2^-50) "
+          "for rel_N <= 2^-60", ok_e, tool="fractions")
+    check("CR-8", "q = d den's relative radius: (1 + rel_den)/(1 - eps) - 1 <= (rel_den + eps)(1 + 2^-50) "
+          "for rel_den <= 1/2", ok_q, tool="fractions")
+
+    # (c) rim_ball's expansion, operation by operation (binary64 by Python
+    # floats, fma exact in rationals): the exact N minus the kept terms is
+    # within the bound of the terms left out, on near-rim data
+    def two_prod(a, b):
+        p_ = a * b
+        return p_, float(Fraction(a) * Fraction(b) - Fraction(p_))
+
+    def two_sum(a, b):
+        s_ = a + b
+        bb = s_ - a
+        return s_, (a - (s_ - bb)) + (b - bb)
+
+    def product(terms, a, b, sign, dropped):
+        if a == 0.0 or b == 0.0:
+            return dropped
+        p_, e = two_prod(a, b)
+        if not abs(p_) >= 2.0 ** -900:
+            return dropped + abs(p_) * (1.0 + 2.0 ** -50) + 2.0 ** -1074
+        terms += [sign * p_, sign * e]
+        return dropped
+
+    def square(terms, t, l_, sign, dropped):
+        v = []
+        rest = 0.0
+        for ti in t:
+            rest = product(v, ti, l_, 1.0, rest)
+        zs = [0.0, 0.0, 0.0]
+        if v:
+            for _ in range(4):
+                for i in range(1, len(v)):
+                    s_, e = two_sum(v[i - 1], v[i])
+                    v[i], v[i - 1] = s_, e
+            tail = 0.0
+            for i in range(len(v) - keep):
+                tail += abs(v[i])
+            rest += tail * (1.0 + 2.0 ** -48) if bound_rest else 0.0
+            for k in range(min(keep, len(v))):
+                zs[k] = v[len(v) - 1 - k]
+        for i in range(3):
+            dropped = product(terms, zs[i], zs[i], sign, dropped)
+            for j in range(i + 1, 3):
+                dropped = product(terms, 2.0 * zs[i], zs[j], sign, dropped)
+        abs_z = (abs(zs[0]) + abs(zs[1]) + abs(zs[2])) * (1.0 + 2.0 ** -51)
+        return dropped + rest * (2.0 * abs_z + rest) * (1.0 + 2.0 ** -50)
+
+    bad = zero_rest = 0
+    for k in range(samples):
+        l1 = rng.uniform(0.25, 1.0)
+        l2 = l1 * rng.uniform(0.05, 1.0)
+        if k % 5 == 0:
+            l2 = l1  # a disk
+        phi = rng.uniform(0, 2 * math.pi)
+        off = 10.0 ** rng.uniform(-15, -3) * rng.choice([-1, 1])
+        # exact expansions of x and y: three products each (dot_ball's t[])
+        tx, ty = [], []
+        for t_, target in ((tx, l1 * math.cos(phi) * (1 + off)), (ty, l2 * math.sin(phi) * (1 + off))):
+            for _ in range(3):
+                a, b = rng.uniform(-1, 1), rng.uniform(-1, 1)
+                p_, e = two_prod(a, b)
+                t_ += [p_, e]
+            t_ += [target]  # a seventh double: any exact expansion will do
+        xs, ys = sum(map(Fraction, tx)), sum(map(Fraction, ty))
+        terms, dropped = [], 0.0
+        pll, pl = two_prod(l1, l2)
+        dropped = product(terms, pll, pll, 1.0, dropped)
+        dropped = product(terms, 2.0 * pll, pl, 1.0, dropped)
+        dropped = product(terms, pl, pl, 1.0, dropped)
+        before = dropped
+        dropped = square(terms, tx, l2, -1.0, dropped)
+        dropped = square(terms, ty, l1, -1.0, dropped)
+        zero_rest += dropped == before
+        exact_n = (Fraction(l1) * Fraction(l2)) ** 2 - (xs * Fraction(l2)) ** 2 - (ys * Fraction(l1)) ** 2
+        bad += abs(exact_n - sum(map(Fraction, terms))) > Fraction(dropped)
+    check("CR-8", "rim_ball's expansion of N = (l1 l2)^2 - (x l2)^2 - (y l1)^2: the exact N minus the kept "
+          "terms within the bound of those left out, on %d near-rim and disk inputs (exact rationals; "
+          "after four passes nothing was left out in %d)" % (samples, zero_rest), bad == 0, tool="fractions")
+
+
 def shipped_constant_checks():
     """The remaining constants of src/ffe_constants.h against the statements of
     their lemmas, in exact rationals (each value as the header ships it; the
@@ -2014,7 +2124,7 @@ CHECKS = (symbolic_checks, derivation_checks, secular_model_checks, circle_check
           exact_truncation_checks,
           same_cone_checks, numeric_checks, bounds_checks,
           far_field_checks, certify_checks, tolerance_checks, tol_plain_coordinate_checks,
-          tol_root_bound_checks, cr_checks, cr_agm_checks, shipped_constant_checks, agm_rounding_checks,
+          tol_root_bound_checks, cr_checks, cr_agm_checks, cr_rim_checks, shipped_constant_checks, agm_rounding_checks,
           carlson_rounding_checks, carlson_shifted_rounding_checks, rounding_count_checks, eft5_model_checks,
           sampling_checks, gappa_checks, coq_checks)
 
@@ -2120,6 +2230,7 @@ def main():
         agm_rounding_checks(claim=lambda n: (n * n + 5 * n + 10) * U + Fraction(1, 2 ** 56))
         cr_agm_checks(claim=lambda n: (n * n + 5 * n + 10) * Fraction(1, 2 ** 101) + Fraction(1, 2 ** 103),
                       sensitivity_claim=0.5)
+        cr_rim_checks(rim_sign=1, keep=2, bound_rest=False, div_claim=Fraction(101, 100), samples=200)
         carlson_rounding_checks(claim=lambda m: (10 * m + 20) * U + Fraction(1, 2 ** 58))
         carlson_shifted_rounding_checks(claim=lambda m: (10 * m + 20) * U + Fraction(1, 2 ** 58))
         rounding_count_checks(claimed=4)

@@ -93,19 +93,121 @@ static dd_ball expansion_sum(double *t, int n, double slack)
     return dd_sum_ball(t, n, slack);
 }
 
-/* x = C.E: three exact products (EFT-2), 6 doubles. The slack of a product
- * is 0 when it is exact: a factor is 0, or |c e| >= 2^-900 (its error term is
- * then normal: CR-3), so an exactly zero x has radius 0. */
-static dd_ball dot_ball(const double c[3], const double e[3])
+/* x = C.E: three exact products (EFT-2), 6 doubles, left in t[] (a
+ * distillation keeps their sum: t[] is x exactly when *exact, CR-8 uses it).
+ * The slack of a product is 0 when it is exact: a factor is 0, or
+ * |c e| >= 2^-900 (its error term is then normal: CR-3), so an exactly zero x
+ * has radius 0 (proofs/cr.md CR-3: 6 doubles). */
+static dd_ball dot_ball(const double c[3], const double e[3], double t[6], int *exact)
 {
-    double t[6]; /* proofs/cr.md CR-3: the 6 products of x = C.E */
-    int inexact = 0;
+    int inexact = 0; /* proofs/cr.md CR-3: the 6 products of x = C.E */
     for (int i = 0; i < 3; ++i) {
         t[2 * i] = eft_two_prod(c[i], e[i], &t[2 * i + 1]);
         inexact += c[i] != 0.0 && e[i] != 0.0 && !(fabs(t[2 * i]) >= dd_min_magnitude);
     }
+    *exact = inexact == 0;
     dd_ball b = expansion_sum(t, 6, inexact * 0x1p-1074); /* proofs/cr.md CR-3: one underflow per product */
     return b; /* radius 0 exactly when every product is exact and zero (CR-3) */
+}
+
+/*
+ * CR-8, the rim form: E = 1 - x^2/d1 - y^2/d2 as a dd ball, from the exact
+ * expansions of x and y (dot_ball's t[]). E is the rim measure
+ * N = (l1 l2)^2 - (x l2)^2 - (y l1)^2 over d1 d2: N is summed from an exact
+ * expansion of its terms, each coordinate times its l compressed to three
+ * doubles with a bound on the rest, so E keeps a small relative radius where
+ * f's constant 1 and its sum cancel (the observer near the rim and the plane).
+ */
+typedef struct rim_terms {
+    double t[40]; /* proofs/cr.md CR-8: at most 30 doubles */
+    int n;
+    double dropped; /* a bound on the exact value of the terms left out */
+} rim_terms;
+
+/* The exact product a b appended as two doubles (EFT-2), or, where its
+ * rounding is below 2^-900 (its error term might not be representable),
+ * left out with the bound |fl(a b)| (1 + 2^-50) + 2^-1074 of |a b|. */
+static void rim_product(rim_terms *r, double a, double b, double sign)
+{
+    if (a == 0.0 || b == 0.0)
+        return;
+    double e, p = eft_two_prod(a, b, &e);
+    if (!(fabs(p) >= 0x1p-900)) { /* proofs/cr.md CR-8: the exact range of EFT-2 (CR-3) */
+        r->dropped += fabs(p) * (1.0 + 0x1p-50) + 0x1p-1074; /* proofs/cr.md CR-8 */
+        return;
+    }
+    r->t[r->n++] = sign * p;
+    r->t[r->n++] = sign * e;
+}
+
+/* sign (v l)^2 appended to r, v the exact sum of t[0..5]: the 12 doubles of
+ * v l (EFT-2) distilled four times (error-free; after two, about nine terms
+ * of u^2 |v l| are left below the top two, after four the top three are
+ * normally v l exactly), the largest three Z kept and the others bounded by R, then Z^2 as 6 exact products and (Z + R')^2 - Z^2
+ * bounded by R (2 |Z| + R) (proofs/cr.md CR-8: six doubles in, twelve products). */
+static void rim_square(rim_terms *r, const double t[6], double l, double sign)
+{
+    rim_terms v;
+    v.n = 0;
+    v.dropped = 0.0;
+    for (int i = 0; i < 6; ++i) /* proofs/cr.md CR-8 */
+        rim_product(&v, t[i], l, 1.0);
+    double rest = v.dropped;
+    double z[3] = {0.0, 0.0, 0.0};
+    if (v.n > 0) {
+        for (int pass = 0; pass < 4; ++pass) /* proofs/cr.md CR-8: tuning (any count is exact) */
+            for (int i = 1; i < v.n; ++i) {
+                double e, s = eft_two_sum(v.t[i - 1], v.t[i], &e);
+                v.t[i] = s;
+                v.t[i - 1] = e;
+            }
+        double tail = 0.0;
+        for (int i = 0; i < v.n - 3; ++i)
+            tail += fabs(v.t[i]);
+        rest += tail * (1.0 + 0x1p-48); /* proofs/cr.md CR-8: at most 11 roundings of a sum of magnitudes */
+        for (int k = 0; k < 3 && k < v.n; ++k)
+            z[k] = v.t[v.n - 1 - k];
+    }
+    for (int i = 0; i < 3; ++i) {
+        rim_product(r, z[i], z[i], sign);
+        for (int j = i + 1; j < 3; ++j)
+            rim_product(r, 2.0 * z[i], z[j], sign); /* 2 z_i: exact (no overflow in range) */
+    }
+    double abs_z = (fabs(z[0]) + fabs(z[1]) + fabs(z[2])) * (1.0 + 0x1p-51); /* proofs/cr.md CR-8: two roundings */
+    r->dropped += rest * (2.0 * abs_z + rest) * (1.0 + 0x1p-50); /* proofs/cr.md CR-8: (Z + R)^2 - Z^2 */
+}
+
+/* E = N / (d1 d2) as a dd ball (CR-8); 0 when N's ball is not tight (relative
+ * radius above 2^-60) or a value leaves CR-2's range (proofs/cr.md CR-8: x, y as six doubles each). */
+static int rim_ball(const double tx[6], const double ty[6], double l1, double l2, dd d1, dd d2,
+                    dd_ball *out)
+{
+    rim_terms r;
+    r.n = 0;
+    r.dropped = 0.0;
+    double pl, pll = eft_two_prod(l1, l2, &pl); /* l1 l2 = pll + pl exactly (CR-3's range) */
+    rim_product(&r, pll, pll, 1.0);
+    rim_product(&r, 2.0 * pll, pl, 1.0);
+    rim_product(&r, pl, pl, 1.0);
+    rim_square(&r, tx, l2, -1.0);
+    rim_square(&r, ty, l1, -1.0);
+    if (r.n == 0)
+        return 0;
+    dd_ball n = expansion_sum(r.t, r.n, r.dropped * (1.0 + 0x1p-50)); /* proofs/cr.md CR-8: the bound's own roundings */
+    double abs_n = fabs(n.mid.hi);
+    if (!in_range(abs_n) || !(n.rad < 0x1p-60 * abs_n)) /* proofs/cr.md CR-8: rel_N <= 2^-60 */
+        return 0;
+    double rel_n = n.rad / (abs_n * (1.0 - 0x1p-52)); /* proofs/cr.md CR-2: |N| >= |N.hi| (1 - u) */
+    dd p = dd_mul(d1, d2);
+    if (!in_range(p.hi))
+        return 0;
+    out->mid = dd_div(n.mid, p);
+    if (!in_range(out->mid.hi))
+        return 0;
+    /* N* / (d1 d2) against fl(N / fl(d1 d2)): (1 + rel_N)(1 + eps)/(1 - eps) - 1 (CR-8) */
+    double rel = (rel_n + 2.01 * dd_op_error) * (1.0 + 0x1p-50); /* proofs/cr.md CR-8 */
+    out->rad = rel * dd_abs_up(out->mid) * radius_inflation;
+    return 1;
 }
 
 /* z = det[C, E1, E2] = C.(E1 x E2): each component of E1 x E2 as four
@@ -137,17 +239,27 @@ typedef struct secular_dd {
 /* den = d - mu in dd, exact for the pole 0 */
 static dd pole_distance(dd d, dd mu) { return d.hi == 0.0 ? dd_neg(mu) : dd_sub(d, mu); }
 
-/* f(mu) = 1 - sum w_i / (d_i - mu) in dd (no bound: Newton's iterate). */
-static dd secular_value(const secular_dd *s, dd mu, double *slope)
+/* f(mu) = 1 - sum w_i / (d_i - mu) in dd (no bound: Newton's iterate), or,
+ * given the rim measure E (CR-8), the same function in the rim form
+ * E - mu sum' w_i / (d_i (d_i - mu)) + w_n / mu (sum' over the nonzero poles,
+ * w_n the height's weight, at the pole 0). */
+static dd secular_value(const secular_dd *s, const dd_ball *rim, dd mu, double *slope)
 {
-    dd f = dd_from(1.0);
+    dd f = rim ? rim->mid : dd_from(1.0), sum = dd_from(0.0);
     double df = 0.0;
     for (int i = 0; i < s->n; ++i) {
         dd den = pole_distance(s->d[i], mu);
         dd t = dd_div(s->w[i], den);
-        f = dd_sub(f, t);
         df -= t.hi / den.hi;
+        if (!rim)
+            f = dd_sub(f, t);
+        else if (s->d[i].hi != 0.0)
+            sum = dd_add(sum, dd_div(s->w[i], dd_mul(s->d[i], den)));
+        else
+            f = dd_sub(f, t); /* the pole 0: - w_n / (0 - mu) */
     }
+    if (rim)
+        f = dd_sub(f, dd_mul(mu, sum));
     *slope = df;
     return f;
 }
@@ -157,8 +269,8 @@ static dd secular_value(const secular_dd *s, dd mu, double *slope)
  * -inf between consecutive poles): an iterate outside the bracket is replaced
  * by its midpoint, and each evaluated sign shrinks it (the iterates need no
  * analysis: CR-4 encloses whatever they give). 0 if it left the finite range. */
-static int refine_root(const secular_dd *s, dd start, dd below, dd above, int iterations,
-                       double tolerance, dd *root)
+static int refine_root(const secular_dd *s, const dd_ball *rim, dd start, dd below, dd above,
+                       int iterations, double tolerance, dd *root)
 {
     dd mu = start;
     for (int it = 0; it < iterations; ++it) {
@@ -168,7 +280,7 @@ static int refine_root(const secular_dd *s, dd start, dd below, dd above, int it
             mu.lo = 0.5 * sum.lo;
         }
         double slope;
-        dd f = secular_value(s, mu, &slope);
+        dd f = secular_value(s, rim, mu, &slope);
         if (!(slope < 0.0) || !(fabs(f.hi) < INFINITY))
             return 0;
         if (f.hi > 0.0)
@@ -189,28 +301,10 @@ static int refine_root(const secular_dd *s, dd start, dd below, dd above, int it
     return 1;
 }
 
-/*
- * CR-4 (C-1 in dd): is the number of eigenvalues below the test point mu at
- * most (at_most = 1) or at least (at_most = 0) bound? 1 if proved. Each dd
- * operation contributes FFE_DD_OP_ERROR of its result; the data radii are
- * propagated as in C-3.
- */
-static int count_test_dd(const secular_dd *s, dd mu, int bound, int at_most)
+/* CR-4: f(mu) = 1 - sum w_i / den_i in dd and its radius *rad. */
+static dd plain_value(const secular_dd *s, const dd den[3], const double den_abs[3],
+                      const double den_rad[3], double *rad_out)
 {
-    dd den[3];
-    double den_abs[3], den_rad[3];
-    int poles = 0;
-    for (int i = 0; i < s->n; ++i) {
-        den[i] = pole_distance(s->d[i], mu);
-        den_abs[i] = fabs(den[i].hi) * (1.0 - 0x1p-52); /* proofs/cr.md CR-2: a lower bound of |den| */
-        den_rad[i] = s->d[i].hi != 0.0 ? dd_op_error * dd_abs_up(den[i]) * radius_inflation : 0.0;
-        if (!(den_rad[i] < 0.5 * den_abs[i]) || !in_range(den[i].hi))
-            return 0; /* a pole may be too close to mu */
-        poles += den[i].hi < 0.0;
-    }
-    int decided = ffei_pole_count_decides(poles, bound, at_most);
-    if (decided >= 0)
-        return decided;
     dd f = dd_from(1.0);
     double rad = 0.0, abs_sum = 0.0;
     for (int i = 0; i < s->n; ++i) {
@@ -227,7 +321,84 @@ static int count_test_dd(const secular_dd *s, dd mu, int bound, int at_most)
         f = dd_sub(f, t);
     }
     /* the three subtractions: each within FFE_DD_OP_ERROR of a result at most 1 + sum |t_i| */
-    rad = (rad + 3.0 * dd_op_error * (1.0 + abs_sum) * (1.0 + 0x1p-50)) * radius_inflation; /* proofs/cr.md CR-4 */
+    *rad_out = (rad + 3.0 * dd_op_error * (1.0 + abs_sum) * (1.0 + 0x1p-50)) * radius_inflation; /* proofs/cr.md CR-4 */
+    return f;
+}
+
+/* CR-8: the same f(mu) in the rim form E - mu S + H, S = sum' w_i / (d_i den_i)
+ * over the nonzero poles, H = w_n / mu the height's term (its den is -mu,
+ * exact), and its radius *rad: each term as in CR-4 with den_i replaced by
+ * q_i = d_i den_i (relative radius rel_den + eps), the sums and the product
+ * by mu within eps of their results, E's own radius. */
+static dd rim_form_value(const secular_dd *s, const dd_ball *rim, dd mu, const dd den[3],
+                         const double den_abs[3], const double den_rad[3], double *rad_out)
+{
+    dd sum = dd_from(0.0), h = dd_from(0.0);
+    double sum_rad = 0.0, sum_abs = 0.0, h_rad = 0.0;
+    for (int i = 0; i < s->n; ++i) {
+        if (s->w[i].hi == 0.0 && s->w_rad[i] == 0.0)
+            continue; /* an exactly zero weight: the term is 0 */
+        if (s->d[i].hi == 0.0) {
+            h = dd_div(s->w[i], mu);
+            h_rad = s->w_rad[i] / den_abs[i] + dd_op_error * dd_abs_up(h);
+            continue;
+        }
+        dd q = dd_mul(s->d[i], den[i]);
+        double q_abs = fabs(q.hi) * (1.0 - 0x1p-52); /* proofs/cr.md CR-2: a lower bound of |q| */
+        double rel_q = (den_rad[i] / den_abs[i] + dd_op_error) * (1.0 + 0x1p-50); /* proofs/cr.md CR-8 */
+        if (!in_range(q.hi) || !(rel_q < 0.5)) {
+            *rad_out = INFINITY; /* not proved */
+            return dd_from(0.0);
+        }
+        dd t = dd_div(s->w[i], q);
+        double at = dd_abs_up(t);
+        sum_rad += (s->w_rad[i] + dd_abs_up(s->w[i]) * rel_q) / (q_abs * (1.0 - rel_q)) + dd_op_error * at;
+        sum_abs += at;
+        sum = dd_add(sum, t);
+    }
+    /* the two sums of S: each within eps of a partial sum at most sum |t_i| */
+    sum_rad += 2.0 * dd_op_error * sum_abs * (1.0 + 0x1p-50); /* proofs/cr.md CR-8 */
+    dd m = dd_mul(mu, sum);
+    if (!(m.hi == 0.0 || in_range(m.hi))) { /* proofs/cr.md CR-8: mu S is a product of four (CR-2's range) */
+        *rad_out = INFINITY;
+        return dd_from(0.0);
+    }
+    double m_rad = dd_abs_up(mu) * sum_rad + dd_op_error * dd_abs_up(m); /* proofs/cr.md CR-8 */
+    dd f = dd_add(dd_sub(rim->mid, m), h);
+    /* the two additions: each within eps of a result at most |E| + |m| + |h| */
+    double ops = 2.0 * dd_op_error * (dd_abs_up(rim->mid) + dd_abs_up(m) + dd_abs_up(h)); /* proofs/cr.md CR-8 */
+    *rad_out = (rim->rad + m_rad + h_rad + ops) * (1.0 + 0x1p-50) * radius_inflation; /* proofs/cr.md CR-8 */
+    return f;
+}
+
+/*
+ * CR-4 (C-1 in dd): is the number of eigenvalues below the test point mu at
+ * most (at_most = 1) or at least (at_most = 0) bound? 1 if proved. Each dd
+ * operation contributes FFE_DD_OP_ERROR of its result; the data radii are
+ * propagated as in C-3.
+ */
+static int count_test_dd(const secular_dd *s, const dd_ball *rim, dd mu, int bound, int at_most)
+{
+    dd den[3];
+    double den_abs[3], den_rad[3];
+    int poles = 0;
+    for (int i = 0; i < s->n; ++i) {
+        den[i] = pole_distance(s->d[i], mu);
+        den_abs[i] = fabs(den[i].hi) * (1.0 - 0x1p-52); /* proofs/cr.md CR-2: a lower bound of |den| */
+        den_rad[i] = s->d[i].hi != 0.0 ? dd_op_error * dd_abs_up(den[i]) * radius_inflation : 0.0;
+        if (!(den_rad[i] < 0.5 * den_abs[i]) || !in_range(den[i].hi))
+            return 0; /* a pole may be too close to mu */
+        poles += den[i].hi < 0.0;
+    }
+    int decided = ffei_pole_count_decides(poles, bound, at_most);
+    if (decided >= 0)
+        return decided;
+    dd f;
+    double rad;
+    if (rim)
+        f = rim_form_value(s, rim, mu, den, den_abs, den_rad, &rad);
+    else
+        f = plain_value(s, den, den_abs, den_rad, &rad);
     double f_low = fabs(f.hi) * (1.0 - 0x1p-52); /* proofs/cr.md CR-2: |f| >= |f.hi| (1 - u) */
     if (!(rad < INFINITY) || !(f_low > rad))
         return 0;
@@ -426,8 +597,10 @@ static void cr_stage(const double center[3], const double axis_x[3], const doubl
     if (!in_range(l2) || !in_range(l1))
         return;
     dd_ball coord[3];
-    coord[0] = dot_ball(c, fr.e1);
-    coord[1] = dot_ball(c, fr.e2);
+    double tx[6], ty[6]; /* proofs/cr.md CR-3: x and y as exact expansions (CR-8) */
+    int x_exact, y_exact;
+    coord[0] = dot_ball(c, fr.e1, tx, &x_exact);
+    coord[1] = dot_ball(c, fr.e2, ty, &y_exact);
     coord[2] = det_ball(c, fr.e1, fr.e2);
     /* CR-3: the height must be proved nonzero, with a small relative radius */
     double abs_z = fabs(coord[2].mid.hi);
@@ -530,20 +703,33 @@ static void cr_stage(const double center[3], const double axis_x[3], const doubl
      * Two attempts (tuning only: the iterates need no analysis): Newton until
      * its step is below 2^-50 (quadratic convergence then leaves about 2^-100
      * when the roots are well separated from the poles), then, if no bracket
-     * is proved, up to 16 more (safeguarded) steps down to 2^-100. */
-    static const int newton_steps[2] = {4, 16};                /* proofs/cr.md CR-4: caps (tuning) */
-    static const double newton_tolerance[2] = {0x1p-50, 0x1p-100}; /* proofs/cr.md CR-4: tuning */
+     * is proved, up to 16 more (safeguarded) steps down to 2^-100. A third
+     * (CR-8) where the first two fail: the smallest root again, by f's rim
+     * form in Newton's steps and in its count tests (the observer near the rim
+     * and the plane, where f's constant 1 and its sum cancel). */
+    static const int newton_steps[3] = {4, 16, 16};                  /* proofs/cr.md CR-4: caps (tuning) */
+    static const double newton_tolerance[3] = {0x1p-50, 0x1p-100, 0x1p-100}; /* proofs/cr.md CR-4: tuning */
     dd root[2], lo[2], hi[2];
+    dd_ball rim_measure;
+    const dd_ball *rim = NULL;
     double delta = 0.0;
     int found = n_roots == 0;
-    for (int attempt = 0; attempt < 2 && !found; ++attempt) {
+    for (int attempt = 0; attempt < 3 && !found; ++attempt) {
+        if (attempt == 2) {
+            if (!x_exact || !y_exact ||
+                !rim_ball(tx, ty, l1, l2, pole[0], pole[1], &rim_measure))
+                break;
+            rim = &rim_measure;
+        }
         for (int j = 0; j < n_roots; ++j) {
+            if (attempt == 2 && j > 0)
+                break; /* the rim form for the smallest root only */
             /* a root that Newton cannot separate from its pole is the pole
              * (within dd precision): enclosed below it, the pole above */
             dd from = attempt == 0 ? dd_from(start[j]) : root[j];
             dd below = j == 0 ? dd_from(0.0) : pole_up[j - 1];
-            if (!refine_root(&s, from, below, pole_up[j], newton_steps[attempt], newton_tolerance[attempt],
-                             &root[j]) ||
+            if (!refine_root(&s, j == 0 ? rim : NULL, from, below, pole_up[j], newton_steps[attempt],
+                             newton_tolerance[attempt], &root[j]) ||
                 !(dd_sub(pole_up[j], root[j]).hi > 0.0))
                 root[j] = pole_up[j];
             if (!in_range(root[j].hi) || !(root[j].hi > 0.0))
@@ -559,11 +745,11 @@ static void cr_stage(const double center[3], const double axis_x[3], const doubl
                 if (dd_sub(lo[j], pole_down).hi <= 0.0)
                     lo[j] = pole_down;
                 else
-                    found = count_test_dd(&s, lo[j], j + 1, 1);
+                    found = count_test_dd(&s, j == 0 ? rim : NULL, lo[j], j + 1, 1);
                 if (dd_sub(pole_up[j], hi[j]).hi <= 0.0)
                     hi[j] = pole_up[j];
                 else
-                    found = found && count_test_dd(&s, hi[j], j + 2, 0);
+                    found = found && count_test_dd(&s, j == 0 ? rim : NULL, hi[j], j + 2, 0);
             }
         }
     }

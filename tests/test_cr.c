@@ -100,6 +100,40 @@ int main(void)
         expect(ok, "sample: bit-equal to the exact path");
         expect(info.directions == e.directions, "sample: info.directions");
     }
+    /* near the rim seen from the plane (CR-8): observers within 1e-15 .. 1e-9
+     * (relative) of the rim and of the plane, in a rotated frame; the values
+     * bit-equal to the exact path's, and the tangents decided by stage (b)
+     * for most of them (before the rim form, 39% of such inputs) */
+    {
+        int n = 0, by_dd = 0;
+        srand(8);
+        for (int i = 0; i < 60; ++i) {
+            double t = 6.283185307179586 * rand() / (double)RAND_MAX, ct = cos(t), st = sin(t);
+            double ax[3] = {ct, st * 0.6, st * 0.8}, ay[3] = {-st, ct * 0.6, ct * 0.8}, nz[3] = {0.0, -0.8, 0.6};
+            double lx = 0.5 + rand() / (double)RAND_MAX, ly = lx * (0.1 + 0.8 * rand() / (double)RAND_MAX);
+            double phi = 6.283185307179586 * rand() / (double)RAND_MAX;
+            double px = lx * cos(phi), py = ly * sin(phi), gx = ly * cos(phi), gy = lx * sin(phi);
+            double gn = sqrt(gx * gx + gy * gy);
+            double out = (rand() % 2 ? -1.0 : 1.0) * lx * pow(10.0, -15.0 + 6.0 * rand() / (double)RAND_MAX);
+            double h = (rand() % 2 ? -1.0 : 1.0) * lx * pow(10.0, -15.0 + 6.0 * rand() / (double)RAND_MAX);
+            double lc[3] = {px + out * gx / gn, py + out * gy / gn, h}, ce[3];
+            for (int k = 0; k < 3; ++k)
+                ce[k] = lc[0] * ax[k] + lc[1] * ay[k] + lc[2] * nz[k];
+            if (ffe_front_facing_correctly_rounded_want(ce, ax, ay, lx, ly, FFE_WANT_TANGENTS | FFE_WANT_SOLID_ANGLE,
+                                                        &got, &info) != FFE_OK ||
+                ffe_exact_front_facing(ce, ax, ay, lx, ly, FFE_EXACT_DEFAULT_MAX_BITS, &e) != FFE_OK) {
+                expect(0, "near the rim: call");
+                continue;
+            }
+            expect(got.kind == e.kind && same(got.tan_major, e.tan_major) && same(got.tan_minor, e.tan_minor) &&
+                       same(got.solid_angle, e.solid_angle),
+                   "near the rim: bit-equal to the exact path");
+            n += e.kind == FFE_KIND_GENERIC;
+            by_dd += e.kind == FFE_KIND_GENERIC && info.tan_major == FFE_CR_STAGE_DD && info.tan_minor == FFE_CR_STAGE_DD;
+        }
+        expect(n >= 50 && by_dd >= 0.9 * n, "near the rim: the tangents of at least 90% decided by stage (b)");
+        printf("test_cr: near the rim, tangents decided by stage (b) for %d of %d generic cones\n", by_dd, n);
+    }
     /* every want (0..15) on every kind: the kind is the exact one (also for want 0, the
      * kind alone, which may be proved by stage (a)), each selected value the full call's
      * (itself checked against the exact path above), and where the exact path defines no
@@ -152,6 +186,6 @@ int main(void)
     }
     if (failures)
         return 1;
-    printf("test_cr: correctly rounded entry: statuses, want, info, aliasing, 200 inputs bit-equal to the exact path, every want on every kind\n");
+    printf("test_cr: correctly rounded entry: statuses, want, info, aliasing, 200 inputs bit-equal to the exact path, 60 near the rim, every want on every kind\n");
     return 0;
 }

@@ -6,7 +6,8 @@
  * dispatcher ffei_cr_tangents_dd returns the same as both: on the families of
  * make bench (generic, far, near edge-on, disks, near circles, thin) and on
  * inputs at the edges of stage (b)'s ranges (scaled by 2^-1000 .. 2^1000,
- * subnormal and zero coordinates, tiny heights, frontal observers). Without
+ * subnormal and zero coordinates, tiny heights, frontal observers) and near
+ * the rim seen from the plane (CR-8's rim form, ellipses and disks). Without
  * the FMA instruction (or without GNU C on x86) only the dispatcher is
  * compared with the portable build. Half the calls ask for the solid angle
  * (CR-6, CR-7). Exit status 1 on a difference.
@@ -39,10 +40,10 @@ static int same_values(const ffei_cr_values *a, const ffei_cr_values *b)
            memcmp(&a->solid_angle, &b->solid_angle, sizeof a->solid_angle) == 0;
 }
 
-enum { FAMILIES = 10 };
+enum { FAMILIES = 12 };
 static const char *const family_names[FAMILIES] = {"generic", "far", "near_edge_on", "disks", "near_circles",
                                                    "thin", "scaled", "tiny_coordinate", "tiny_height",
-                                                   "axis_frames"};
+                                                   "axis_frames", "near_rim", "near_rim_disks"};
 
 /* one input of a family: the observer in the ellipse's frame, mapped to world */
 static void make_input(int family, double c[3], double vx[3], double vy[3], double *lx, double *ly)
@@ -98,6 +99,18 @@ static void make_input(int family, double c[3], double vx[3], double vy[3], doub
         if (uniform() < 0.5)
             p[1] = 0.0;
         break;
+    case 10: /* near the rim and the plane (CR-8's rim form): 1e-15 .. 1e-6 of l1 off both */
+    case 11: { /* the same for disks (CR-4's merged pole) */
+        if (family == 11)
+            l2 = l1;
+        double phi = 6.283185307179586 * uniform();
+        double gx = l2 * cos(phi), gy = l1 * sin(phi), gn = sqrt(gx * gx + gy * gy);
+        double out = l1 * pow(10.0, -6.0 - 9.0 * uniform()) * (uniform() < 0.5 ? 1.0 : -1.0);
+        p[0] = l1 * cos(phi) + out * gx / gn;
+        p[1] = l2 * sin(phi) + out * gy / gn;
+        p[2] = l1 * pow(10.0, -6.0 - 9.0 * uniform()) * (uniform() < 0.5 ? 1.0 : -1.0);
+        break;
+    }
     default:
         break;
     }

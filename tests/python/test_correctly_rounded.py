@@ -174,3 +174,33 @@ def test_large_cones_by_the_agm():
             total += 1
             decided += got.solid_angle_stage == "double_double"
     assert total >= 60 and decided >= 0.9 * total, (decided, total)
+
+
+def test_near_the_rim_by_the_rim_form():
+    """Observers within 1e-15 .. 1e-9 (relative) of the rim and of the plane,
+    in a rotated frame: f's constant and its sum cancel at the smallest root,
+    and stage (b) encloses that root in the rim form of CR-8. Every value must
+    equal the exact path's, and the tangents of at least 90% must be decided by
+    stage (b) (39% were, before the rim form)."""
+    import math
+    import random
+    rng = random.Random(15)
+    decided = total = 0
+    for _ in range(40):
+        t = rng.uniform(0, 2 * math.pi)
+        ct, st = math.cos(t), math.sin(t)
+        ax, ay, nz = (ct, 0.6 * st, 0.8 * st), (-st, 0.6 * ct, 0.8 * ct), (0.0, -0.8, 0.6)
+        lx = rng.uniform(0.5, 1.5)
+        ly = lx * rng.uniform(0.1, 1.0)
+        phi = rng.uniform(0, 2 * math.pi)
+        gx, gy = ly * math.cos(phi), lx * math.sin(phi)
+        gn = math.hypot(gx, gy)
+        out = rng.choice((-1, 1)) * lx * 10.0 ** rng.uniform(-15, -9)
+        h = rng.choice((-1, 1)) * lx * 10.0 ** rng.uniform(-15, -9)
+        local = (lx * math.cos(phi) + out * gx / gn, ly * math.sin(phi) + out * gy / gn, h)
+        center = tuple(local[0] * ax[k] + local[1] * ay[k] + local[2] * nz[k] for k in range(3))
+        got = check_against_exact((center, ax, ay, lx, ly))
+        if got.kind == "generic":
+            total += 1
+            decided += got.tan_major_stage == got.tan_minor_stage == "double_double"
+    assert total >= 35 and decided >= 0.9 * total, (decided, total)
