@@ -248,34 +248,64 @@ def _run(code):
 
 
 def test_ctrl_c_interrupts_a_long_batch_quickly():
-    """SIGINT 0.3 s into a batch of about 1.2 s: KeyboardInterrupt within
-    0.2 s (measured 0.01 s; the one-call batch waited for the end, 0.9 s)."""
+    """SIGINT 0.3 s into a batch of about 60 C calls: KeyboardInterrupt within
+    four calls' time (at least 0.2 s) of the signal's sending, the call's time
+    measured in the same process, so that a loaded machine slows the bound
+    with the batch (measured 0.01 s unloaded; the one-call batch waited for
+    the end, 0.9 s). The signal comes from another process, which reads the
+    same monotonic clock, so no Python thread of this one has to be scheduled
+    to send it; a run whose signal was sent only after the batch had finished
+    (the sender descheduled) proves nothing either way and is repeated, up to
+    three times, and three such runs fail the test."""
     out = _run("""
-        import os, signal, threading, time
+        import os, signal, subprocess, sys, tempfile, time
         import numpy as np, ffe
+        clock = lambda: time.clock_gettime(time.CLOCK_MONOTONIC)
         n = 2_000_000
         rng = np.random.default_rng(1)
         c = rng.normal(size=(n, 3)); c[:, 2] += 5
         vx = np.zeros((n, 3)); vx[:, 0] = 1
         vy = np.zeros((n, 3)); vy[:, 1] = 1
         lx = np.ones(n); ly = np.full(n, 0.5)
-        sent = []
-        def fire():
-            sent.append(time.perf_counter())
-            os.kill(os.getpid(), signal.SIGINT)
-        threading.Timer(0.3, fire).start()
-        t = time.perf_counter()
-        try:
-            ffe.front_facing_many(c, vx, vy, lx, ly)
-            print("finished %.3f" % (time.perf_counter() - t))
-        except KeyboardInterrupt:
-            print("latency %.4f" % (time.perf_counter() - sent[0]))
+        m = ffe._CHUNK  # one C call's elements (threads=1)
+        calls = []
+        for _ in range(3):
+            t = clock()
+            ffe.front_facing_many(c[:m], vx[:m], vy[:m], lx[:m], ly[:m])
+            calls.append(clock() - t)
+        call = sorted(calls)[1]
+        stamp = os.path.join(tempfile.mkdtemp(), "sent")
+        send = ("import os, signal, time; time.sleep(0.3); "
+                "open(%r, 'w').write(repr(time.clock_gettime(time.CLOCK_MONOTONIC))); os.kill(%d, signal.SIGINT)"
+                % (stamp, os.getpid()))
+        result = "inconclusive 0"
+        for attempt in range(3):
+            sender = subprocess.Popen([sys.executable, "-c", send])
+            interrupted = False
+            try:
+                ffe.front_facing_many(c, vx, vy, lx, ly)
+                end = clock()
+            except KeyboardInterrupt:
+                end, interrupted = clock(), True
+            while True:  # the sender's exit; a signal sent after the batch lands here
+                try:
+                    sender.wait()
+                    time.sleep(0.05)
+                    break
+                except KeyboardInterrupt:
+                    pass
+            sent = float(open(stamp).read())
+            if interrupted:
+                result = "latency %.4f" % (end - sent)
+                break
+            if sent < end:  # sent during the batch, and the batch ran on to its end
+                result = "finished %.4f" % (end - sent)
+                break
+        print("%s call %.4f" % (result, call))
         """)
-    word, value = out.split()
-    if word == "finished":  # a machine so fast that the whole batch took < 0.3 s
-        assert float(value) < 0.3
-    else:
-        assert float(value) < 0.2, out
+    word, value, _, call = out.split()
+    assert word == "latency", out  # finished: the interrupt was ignored; inconclusive: never tested
+    assert float(value) < max(0.2, 4 * float(call)), out
 
 
 MEMORY = """
