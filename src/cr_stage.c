@@ -704,9 +704,10 @@ static void cr_stage(const double center[3], const double axis_x[3], const doubl
      * its step is below 2^-50 (quadratic convergence then leaves about 2^-100
      * when the roots are well separated from the poles), then, if no bracket
      * is proved, up to 16 more (safeguarded) steps down to 2^-100. A third
-     * (CR-8) where the first two fail: the smallest root again, by f's rim
-     * form in Newton's steps and in its count tests (the observer near the rim
-     * and the plane, where f's constant 1 and its sum cancel). */
+     * (CR-8): the smallest root by f's rim form in Newton's steps and in its
+     * count tests, the other as in the second (the observer near the rim and
+     * the plane, where f's constant 1 and its sum cancel); near the rim it
+     * comes first. */
     static const int newton_steps[3] = {4, 16, 16};                  /* proofs/cr.md CR-4: caps (tuning) */
     static const double newton_tolerance[3] = {0x1p-50, 0x1p-100, 0x1p-100}; /* proofs/cr.md CR-4: tuning */
     dd root[2], lo[2], hi[2];
@@ -714,21 +715,27 @@ static void cr_stage(const double center[3], const double axis_x[3], const doubl
     const dd_ball *rim = NULL;
     double delta = 0.0;
     int found = n_roots == 0;
-    for (int attempt = 0; attempt < 3 && !found; ++attempt) {
-        if (attempt == 2) {
-            if (!x_exact || !y_exact ||
-                !rim_ball(tx, ty, l1, l2, pole[0], pole[1], &rim_measure))
-                break;
+    /* near the rim (tuning: f's constant cancels, |1 - sum' w_i/d_i| <= 2^-16
+     * in double) the rim form first */
+    double e_est = 1.0;
+    for (int i = 0; i + 1 < s.n; ++i)
+        e_est -= s.w[i].hi / s.d[i].hi;
+    int near_rim = fabs(e_est) <= 0x1p-16; /* proofs/cr.md CR-8: tuning */
+    int order[3] = {near_rim ? 2 : 0, near_rim ? 0 : 1, near_rim ? 1 : 2};
+    for (int k = 0; k < 3 && !found; ++k) {
+        int attempt = order[k];
+        if (attempt == 2 && !rim) {
+            if (!x_exact || !y_exact || !rim_ball(tx, ty, l1, l2, pole[0], pole[1], &rim_measure))
+                continue;
             rim = &rim_measure;
         }
+        const dd_ball *rim_j0 = attempt == 2 ? rim : NULL; /* the rim form for the smallest root only */
         for (int j = 0; j < n_roots; ++j) {
-            if (attempt == 2 && j > 0)
-                break; /* the rim form for the smallest root only */
             /* a root that Newton cannot separate from its pole is the pole
              * (within dd precision): enclosed below it, the pole above */
-            dd from = attempt == 0 ? dd_from(start[j]) : root[j];
+            dd from = k == 0 ? dd_from(start[j]) : root[j];
             dd below = j == 0 ? dd_from(0.0) : pole_up[j - 1];
-            if (!refine_root(&s, j == 0 ? rim : NULL, from, below, pole_up[j], newton_steps[attempt],
+            if (!refine_root(&s, j == 0 ? rim_j0 : NULL, from, below, pole_up[j], newton_steps[attempt],
                              newton_tolerance[attempt], &root[j]) ||
                 !(dd_sub(pole_up[j], root[j]).hi > 0.0))
                 root[j] = pole_up[j];
@@ -745,11 +752,11 @@ static void cr_stage(const double center[3], const double axis_x[3], const doubl
                 if (dd_sub(lo[j], pole_down).hi <= 0.0)
                     lo[j] = pole_down;
                 else
-                    found = count_test_dd(&s, j == 0 ? rim : NULL, lo[j], j + 1, 1);
+                    found = count_test_dd(&s, j == 0 ? rim_j0 : NULL, lo[j], j + 1, 1);
                 if (dd_sub(pole_up[j], hi[j]).hi <= 0.0)
                     hi[j] = pole_up[j];
                 else
-                    found = found && count_test_dd(&s, j == 0 ? rim : NULL, hi[j], j + 2, 0);
+                    found = found && count_test_dd(&s, j == 0 ? rim_j0 : NULL, hi[j], j + 2, 0);
             }
         }
     }
