@@ -722,6 +722,7 @@ static void cr_stage(const double center[3], const double axis_x[3], const doubl
         e_est -= s.w[i].hi / s.d[i].hi;
     int near_rim = fabs(e_est) <= 0x1p-16; /* proofs/cr.md CR-8: tuning */
     int order[3] = {near_rim ? 2 : 0, near_rim ? 0 : 1, near_rim ? 1 : 2};
+    int refined = 0; /* whether root[] holds an attempt's iterates */
     for (int k = 0; k < 3 && !found; ++k) {
         int attempt = order[k];
         if (attempt == 2 && !rim) {
@@ -733,7 +734,7 @@ static void cr_stage(const double center[3], const double axis_x[3], const doubl
         for (int j = 0; j < n_roots; ++j) {
             /* a root that Newton cannot separate from its pole is the pole
              * (within dd precision): enclosed below it, the pole above */
-            dd from = k == 0 ? dd_from(start[j]) : root[j];
+            dd from = refined ? root[j] : dd_from(start[j]);
             dd below = j == 0 ? dd_from(0.0) : pole_up[j - 1];
             if (!refine_root(&s, j == 0 ? rim_j0 : NULL, from, below, pole_up[j], newton_steps[attempt],
                              newton_tolerance[attempt], &root[j]) ||
@@ -742,6 +743,7 @@ static void cr_stage(const double center[3], const double axis_x[3], const doubl
             if (!in_range(root[j].hi) || !(root[j].hi > 0.0))
                 return;
         }
+        refined = 1;
         for (size_t i = 0; i < sizeof bracket_widths / sizeof bracket_widths[0] && !found; ++i) {
             delta = bracket_widths[i];
             found = 1;

@@ -132,6 +132,23 @@ int main(void)
             by_dd += e.kind == FFE_KIND_GENERIC && info.tan_major == FFE_CR_STAGE_DD && info.tan_minor == FFE_CR_STAGE_DD;
         }
         expect(n >= 50 && by_dd >= 0.9 * n, "near the rim: the tangents of at least 90% decided by stage (b)");
+        /* the same near the rim in a frame with a component of 2^-400, whose
+         * product with the center is below CR-3's exact range: the rim form is
+         * not available (CR-8), CR-4's attempts run from the robust start */
+        double ax[3] = {1.0, 0x1p-400, 0.0}, ay[3] = {0.0, 1.0, 0.0};
+        for (int i = 0; i < 8; ++i) {
+            double lx = 1.0, ly = 0.25 + 0.5 * rand() / (double)RAND_MAX, phi = 0.3 + 0.7 * i;
+            double gx = ly * cos(phi), gy = lx * sin(phi), gn = sqrt(gx * gx + gy * gy);
+            double out = (i % 2 ? -1.0 : 1.0) * pow(10.0, -12.0 + i * 0.5);
+            double ce[3] = {lx * cos(phi) + out * gx / gn, ly * sin(phi) + out * gy / gn, (i % 3 ? 1e-12 : -1e-10)};
+            if (ffe_front_facing_correctly_rounded_want(ce, ax, ay, lx, ly, FFE_WANT_TANGENTS, &got, &info) != FFE_OK ||
+                ffe_exact_front_facing(ce, ax, ay, lx, ly, FFE_EXACT_DEFAULT_MAX_BITS, &e) != FFE_OK) {
+                expect(0, "near the rim, tiny frame component: call");
+                continue;
+            }
+            expect(got.kind == e.kind && same(got.tan_major, e.tan_major) && same(got.tan_minor, e.tan_minor),
+                   "near the rim, tiny frame component: bit-equal to the exact path");
+        }
         printf("test_cr: near the rim, tangents decided by stage (b) for %d of %d generic cones\n", by_dd, n);
     }
     /* every want (0..15) on every kind: the kind is the exact one (also for want 0, the
