@@ -256,10 +256,16 @@ def test_ctrl_c_interrupts_a_long_batch_quickly():
     same monotonic clock, so no Python thread of this one has to be scheduled
     to send it; a run whose signal was sent only after the batch had finished
     (the sender descheduled) proves nothing either way and is repeated, up to
-    three times, and three such runs fail the test."""
+    three times, and three such runs fail the test. The script sets Python's
+    default SIGINT handler itself: under a background job (SIGINT ignored, as
+    a CI run started with & has it) Python installs none, and the batch ran to
+    its end ("finished 5.119", "finished 4.1569" in two such runs)."""
     out = _run("""
         import os, signal, subprocess, sys, tempfile, time
         import numpy as np, ffe
+        # Python installs KeyboardInterrupt only where SIGINT was not ignored at
+        # its start, and a shell's background job starts with SIGINT ignored
+        signal.signal(signal.SIGINT, signal.default_int_handler)
         clock = lambda: time.clock_gettime(time.CLOCK_MONOTONIC)
         n = 2_000_000
         rng = np.random.default_rng(1)
