@@ -132,6 +132,30 @@ FFEI_HIDDEN double ffei_rim_measure(double l1, double l2, double x, double y, do
  * to fl(2 pi). Defined in src/solid_angle.c (used by ffe_cone_solid_angle). */
 FFEI_HIDDEN double ffei_cone_omega(double tan_major, double tan_minor);
 
+/* The Taylor series of R_C(1, 1 + t) below (W-5), one text for double and
+ * for the lane type of src/sample_lanes.h, so that the lanes give its bits. */
+#define FFEI_CARLSON_RC1_SERIES(t) \
+    (1.0 + (t) * (-1.0 / 3 + (t) * (1.0 / 5 + (t) * (-1.0 / 7 + (t) * (1.0 / 9))))) /* proofs/solid_angle.md W-5 */
+
+/* Carlson's fifth-order series of R_J (proofs/solid_angle.md W-5) at the
+ * normalized deviations X, Y, Z (plain names: each is read several times;
+ * P = -(X + Y + Z)/2), stored in out. One text for T = double
+ * (ffei_carlson_rj) and for the lane type (src/sample_lanes.h), whose
+ * results must be the scalar bits (tests/test_batch_simd.c checks them). */
+#define FFEI_CARLSON_RJ_SERIES(T, X, Y, Z, out)                                              \
+    do {                                                                                     \
+        /* proofs/solid_angle.md W-5: the symmetric functions E2 ... E5 of X, Y, Z, P, P */  \
+        T rj_p_ = -0.5 * (X + Y + Z);                                                        \
+        T rj_e2_ = X * Y + X * Z + Y * Z - 3.0 * rj_p_ * rj_p_;                              \
+        /* proofs/solid_angle.md W-5 */                                                      \
+        T rj_e3_ = X * Y * Z + 2.0 * rj_e2_ * rj_p_ + 4.0 * rj_p_ * rj_p_ * rj_p_;           \
+        T rj_e4_ = (2.0 * X * Y * Z + rj_e2_ * rj_p_ + 3.0 * rj_p_ * rj_p_ * rj_p_) * rj_p_; \
+        T rj_e5_ = X * Y * Z * rj_p_ * rj_p_;                                                \
+        /* proofs/solid_angle.md W-5: the series' coefficients */                            \
+        (out) = 1.0 - 3.0 * rj_e2_ / 14.0 + rj_e3_ / 6.0 + 9.0 * rj_e2_ * rj_e2_ / 88.0      \
+                - 3.0 * rj_e4_ / 22.0 - 9.0 * rj_e2_ * rj_e3_ / 52.0 + 3.0 * rj_e5_ / 26.0;   \
+    } while (0)
+
 /* R_C(1, 1 + t) for t > -1: atan(sqrt t)/sqrt t, artanh(sqrt -t)/sqrt -t;
  * the Taylor series 1 - t/3 + t^2/5 - ... for |t| < 2^-10 (truncation after
  * t^4/9: |t|^5/11 < 2^-53, proofs/solid_angle.md, W-5). Shared by R_J
@@ -140,7 +164,7 @@ FFEI_HIDDEN double ffei_cone_omega(double tan_major, double tan_minor);
 static inline double ffei_carlson_rc1(double t)
 {
     if (fabs(t) < FFE_RC_SERIES_THRESHOLD)
-        return 1.0 + t * (-1.0 / 3 + t * (1.0 / 5 + t * (-1.0 / 7 + t * (1.0 / 9)))); /* proofs/solid_angle.md W-5 */
+        return FFEI_CARLSON_RC1_SERIES(t);
     if (t > 0.0) {
         double s = sqrt(t);
         return atan(s) / s;

@@ -146,7 +146,7 @@ KINLINE vd KN(vstrip_tail_)(const ffe_sampler *s, vd X, vi lanes, vd *steps)
         vd d = (sp + sx) * (sp + sy) * (sp + sz);
         vd e = (scale * scale * scale) * delta / (d * d);
         /* ffei_carlson_rc1: the series in lanes, the rest per lane */
-        vd rc = 1.0 + e * (-1.0 / 3 + e * (1.0 / 5 + e * (-1.0 / 7 + e * (1.0 / 9)))); /* proofs/solid_angle.md W-5 */
+        vd rc = FFEI_CARLSON_RC1_SERIES(e);
         vi series = VLT(VABS(e), VS(FFE_RC_SERIES_THRESHOLD));
         if (VANY(run & ~series))
             for (int l = 0; l < LANES; ++l)
@@ -164,14 +164,8 @@ KINLINE vd KN(vstrip_tail_)(const ffe_sampler *s, vd X, vi lanes, vd *steps)
     *steps = VSEL(in, m, VS(0.0));
     vd inv = scale / am;
     vd Xd = (a0 - x0) * inv, Yd = (a0 - y0) * inv, Zd = (a0 - z0) * inv;
-    vd P = -0.5 * (Xd + Yd + Zd);
-    vd e2 = Xd * Yd + Xd * Zd + Yd * Zd - 3.0 * P * P;
-    vd e3 = Xd * Yd * Zd + 2.0 * e2 * P + 4.0 * P * P * P;
-    vd e4 = (2.0 * Xd * Yd * Zd + e2 * P + 3.0 * P * P * P) * P;
-    vd e5 = Xd * Yd * Zd * P * P;
-    /* proofs/solid_angle.md W-5: the fifth-order series */
-    vd series = 1.0 - 3.0 * e2 / 14.0 + e3 / 6.0 + 9.0 * e2 * e2 / 88.0 - 3.0 * e4 / 22.0
-                - 9.0 * e2 * e3 / 52.0 + 3.0 * e5 / 26.0;
+    vd series;
+    FFEI_CARLSON_RJ_SERIES(vd, Xd, Yd, Zd, series);
     vd rj = scale * series / (am * KSQRT(am)) + 6.0 * sum;
     return VSEL(in, rj / s->rj_center, VS(0.0));
 }

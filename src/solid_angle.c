@@ -53,13 +53,8 @@ double ffei_carlson_rj(double x, double y, double z, double p, double delta, int
         *steps = m;
     double inv = scale / a;
     double X = (a0 - x0) * inv, Y = (a0 - y0) * inv, Z = (a0 - z0) * inv;
-    double P = -0.5 * (X + Y + Z);
-    double e2 = X * Y + X * Z + Y * Z - 3.0 * P * P;
-    double e3 = X * Y * Z + 2.0 * e2 * P + 4.0 * P * P * P;
-    double e4 = (2.0 * X * Y * Z + e2 * P + 3.0 * P * P * P) * P;
-    double e5 = X * Y * Z * P * P;
-    double series = 1.0 - 3.0 * e2 / 14.0 + e3 / 6.0 + 9.0 * e2 * e2 / 88.0 - 3.0 * e4 / 22.0
-                    - 9.0 * e2 * e3 / 52.0 + 3.0 * e5 / 26.0;
+    double series;
+    FFEI_CARLSON_RJ_SERIES(double, X, Y, Z, series);
     return scale * series / (a * sqrt(a)) + 6.0 * sum;
 }
 
