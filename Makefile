@@ -132,7 +132,7 @@ build/test_aliasing: tests/test_aliasing.c tests/same_cone.h build/libffe.a
 	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Itests $< build/libffe.a -lm -pthread -o $@
 
 # The correctly rounded entry's C contract (libffe_exact: statuses, want, aliasing, the exact path's values).
-build/test_cr: tests/test_cr.c build/libffe.so build/libffe_exact.so include/ffe_exact.h
+build/test_cr: tests/test_cr.c tests/random_frame.h build/libffe.so build/libffe_exact.so include/ffe_exact.h
 	$(CC) $(CFLAGS) $(FFE_CFLAGS) $< -Lbuild -lffe_exact -lffe -Wl,-rpath,$(CURDIR)/build -lm -o $@
 
 build/test_batch_simd: tests/test_batch_simd.c tests/random_frame.h build/libffe.a

@@ -96,13 +96,8 @@ static void make_input(int scene, input *in)
  * so that the programs that do not use it compile without a warning). */
 static inline void make_near_rim_input(input *in)
 {
-    double lx = 0.2 + uniform(), ly = lx * (0.1 + 0.8 * uniform());
-    double phi = 2 * 3.141592653589793 * uniform();
-    double px = lx * cos(phi), py = ly * sin(phi);
-    double nx = ly * cos(phi), ny = lx * sin(phi), nn = sqrt(nx * nx + ny * ny);
-    double out = (uniform() < 0.5 ? -1 : 1) * lx * log_uniform(-15, -9);
-    double local[3] = {px + out * nx / nn, py + out * ny / nn,
-                       (uniform() < 0.5 ? -1 : 1) * lx * log_uniform(-15, -9)};
+    double lx = 0.2 + uniform(), ly = lx * (0.1 + 0.8 * uniform()), local[3];
+    near_rim_point(uniform, lx, ly, -15, -9, local);
     random_frame(uniform, in->vx, in->vy);
     place(in, local, lx, ly);
 }

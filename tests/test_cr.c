@@ -12,6 +12,7 @@
 #include <string.h>
 #include "ffe.h"
 #include "ffe_exact.h"
+#include "random_frame.h"
 
 static int failures;
 
@@ -22,6 +23,9 @@ static void expect(int ok, const char *what)
         ++failures;
     }
 }
+
+/* rand()'s uniform [0, 1] for tests/random_frame.h's generators */
+static double rand_uniform(void) { return rand() / (double)RAND_MAX; }
 
 static int same(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
 
@@ -110,13 +114,8 @@ int main(void)
         for (int i = 0; i < 60; ++i) {
             double t = 6.283185307179586 * rand() / (double)RAND_MAX, ct = cos(t), st = sin(t);
             double ax[3] = {ct, st * 0.6, st * 0.8}, ay[3] = {-st, ct * 0.6, ct * 0.8}, nz[3] = {0.0, -0.8, 0.6};
-            double lx = 0.5 + rand() / (double)RAND_MAX, ly = lx * (0.1 + 0.8 * rand() / (double)RAND_MAX);
-            double phi = 6.283185307179586 * rand() / (double)RAND_MAX;
-            double px = lx * cos(phi), py = ly * sin(phi), gx = ly * cos(phi), gy = lx * sin(phi);
-            double gn = sqrt(gx * gx + gy * gy);
-            double out = (rand() % 2 ? -1.0 : 1.0) * lx * pow(10.0, -15.0 + 6.0 * rand() / (double)RAND_MAX);
-            double h = (rand() % 2 ? -1.0 : 1.0) * lx * pow(10.0, -15.0 + 6.0 * rand() / (double)RAND_MAX);
-            double lc[3] = {px + out * gx / gn, py + out * gy / gn, h}, ce[3];
+            double lx = 0.5 + rand_uniform(), ly = lx * (0.1 + 0.8 * rand_uniform()), lc[3], ce[3];
+            near_rim_point(rand_uniform, lx, ly, -15.0, -9.0, lc);
             for (int k = 0; k < 3; ++k)
                 ce[k] = lc[0] * ax[k] + lc[1] * ay[k] + lc[2] * nz[k];
             if (ffe_front_facing_correctly_rounded_want(ce, ax, ay, lx, ly, FFE_WANT_TANGENTS | FFE_WANT_SOLID_ANGLE,

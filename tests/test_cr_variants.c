@@ -103,12 +103,7 @@ static void make_input(int family, double c[3], double vx[3], double vy[3], doub
     case 11: { /* the same for disks (CR-4's merged pole) */
         if (family == 11)
             l2 = l1;
-        double phi = 6.283185307179586 * uniform();
-        double gx = l2 * cos(phi), gy = l1 * sin(phi), gn = sqrt(gx * gx + gy * gy);
-        double out = l1 * pow(10.0, -6.0 - 9.0 * uniform()) * (uniform() < 0.5 ? 1.0 : -1.0);
-        p[0] = l1 * cos(phi) + out * gx / gn;
-        p[1] = l2 * sin(phi) + out * gy / gn;
-        p[2] = l1 * pow(10.0, -6.0 - 9.0 * uniform()) * (uniform() < 0.5 ? 1.0 : -1.0);
+        near_rim_point(uniform, l1, l2, -15.0, -6.0, p);
         break;
     }
     default:
