@@ -2173,6 +2173,7 @@ def shipped_mutation_self_test():
     import tempfile
     shipped = K
     run_checks(CHECKS)  # the normal run, to learn which check reads which constant
+    normal_lines = report_normal_run()
     results.clear()
     lines, caught = [], True
     for name, literal in SHIPPED_MUTATIONS:
@@ -2188,7 +2189,20 @@ def shipped_mutation_self_test():
                                  for r in failed))) or "NOT CAUGHT"))
         results.clear()
     K = shipped
-    return lines, caught
+    return normal_lines, lines, caught
+
+
+def report_normal_run():
+    """The lines of the normal run's report (every check, the constants read,
+    the counts); results and K.readers are those of run_checks(CHECKS)."""
+    lines = ["%-5s %-6s %-5s %s" % (label, tool, "ok" if ok else "FAIL", statement)
+             for label, statement, ok, tool in results]
+    unread = sorted(set(K.table) - set(K.readers))
+    lines.append("shipped constants read by the checks: %d of %d (not read: %s)"
+                 % (len(K.table) - len(unread), len(K.table), ", ".join(unread) or "none"))
+    nfail = sum(1 for r in results if not r[2])
+    lines.append("%d passed, %d failed" % (len(results) - nfail, nfail))
+    return lines
 
 
 def main():
@@ -2204,7 +2218,11 @@ def main():
         return 0
     if "--self-test" in sys.argv:
         # A changed shipped constant must fail the checks that read it.
-        mutation_lines, caught = shipped_mutation_self_test()
+        # It starts with the normal run (printed first, so that one run of
+        # --self-test shows both) to learn which check reads which constant.
+        normal_lines, mutation_lines, caught = shipped_mutation_self_test()
+        normal_ok = normal_lines[-1].endswith(" 0 failed")
+        print("\n".join(normal_lines))
         # A wrong statement must fail: a sign flipped in Q's (3,3) entry, a
         # wrong solid-angle formula (2/3 instead of 4/3), a wrong cap form, a
         # wrong determinant (S-11) and rounding bounds below gamma_3 (gappa).
@@ -2250,18 +2268,13 @@ def main():
             ", ".join("%s %d of %d" % (t, f, n) for t, (f, n) in sorted(per_tool.items()))))
         print("self-test: changed shipped constants (a copy of src/ffe_constants.h each):")
         print("\n".join(mutation_lines))
-        # every tool must reject at least one of its wrong statements, and every
-        # changed shipped constant at least one check
-        return 0 if all(f > 0 for f, _ in per_tool.values()) and caught else 1
+        # the normal run must pass, every tool must reject at least one of its
+        # wrong statements, and every changed shipped constant at least one check
+        return 0 if normal_ok and all(f > 0 for f, _ in per_tool.values()) and caught else 1
     run_checks(CHECKS)
-    for label, statement, ok, tool in results:
-        print("%-5s %-6s %-5s %s" % (label, tool, "ok" if ok else "FAIL", statement))
-    unread = sorted(set(K.table) - set(K.readers))
-    print("shipped constants read by the checks: %d of %d (not read: %s)"
-          % (len(K.table) - len(unread), len(K.table), ", ".join(unread) or "none"))
-    nfail = sum(1 for r in results if not r[2])
-    print("%d passed, %d failed" % (len(results) - nfail, nfail))
-    return 1 if nfail else 0
+    lines = report_normal_run()
+    print("\n".join(lines))
+    return 0 if lines[-1].endswith(" 0 failed") else 1
 
 
 if __name__ == "__main__":

@@ -32,3 +32,20 @@ settings.register_profile(
     "thorough", max_examples=1500, deadline=None,
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.large_base_example, HealthCheck.data_too_large], print_blob=True)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
+
+
+def pytest_collection_finish(session):
+    """The proofs' self-test (tests/python/test_proofs.py, about 10 minutes in a
+    subprocess that calls no library code) starts as soon as it is selected, so
+    that it runs on the second core beside the rest of the suite."""
+    for item in session.items:
+        if item.name == "test_proof_checks_pass_and_can_fail":
+            item.module.start_self_test()
+            session.config._ffe_proofs_module = item.module
+            break
+
+
+def pytest_sessionfinish(session):
+    module = getattr(session.config, "_ffe_proofs_module", None)
+    if module is not None:
+        module.stop_self_test()

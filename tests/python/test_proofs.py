@@ -5,6 +5,7 @@ import os
 import re
 import subprocess
 import sys
+import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 # a lemma label as the sources cite it (S-7, S-7a, EFT-5, ...)
@@ -38,24 +39,53 @@ NOT_MACHINE_CHECKED = {
 }
 
 
-def test_proof_checks_pass_and_can_fail():
+# check.py --self-test: the normal run of every check, then each wrong statement
+# and each changed shipped constant (about 10 minutes, no library code). It runs
+# in the background from the end of collection (conftest.py calls
+# start_self_test when the test below is selected), beside the rest of the suite.
+_self_test = {}
+
+
+def start_self_test():
+    if "process" in _self_test:
+        return
     script = os.path.join(ROOT, "proofs", "check.py")
-    r = subprocess.run([sys.executable, script], capture_output=True, text=True)
-    assert r.returncode == 0, r.stdout + r.stderr
+    out = tempfile.TemporaryFile(mode="w+")
+    _self_test["output"] = out
+    _self_test["process"] = subprocess.Popen([sys.executable, script, "--self-test"], stdout=out,
+                                             stderr=subprocess.STDOUT, text=True)
+
+
+def stop_self_test():
+    """At the session's end: a run that nobody waited for is stopped."""
+    process = _self_test.get("process")
+    if process is not None and process.poll() is None:
+        process.kill()
+        process.wait()
+
+
+def test_proof_checks_pass_and_can_fail():
+    start_self_test()  # (already running where conftest started it)
+    returncode = _self_test["process"].wait()
+    out = _self_test["output"]
+    out.seek(0)
+    stdout = out.read()
+    # the normal run: every check passes
+    m = re.search(r"^(\d+) passed, (\d+) failed$", stdout, flags=re.M)
+    assert m and int(m.group(1)) >= 100 and m.group(2) == "0", stdout
     # every shipped constant is read by a check, but for the listed ones
-    m = re.search(r"shipped constants read by the checks: \d+ of \d+ \(not read: (.*)\)", r.stdout)
-    assert m, r.stdout
+    m = re.search(r"shipped constants read by the checks: \d+ of \d+ \(not read: (.*)\)", stdout)
+    assert m, stdout
     unread = set() if m.group(1) == "none" else set(m.group(1).split(", "))
     assert unread == set(NOT_MACHINE_CHECKED), (unread ^ set(NOT_MACHINE_CHECKED))
-    r = subprocess.run([sys.executable, script, "--self-test"], capture_output=True, text=True)
-    assert r.returncode == 0 and "checks fail on the wrong statements" in r.stdout, r.stdout
+    assert returncode == 0 and "checks fail on the wrong statements" in stdout, stdout
     # once per tool: each of sympy, mpmath, gappa and coq rejects a wrong statement
     for tool in ("sympy", "mpmath", "gappa", "coq"):
-        m = re.search(r"%s (\d+) of (\d+)" % tool, r.stdout)
-        assert m and int(m.group(1)) >= 1, (tool, r.stdout)
+        m = re.search(r"%s (\d+) of (\d+)" % tool, stdout)
+        assert m and int(m.group(1)) >= 1, (tool, stdout)
     # a changed shipped value (in a copy of src/ffe_constants.h) fails a check, each time
-    mutations = re.findall(r"^  (FFE_\w+) \S+ -> \S+: (\d+) of \d+ checks fail", r.stdout, flags=re.M)
-    assert len(mutations) >= 5 and all(int(n) >= 1 for _, n in mutations), r.stdout
+    mutations = re.findall(r"^  (FFE_\w+) \S+ -> \S+: (\d+) of \d+ checks fail", stdout, flags=re.M)
+    assert len(mutations) >= 5 and all(int(n) >= 1 for _, n in mutations), stdout
 
 
 def test_constants_header_is_the_single_source():
