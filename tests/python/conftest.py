@@ -8,6 +8,7 @@ Profiles (select with HYPOTHESIS_PROFILE=name, default "ci"):
 import os
 import sys
 
+import pytest
 from hypothesis import HealthCheck, settings
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -34,12 +35,21 @@ settings.register_profile(
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
 
 
+SELF_TEST = "test_proof_checks_pass_and_can_fail"
+
+
+@pytest.hookimpl(trylast=True)
+def pytest_collection_modifyitems(session, config, items):
+    """The proofs' self-test runs last: the rest of the suite runs while it does."""
+    items.sort(key=lambda item: item.name == SELF_TEST)
+
+
 def pytest_collection_finish(session):
     """The proofs' self-test (tests/python/test_proofs.py, about 10 minutes in a
     subprocess that calls no library code) starts as soon as it is selected, so
     that it runs on the second core beside the rest of the suite."""
     for item in session.items:
-        if item.name == "test_proof_checks_pass_and_can_fail":
+        if item.name == SELF_TEST:
             item.module.start_self_test()
             session.config._ffe_proofs_module = item.module
             break
