@@ -45,7 +45,7 @@ def pytest_collection_modifyitems(session, config, items):
 
 
 def pytest_collection_finish(session):
-    """The proofs' self-test (tests/python/test_proofs.py, about 10 minutes in a
+    """The proofs' self-test (tests/python/test_proofs.py, about 6 minutes in a
     subprocess that calls no library code) starts as soon as it is selected, so
     that it runs on the second core beside the rest of the suite."""
     for item in session.items:

@@ -40,7 +40,7 @@ NOT_MACHINE_CHECKED = {
 
 
 # check.py --self-test: the normal run of every check, then each wrong statement
-# and each changed shipped constant (about 10 minutes, no library code). It runs
+# and each changed shipped constant (about 6 minutes here, no library code). It runs
 # in the background from the end of collection (conftest.py calls
 # start_self_test when the test below is selected), beside the rest of the suite.
 _self_test = {}
