@@ -147,13 +147,9 @@ int main(int argc, char **argv)
     fputs(ht, tf);
     static const char *const outputs[5] = {"kind", "tan_major", "tan_minor", "solid_angle", "dir"};
     for (int s = 0; s <= NSCENES; ++s) {
-        const char *scene = s < NSCENES ? scenes[s] : "near_rim";
-        for (size_t i = 0; i < n; ++i) {
-            if (s < NSCENES)
-                make_input(s, &in[i]);
-            else
-                make_near_rim_input(&in[i]);
-        }
+        const char *scene = cr_scene_name(s);
+        for (size_t i = 0; i < n; ++i)
+            make_cr_input(s, &in[i]);
         static const unsigned wants[3] = {FFE_WANT_TANGENTS, FFE_WANT_TANGENTS | FFE_WANT_SOLID_ANGLE,
                                           FFE_WANT_ALL};
         static const char *const want_names[3] = {"tangents", "tangents+solid_angle", "all"};

@@ -39,10 +39,7 @@ int main(int argc, char **argv)
     long decided = 0;
     for (long i = 0; i < n; ++i) {
         input in;
-        if (scene < NSCENES)
-            make_input(scene, &in);
-        else
-            make_near_rim_input(&in); /* SCENE = NSCENES: near_rim (bench/scenes.h) */
+        make_cr_input(scene, &in); /* SCENE = NSCENES: near_rim (bench/scenes.h) */
         ffe_cone c;
         ffe_error_bound b;
         ffei_cr_values v;
@@ -74,7 +71,6 @@ int main(int argc, char **argv)
             return 2;
         }
     }
-    printf("%s %s %ld decided %ld checksum %g\n", mode, scene < NSCENES ? scenes[scene] : "near_rim", n, decided,
-           sum);
+    printf("%s %s %ld decided %ld checksum %g\n", mode, cr_scene_name(scene), n, decided, sum);
     return 0;
 }

@@ -102,4 +102,16 @@ static inline void make_near_rim_input(input *in)
     place(in, local, lx, ly);
 }
 
+/* The correctly rounded path's scenes (bench/bench_cr.c, bench/cr_count.c):
+ * scenes[] and, at index NSCENES, near_rim. */
+static inline const char *cr_scene_name(int scene) { return scene < NSCENES ? scenes[scene] : "near_rim"; }
+
+static inline void make_cr_input(int scene, input *in)
+{
+    if (scene < NSCENES)
+        make_input(scene, in);
+    else
+        make_near_rim_input(in);
+}
+
 #endif /* FFE_BENCH_SCENES_H */
