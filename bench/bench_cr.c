@@ -9,8 +9,9 @@
  *
  * N inputs per scene (default 20000) for the tangents (want = TANGENTS) and
  * for the tangents with the solid angle (want = TANGENTS | SOLID_ANGLE);
- * N_FULL (default 300) for the full result (want = ALL: the directions are
- * decided by the exact stage, about a millisecond each).
+ * N_FULL (default 2000) for the full result (want = ALL: the directions by
+ * stage (b), CR-9, or where it does not decide them by the exact stage, about
+ * a millisecond each).
  * After the scenes of make bench, the scene near_rim of the issue's last
  * target: the observer within 1e-9 of the rim and of the plane.
  * Each round times the robust call and the correctly rounded call on the
@@ -125,7 +126,7 @@ int main(int argc, char **argv)
     const char *dir = argv[1];
     size_t n = argc > 2 ? (size_t)atol(argv[2]) : 20000;
     int rounds = argc > 3 ? atoi(argv[3]) : 7;
-    size_t n_full = argc > 4 ? (size_t)atol(argv[4]) : 300;
+    size_t n_full = argc > 4 ? (size_t)atol(argv[4]) : 2000;
     if (n < 1) n = 1;
     if (n_full > n) n_full = n;
     if (rounds < 1) rounds = 1;

@@ -1499,6 +1499,195 @@ def cr_checks(op_claim=None, half_gap=Fraction(1, 2), data_claim=4):
           "(1681 grid points)", worst5 <= 0, tool="mpmath")
 
 
+def cr_slope_checks(samples=400, newton_claim=1):
+    """CR-4b (proofs/cr.md), the enclosure of a root by the slope: (a) the
+    margin's inequality in exact rationals; (b) the code's binary64 steps
+    (slope_enclosure in src/cr_stage.c, Python floats are binary64) on random
+    secular problems with mu a few ulps from a root, the enclosure [mu - h,
+    mu + h] checked to change F's sign in exact rationals. The self-test
+    changes FFE_CR_SLOPE_MARGIN (SHIPPED_MUTATIONS): a margin above 1 leaves
+    h short of the root; and newton_claim = 1 + 2^-30 makes the interval
+    Newton step's slope bound too large."""
+    import random
+    rng = random.Random(41)
+    eps = K["FFE_DD_OP_ERROR"]
+    reach, margin, widest = K["FFE_CR_SLOPE_REACH"], K["FFE_CR_SLOPE_MARGIN"], K["FFE_CR_SLOPE_WIDEST"]
+    infl = K["FFE_RADIUS_INFLATION"]
+    U = Fraction(1, 2 ** 53)
+    check("CR-4b", "FFE_CR_SLOPE_MARGIN = 1 - 2^%.2f <= (1 + %s)^-2 (1 + u)^-9, and FFE_CR_SLOPE_WIDEST = %s <= 2^-60"
+          % (math.log2(float(1 - margin)) if margin < 1 else 0.0, p2(reach), p2(widest)),
+          margin * (1 + reach) ** 2 * (1 + U) ** 9 <= 1 and widest <= Fraction(1, 2 ** 60) and reach < 1,
+          tool="fractions")
+    m_, r_, w_, e_, i_ = (float(margin), float(reach), float(widest), float(eps), float(infl))
+
+    def F(ws, ds, mu):
+        return 1 - sum(Fraction(w) / (Fraction(d) - mu) for w, d in zip(ws, ds))
+
+    accepted = bad = tighter = bad2 = 0
+    for k in range(samples):
+        a1 = rng.uniform(0.2, 1.0)
+        a2 = a1 * (rng.uniform(0.01, 0.999) if k % 3 else 1 - 2.0 ** -rng.randint(10, 40))
+        ws = [rng.uniform(0, 1) ** 2 * 10.0 ** rng.randint(-6, 0) for _ in range(3)]
+        ds = [a1, a2, 0.0]
+        j = k % 2  # the j-th positive root, ascending: (0, a2) or (a2, a1)
+        lo_, hi_ = (Fraction(0), Fraction(a2)) if j == 0 else (Fraction(a2), Fraction(a1))
+        for _ in range(240):  # bisection in exact rationals down to about 2^-110 (dyadic ends)
+            mid = (lo_ + hi_) / 2
+            if F(ws, ds, mid) > 0:
+                lo_ = mid
+            else:
+                hi_ = mid
+            if hi_ - lo_ <= lo_ * Fraction(1, 2 ** 110):
+                break
+        # mu: a dd near the root (hi + lo), a few units of lo's last place off, or
+        # (every other sample) 2^-60 .. 2^-100 off, as Newton's iterate near a pole
+        target = lo_
+        if k % 2:
+            target = lo_ * (1 + Fraction(rng.choice((-1, 1)), 2 ** rng.randint(60, 100)))
+        hi = float(target)
+        lo = float(target - Fraction(hi))
+        for _ in range(rng.randint(0, 8)):
+            lo = math.nextafter(lo, math.inf if k % 4 < 2 else -math.inf)
+        mu_q = Fraction(hi) + Fraction(lo)
+        fm = F(ws, ds, mu_q)
+        # the evaluation's radius as CR-4's plain form gives it: 3 eps (1 + sum |t_i|)
+        # and the rounding of f to its hi part
+        f_hi_part = float(fm)
+        rad = (3 * e_ * (1 + sum(abs(float(Fraction(w) / (Fraction(d) - mu_q))) for w, d in zip(ws, ds)))
+               + float(abs(fm - Fraction(f_hi_part))) * 2) * i_
+        # the code's steps, den = d - mu rounded to nearest with CR-4's radius
+        den = [float(Fraction(d) - mu_q) for d in ds]
+        mu = hi
+        den_abs = [abs(v) * (1.0 - 2.0 ** -52) for v in den]
+        den_rad = [e_ * (abs(v) * (1.0 + 2.0 ** -52)) * i_ if d != 0.0 else 0.0 for v, d in zip(den, ds)]
+        if not all(r < 0.5 * a for r, a in zip(den_rad, den_abs)) or sum(v < 0 for v in den) != j + 1:
+            continue
+        nearest, slope = math.inf, 0.0
+        for wv, v, a, r in zip(ws, den, den_abs, den_rad):
+            dist_lo = (a - r) * (1.0 - 2.0 ** -50)
+            dist_up = (abs(v) * (1.0 + 2.0 ** -52) + r) * (1.0 + 2.0 ** -50)
+            nearest = min(nearest, dist_lo)
+            w_lo = wv * (1.0 - 2.0 ** -52) - 0.0
+            term = (w_lo / dist_up) / dist_up if w_lo >= 2.0 ** -900 else 0.0
+            if term >= 2.0 ** -1000:
+                slope += term
+        m = slope * m_
+        phi = (abs(f_hi_part) * (1.0 + 2.0 ** -52) + rad) * i_  # as the code: |f.hi| up, plus the radius
+        h = phi / m * i_
+        rel = h / (abs(mu) * (1.0 - 2.0 ** -52)) * i_
+        if not (h <= r_ * nearest and rel <= w_):
+            continue
+        accepted += 1
+        bad += not (F(ws, ds, mu_q - Fraction(h)) >= 0 >= F(ws, ds, mu_q + Fraction(h)))
+        # 6.: the interval Newton step, as the code computes it (the weights exact)
+        lo_sum = up_sum = 0.0
+        for wv, v, a, r in zip(ws, den, den_abs, den_rad):
+            dist_lo = (a - r) * (1.0 - 2.0 ** -50)
+            dist_up = (abs(v) * (1.0 + 2.0 ** -52) + r) * (1.0 + 2.0 ** -50)
+            up, low = dist_up + h, dist_lo - h
+            w_lo = wv * (1.0 - 2.0 ** -52) - 0.0
+            t_lo = (w_lo / up) / up if w_lo >= 2.0 ** -900 else 0.0
+            lo_sum += t_lo if t_lo >= 2.0 ** -1000 else 0.0
+            t_up = ((wv * (1.0 + 2.0 ** -52) + 0.0) / low) / low
+            up_sum += t_up if t_up >= 2.0 ** -1000 else 2.0 ** -999
+        m2, big_m2 = lo_sum * (1.0 - 2.0 ** -48) * newton_claim, up_sum * (1.0 + 2.0 ** -48)
+        f_rad = (abs(f_hi_part) * 2.0 ** -52 + rad) * (1.0 + 2.0 ** -50)
+        f_lo, f_hi = f_hi_part - f_rad, f_hi_part + f_rad
+        if f_lo > 0:
+            a, b = f_lo / big_m2, f_hi / m2
+        elif f_hi < 0:
+            a, b = f_lo / m2, f_hi / big_m2
+        else:
+            a, b = f_lo / m2, f_hi / m2
+        a -= abs(a) * 2.0 ** -50
+        b += abs(b) * 2.0 ** -50
+        step = 0.5 * (a + b)
+        mid_q = mu_q + Fraction(step)  # the code's dd_add_d, within eps of this; eps is in h2
+        h2 = (0.5 * (b - a) + abs(step) * 2.0 ** -52 + e_ * abs(float(mid_q)) * (1.0 + 2.0 ** -49)) * i_
+        if h2 < h:
+            tighter += 1
+            bad2 += not (F(ws, ds, mid_q - Fraction(h2)) >= 0 >= F(ws, ds, mid_q + Fraction(h2)))
+    check("CR-4b", "slope_enclosure's steps in binary64 on %d secular problems (mu a dd 0-8 units of its lo part's last place, or 2^-60 .. 2^-100, from a root): "
+          "every accepted [mu - h, mu + h] brackets the root (%d accepted, exact rationals)" % (samples, accepted),
+          bad == 0 and accepted >= samples // 2, tool="fractions")
+    check("CR-4b", "the interval Newton step's [mid - h2, mid + h2] brackets the root too (%d of them tighter than "
+          "h, %d failures, exact rationals)" % (tighter, bad2), bad2 == 0 and tighter >= accepted // 3, tool="fractions")
+
+
+def cr_ball_checks(op_share=1, samples=1500):
+    """CR-9 (proofs/cr.md): the radius rules of src/cr_stage.c's ball_add,
+    ball_mul, ball_div and ball_sqrt, computed in binary64 as the code does
+    (Python floats), against exact rationals: operands at the ends of their
+    balls and inside, the dd result displaced by eps either way (the most
+    CR-2 allows). op_share = 0 (the self-test) drops the operation's own
+    error from the radius."""
+    import random
+    rng = random.Random(9)
+    eps = K["FFE_DD_OP_ERROR"]
+    e_, i_ = float(eps), float(K["FFE_RADIUS_INFLATION"])
+
+    def dd_of(q):
+        hi = float(q)
+        return hi, float(q - Fraction(hi))
+
+    def val(d):
+        return Fraction(d[0]) + Fraction(d[1])
+
+    def abs_up(d):
+        return abs(d[0]) * (1.0 + 2.0 ** -52)
+
+    def op_rad(m):
+        return op_share * e_ * abs_up(m) * (1.0 + 2.0 ** -50)
+
+    def rand_ball(positive=False):
+        mag = rng.uniform(0.5, 2.0) * 2.0 ** rng.randint(-40, 40)
+        q = Fraction(mag) * (1 + Fraction(rng.randint(-2 ** 40, 2 ** 40), 2 ** 95))
+        if not positive and rng.random() < 0.5:
+            q = -q
+        d = dd_of(q)
+        rad = abs(d[0]) * 2.0 ** -rng.randint(60, 104) if rng.random() < 0.8 else 0.0
+        return d, rad
+
+    def points(d, rad):
+        c = val(d)
+        r = Fraction(rad)
+        return (c - r, c, c + r, c + r * Fraction(rng.randint(-2 ** 20, 2 ** 20), 2 ** 20))
+
+    bad = {"add": 0, "mul": 0, "div": 0, "sqrt": 0}
+    for k in range(samples):
+        (a, ra), (b, rb) = rand_ball(), rand_ball()
+        for name in ("add", "mul", "div"):
+            exact_mid = {"add": val(a) + val(b), "mul": val(a) * val(b), "div": val(a) / val(b)}[name]
+            for side in (-1, 1):
+                m = dd_of(exact_mid * (1 + side * eps * Fraction(15, 16)))  # within eps, after its own rounding to a dd
+                if name == "add":
+                    rad = (ra + rb + op_rad(m)) * i_
+                elif name == "mul":
+                    rad = (abs_up(a) * rb + abs_up(b) * ra + ra * rb + op_rad(m)) * i_
+                else:
+                    b_low = abs(b[0]) * (1.0 - 2.0 ** -52)
+                    q = abs_up(m) * (1.0 + 2.0 ** -50)
+                    rad = ((ra + q * rb) / (b_low - rb) + op_rad(m)) * i_
+                for x in points(a, ra):
+                    for y in points(b, rb):
+                        v = {"add": x + y, "mul": x * y, "div": x / y}[name]
+                        bad[name] += abs(v - val(m)) > Fraction(rad)
+        (p_, rp) = rand_ball(positive=True)
+        a_low = p_[0] * (1.0 - 2.0 ** -52)
+        q_ = val(p_)
+        root = Fraction(math.isqrt(q_.numerator * 2 ** 400 // q_.denominator), 2 ** 200)  # within 2^-200 of sqrt
+        for side in (-1, 1):
+            m = dd_of(root * (1 + side * eps * Fraction(15, 16)))  # within eps of the exact root
+            rad = Fraction((rp / math.sqrt(a_low) + op_rad(m)) * i_)
+            lo_, hi_ = val(m) - rad, val(m) + rad
+            for x in points(p_, rp):  # sqrt(x) in [lo_, hi_] iff lo_^2 <= x <= hi_^2 (lo_ > 0)
+                bad["sqrt"] += not (lo_ > 0 and lo_ * lo_ <= x <= hi_ * hi_)
+    check("CR-9", "the ball rules (sum, product, quotient, square root) in binary64 contain every exact "
+          "result of operands in their balls, the dd result eps off (%d samples each; failures %s)"
+          % (samples, ", ".join("%s %d" % kv for kv in sorted(bad.items()))),
+          not any(bad.values()), tool="fractions")
+
+
 def cr_rim_checks(rim_sign=-1, keep=3, bound_rest=True, div_claim=Fraction(201, 100), samples=600):
     """CR-8 (proofs/cr.md), the rim form. rim_sign, keep/bound_rest and
     div_claim make the statements wrong for the self-test: E + mu S instead of
@@ -2124,7 +2313,7 @@ CHECKS = (symbolic_checks, derivation_checks, secular_model_checks, circle_check
           exact_truncation_checks,
           same_cone_checks, numeric_checks, bounds_checks,
           far_field_checks, certify_checks, tolerance_checks, tol_plain_coordinate_checks,
-          tol_root_bound_checks, cr_checks, cr_agm_checks, cr_rim_checks, shipped_constant_checks, agm_rounding_checks,
+          tol_root_bound_checks, cr_checks, cr_agm_checks, cr_rim_checks, cr_slope_checks, cr_ball_checks, shipped_constant_checks, agm_rounding_checks,
           carlson_rounding_checks, carlson_shifted_rounding_checks, rounding_count_checks, eft5_model_checks,
           sampling_checks, gappa_checks, coq_checks)
 
@@ -2142,6 +2331,7 @@ SHIPPED_MUTATIONS = (
     ("FFE_EXACT_MAX_RATIONAL_BITS", "4000"),    # below the exact path's products (X-4)
     ("FFE_DD_OP_ERROR", "0x1p-106"),            # below the dd operations' measured errors (CR-2)
     ("FFE_CR_AGM_TAIL_BOUND", "0x1p-90"),       # the dd AGM stopping with a tail above its bound (CR-7)
+    ("FFE_CR_SLOPE_MARGIN", "0x1.004p+0"),      # the slope's lower bound above the slope (CR-4b)
 )
 
 
@@ -2249,6 +2439,8 @@ def main():
         cr_agm_checks(claim=lambda n: (n * n + 5 * n + 10) * Fraction(1, 2 ** 101) + Fraction(1, 2 ** 103),
                       sensitivity_claim=0.5)
         cr_rim_checks(rim_sign=1, keep=2, bound_rest=False, div_claim=Fraction(101, 100), samples=200)
+        cr_ball_checks(op_share=0, samples=300)
+        cr_slope_checks(samples=200, newton_claim=1 + 2.0 ** -30)
         carlson_rounding_checks(claim=lambda m: (10 * m + 20) * U + Fraction(1, 2 ** 58))
         carlson_shifted_rounding_checks(claim=lambda m: (10 * m + 20) * U + Fraction(1, 2 ** 58))
         rounding_count_checks(claimed=4)

@@ -371,6 +371,25 @@ static dd rim_form_value(const secular_dd *s, const dd_ball *rim, dd mu, const d
     return f;
 }
 
+/* CR-4: den_i = d_i - mu in dd, a lower bound den_abs[i] of |den_i| and the
+ * radius den_rad[i] of den_i about the exact d_i - mu; *poles: the number of
+ * poles below mu. 0 (a pole may be too close to mu: the count is not exact)
+ * unless every den_rad < den_abs / 2 and every |den| lies in CR-2's range. */
+static int pole_distances(const secular_dd *s, dd mu, dd den[3], double den_abs[3],
+                          double den_rad[3], int *poles)
+{
+    *poles = 0;
+    for (int i = 0; i < s->n; ++i) {
+        den[i] = pole_distance(s->d[i], mu);
+        den_abs[i] = fabs(den[i].hi) * (1.0 - 0x1p-52); /* proofs/cr.md CR-2: a lower bound of |den| */
+        den_rad[i] = s->d[i].hi != 0.0 ? dd_op_error * dd_abs_up(den[i]) * radius_inflation : 0.0;
+        if (!(den_rad[i] < 0.5 * den_abs[i]) || !in_range(den[i].hi))
+            return 0;
+        *poles += den[i].hi < 0.0;
+    }
+    return 1;
+}
+
 /*
  * CR-4 (C-1 in dd): is the number of eigenvalues below the test point mu at
  * most (at_most = 1) or at least (at_most = 0) bound? 1 if proved. Each dd
@@ -381,15 +400,9 @@ static int count_test_dd(const secular_dd *s, const dd_ball *rim, dd mu, int bou
 {
     dd den[3];
     double den_abs[3], den_rad[3];
-    int poles = 0;
-    for (int i = 0; i < s->n; ++i) {
-        den[i] = pole_distance(s->d[i], mu);
-        den_abs[i] = fabs(den[i].hi) * (1.0 - 0x1p-52); /* proofs/cr.md CR-2: a lower bound of |den| */
-        den_rad[i] = s->d[i].hi != 0.0 ? dd_op_error * dd_abs_up(den[i]) * radius_inflation : 0.0;
-        if (!(den_rad[i] < 0.5 * den_abs[i]) || !in_range(den[i].hi))
-            return 0; /* a pole may be too close to mu */
-        poles += den[i].hi < 0.0;
-    }
+    int poles;
+    if (!pole_distances(s, mu, den, den_abs, den_rad, &poles))
+        return 0; /* a pole may be too close to mu */
     int decided = ffei_pole_count_decides(poles, bound, at_most);
     if (decided >= 0)
         return decided;
@@ -405,6 +418,102 @@ static int count_test_dd(const secular_dd *s, const dd_ball *rim, dd mu, int bou
     if (at_most)
         return f.hi > 0.0 && poles <= bound;
     return f.hi < 0.0 && poles + 1 >= bound;
+}
+
+/* proofs/cr.md CR-4b: the slope's reach, the margin of its lower bound, the
+ * widest relative enclosure it gives. */
+static const double slope_reach = FFE_CR_SLOPE_REACH;
+static const double slope_margin = FFE_CR_SLOPE_MARGIN;
+static const double slope_widest = FFE_CR_SLOPE_WIDEST;
+
+/*
+ * CR-4b: the j-th positive root (ascending) enclosed from one evaluation at
+ * the refined mu, by the slope: f decreases with |f'| >= m between the poles,
+ * so |f(mu)| <= phi puts the root within phi / m of mu when that is at most
+ * slope_reach of every pole's distance. 1 (*half: an absolute half-width,
+ * *rel: a bound of it over |mu|) if proved; 0 sends the root to CR-4's count
+ * tests. rim: f's rim form (CR-8), as in count_test_dd. With newton, the
+ * interval Newton step (6.) may move *mu_io and narrow the enclosure.
+ */
+static int slope_enclosure(const secular_dd *s, const dd_ball *rim, dd *mu_io, int j, int newton,
+                           double *half, double *rel)
+{
+    dd mu = *mu_io;
+    dd den[3];
+    double den_abs[3], den_rad[3], dist_lo[3], dist_up[3], w_lo[3];
+    int poles;
+    if (!pole_distances(s, mu, den, den_abs, den_rad, &poles) || poles != j + 1)
+        return 0; /* not inside the j-th root's pole interval */
+    double nearest = INFINITY, slope = 0.0;
+    for (int i = 0; i < s->n; ++i) {
+        dist_lo[i] = (den_abs[i] - den_rad[i]) * (1.0 - 0x1p-50); /* proofs/cr.md CR-4b: rounded down */
+        dist_up[i] = (dd_abs_up(den[i]) + den_rad[i]) * (1.0 + 0x1p-50); /* proofs/cr.md CR-4b: rounded up */
+        nearest = dist_lo[i] < nearest ? dist_lo[i] : nearest;
+        /* a lower bound of the exact weight; a term that could have
+         * underflowed is dropped (a lower bound still) */
+        w_lo[i] = s->w[i].hi * (1.0 - 0x1p-52) - s->w_rad[i]; /* proofs/cr.md CR-2: |w| >= |w.hi| (1 - u) */
+        double term = w_lo[i] >= 0x1p-900 ? (w_lo[i] / dist_up[i]) / dist_up[i] : 0.0; /* proofs/cr.md CR-4b: no underflow */
+        if (term >= 0x1p-1000) /* proofs/cr.md CR-4b: every intermediate normal */
+            slope += term;
+    }
+    double m = slope * slope_margin;
+    if (!(m > 0.0))
+        return 0;
+    double rad;
+    dd f = rim ? rim_form_value(s, rim, mu, den, den_abs, den_rad, &rad)
+               : plain_value(s, den, den_abs, den_rad, &rad);
+    double phi = (dd_abs_up(f) + rad) * radius_inflation;
+    double h = phi / m * radius_inflation;
+    double r = h / (fabs(mu.hi) * (1.0 - 0x1p-52)) * radius_inflation; /* proofs/cr.md CR-2: |mu| >= |mu.hi| (1 - u) */
+    if (!(h <= slope_reach * nearest) || !(r <= slope_widest))
+        return 0;
+    *half = h;
+    *rel = r;
+    if (!newton)
+        return 1;
+    /* CR-4b, 6.: the interval Newton step (for the directions, CR-9: the
+     * tangents' roundings rarely need it, and it costs about 200
+     * instructions per root). On [mu - h, mu + h], which holds
+     * the root, |f'| lies in [m2, M2] (the distances within h of their
+     * bounds, the weights within their radii); f(mu) in [f_lo, f_hi]; so
+     * lambda - mu = f(mu) / |f'(xi)| lies in [a, b], each end rounded
+     * outward by 2^-50 of itself. */
+    double lo_sum = 0.0, up_sum = 0.0;
+    for (int i = 0; i < s->n; ++i) {
+        double up = dist_up[i] + h, low = dist_lo[i] - h; /* proofs/cr.md CR-4b: h <= 2^-20 dist_lo */
+        double t_lo = w_lo[i] >= 0x1p-900 ? (w_lo[i] / up) / up : 0.0; /* proofs/cr.md CR-4b: no underflow */
+        if (t_lo >= 0x1p-1000) /* proofs/cr.md CR-4b: every intermediate normal */
+            lo_sum += t_lo;
+        double w_up = s->w[i].hi * (1.0 + 0x1p-52) + s->w_rad[i]; /* proofs/cr.md CR-2: |w| <= |w.hi| (1 + u) */
+        double t_up = (w_up / low) / low;
+        up_sum += t_up >= 0x1p-1000 ? t_up : 0x1p-999; /* proofs/cr.md CR-4b: above an underflowed term */
+    }
+    double m2 = lo_sum * (1.0 - 0x1p-48), big_m2 = up_sum * (1.0 + 0x1p-48); /* proofs/cr.md CR-4b: eight roundings */
+    double f_rad = (fabs(f.hi) * 0x1p-52 + rad) * (1.0 + 0x1p-50); /* proofs/cr.md CR-4b: |f - f.hi| + rad, rounded up */
+    double f_lo = f.hi - f_rad, f_hi = f.hi + f_rad;
+    double a, b;
+    if (f_lo > 0.0) {
+        a = f_lo / big_m2;
+        b = f_hi / m2;
+    } else if (f_hi < 0.0) {
+        a = f_lo / m2;
+        b = f_hi / big_m2;
+    } else {
+        a = f_lo / m2;
+        b = f_hi / m2;
+    }
+    a -= fabs(a) * 0x1p-50; /* proofs/cr.md CR-4b: outward, for at most six roundings */
+    b += fabs(b) * 0x1p-50; /* proofs/cr.md CR-4b: outward */
+    double step = 0.5 * (a + b);
+    dd mid = dd_add_d(mu, step);
+    double h2 = (0.5 * (b - a) + fabs(step) * 0x1p-52 + dd_op_error * dd_abs_up(mid) * (1.0 + 0x1p-50)) *
+                radius_inflation; /* proofs/cr.md CR-4b: step's rounding, the sum's */
+    if (!(m2 > 0.0) || !(big_m2 < INFINITY) || !(h2 < h) || !in_range(mid.hi))
+        return 1; /* the first enclosure stands */
+    *mu_io = mid;
+    *half = h2;
+    *rel = h2 / (fabs(mid.hi) * (1.0 - 0x1p-52)) * radius_inflation; /* proofs/cr.md CR-2 */
+    return 1;
 }
 
 /* proofs/cr.md CR-4: the relative half-widths of the test brackets (any width is sound). */
@@ -501,6 +610,219 @@ static dd dd_half(dd x)
 }
 
 /*
+ * CR-9: midpoint-radius arithmetic on dd balls (the exact value within rad of
+ * mid). Each operation adds its own FFE_DD_OP_ERROR of the result to the
+ * propagated radius; the radii are rounded up by C-3's inflation. Every mid
+ * is 0 or in CR-2's range: a sum (exact where it underflows, so its bound
+ * holds down to 0) that comes out below the range becomes the ball of mid 0
+ * that holds it; a product or quotient of a zero mid is exactly 0. *ok is
+ * cleared when a result leaves the range otherwise (the bounds then do not
+ * hold) or a divisor or a square root's argument is not proved away from 0.
+ */
+static dd_ball ball_of(dd v, double rad)
+{
+    dd_ball b;
+    b.mid = v;
+    b.rad = rad;
+    return b;
+}
+
+/* |mid|, rounded up, of an op's result: its error eps |exact| <= eps |mid| (1 + 2^-50) */
+static double op_rad(dd mid) { return dd_op_error * dd_abs_up(mid) * (1.0 + 0x1p-50); /* proofs/cr.md CR-9 */ }
+
+/* a product's or quotient's mid: 0 (from a zero operand) or in range */
+static void check_mid(dd m, int *ok) { *ok &= m.hi == 0.0 || in_range(m.hi); }
+
+static dd_ball ball_add(dd_ball a, dd_ball b, int *ok)
+{
+    dd m = dd_add(a.mid, b.mid);
+    double rad = (a.rad + b.rad + op_rad(m)) * radius_inflation;
+    if (!(fabs(m.hi) <= dd_max_magnitude)) {
+        *ok = 0;
+        return ball_of(m, INFINITY);
+    }
+    if (fabs(m.hi) < dd_min_magnitude) /* below the range: the ball of mid 0 that holds it */
+        return ball_of(dd_from(0.0), (rad + dd_abs_up(m)) * radius_inflation);
+    return ball_of(m, rad);
+}
+
+static dd_ball ball_sub(dd_ball a, dd_ball b, int *ok)
+{
+    return ball_add(a, ball_of(dd_neg(b.mid), b.rad), ok);
+}
+
+static dd_ball ball_mul(dd_ball a, dd_ball b, int *ok)
+{
+    dd m = dd_mul(a.mid, b.mid);
+    check_mid(m, ok);
+    return ball_of(m, (dd_abs_up(a.mid) * b.rad + dd_abs_up(b.mid) * a.rad + a.rad * b.rad + op_rad(m)) *
+                          radius_inflation);
+}
+
+/* |a/b - mid| <= (a.rad + |a/b| b.rad) / (|b| - b.rad) + the quotient's error */
+static dd_ball ball_div(dd_ball a, dd_ball b, int *ok)
+{
+    double b_low = fabs(b.mid.hi) * (1.0 - 0x1p-52); /* proofs/cr.md CR-2: a lower bound of |b| */
+    if (!in_range(b.mid.hi) || !(b.rad < 0.5 * b_low)) {
+        *ok = 0;
+        return ball_of(dd_from(0.0), INFINITY);
+    }
+    dd m = dd_div(a.mid, b.mid);
+    check_mid(m, ok);
+    double q = dd_abs_up(m) * (1.0 + 0x1p-50); /* proofs/cr.md CR-9: |a/b| <= |m| (1 + eps) */
+    return ball_of(m, ((a.rad + q * b.rad) / (b_low - b.rad) + op_rad(m)) * radius_inflation);
+}
+
+/* |sqrt(a) - mid| <= a.rad / sqrt(|a|) + the square root's error (a > 0) */
+static dd_ball ball_sqrt(dd_ball a, int *ok)
+{
+    double a_low = a.mid.hi * (1.0 - 0x1p-52); /* proofs/cr.md CR-2: a lower bound of a */
+    if (!(a.mid.hi > 0.0) || !(a.rad < 0.5 * a_low)) {
+        *ok = 0;
+        return ball_of(dd_from(1.0), INFINITY);
+    }
+    dd m = dd_sqrt(a.mid);
+    *ok &= in_range(m.hi);
+    return ball_of(m, (a.rad / sqrt(a_low) + op_rad(m)) * radius_inflation);
+}
+
+/* sum_i v_i E_i[k] for the world component k: a term whose frame component
+ * or v_i is exactly 0 is exactly 0 and left out (the frame's components are
+ * doubles, E3's a ball) */
+static dd_ball to_world_component(const dd_ball v[3], const double *e1, const double *e2,
+                                  const dd_ball e3[3], int k, int *ok)
+{
+    dd_ball sum = ball_of(dd_from(0.0), 0.0);
+    int terms = 0;
+    const double frame[2] = {e1[k], e2[k]};
+    for (int i = 0; i < 3; ++i) {
+        dd_ball e = i < 2 ? ball_of(dd_from(frame[i]), 0.0) : e3[k];
+        if ((e.mid.hi == 0.0 && e.rad == 0.0) || (v[i].mid.hi == 0.0 && v[i].rad == 0.0))
+            continue;
+        check_mid(e.mid, ok); /* a subnormal axis component: the exact stage */
+        dd_ball t = ball_mul(v[i], e, ok);
+        sum = terms++ ? ball_add(sum, t, ok) : t;
+    }
+    return sum;
+}
+
+/* CR-9 with CR-1: each component of u / sqrt(norm2) rounded to nearest, when
+ * its ball holds no rounding midpoint (a component is then nonzero). 1 if all
+ * three are decided. */
+static int round_unit(const dd_ball u[3], dd_ball norm2, double out[3])
+{
+    int ok = 1;
+    dd_ball len = ball_sqrt(norm2, &ok);
+    for (int k = 0; k < 3 && ok; ++k) {
+        dd_ball q = ball_div(u[k], len, &ok);
+        if (!ok)
+            break;
+        /* a negative component: its magnitude rounds as the positive one */
+        if ((q.mid.hi > 0.0 && rounds_to_hi(q.mid, q.rad)) ||
+            (q.mid.hi < 0.0 && rounds_to_hi(dd_neg(q.mid), q.rad)))
+            out[k] = q.mid.hi;
+        else
+            ok = 0;
+    }
+    return ok;
+}
+
+/* |v|^2 of a ball vector */
+static dd_ball norm2_ball(const dd_ball v[3], int *ok)
+{
+    dd_ball s = ball_mul(v[0], v[0], ok);
+    s = ball_add(s, ball_mul(v[1], v[1], ok), ok);
+    return ball_add(s, ball_mul(v[2], v[2], ok), ok);
+}
+
+static dd_ball dot_balls(const dd_ball a[3], const dd_ball b[3], int *ok)
+{
+    dd_ball s = ball_mul(a[0], b[0], ok);
+    s = ball_add(s, ball_mul(a[1], b[1], ok), ok);
+    return ball_add(s, ball_mul(a[2], b[2], ok), ok);
+}
+
+/*
+ * CR-9: dir, major and minor correctly rounded per component, as the exact
+ * path defines them (proofs/exact.md X-5), from the enclosed eigenvalues
+ * lambda1 > lambda2 > 0 (relative radii rel[]) of the undeflated problem:
+ * -lambda3 = m3 = d1 d2 z^2 / (lambda1 lambda2) (S-3), dir's eigenvector
+ * v_i = c_i / (d_i + m3), major's c_i / (d_i - lambda1) (a circle's: (y, -x,
+ * 0), lambda1 = d1 = d2 exactly), mapped through the
+ * exact frame E1, E2, E3 = E1 x E2, major orthogonalized against dir's w,
+ * minor = w x m'. Nothing is written unless all nine are decided.
+ */
+static void cr_directions(const dd_ball coord[3], const dd pole[2], const dd root[2], const double rel[2],
+                          int circle, const double *e1, const double *e2, ffei_cr_values *out)
+{
+    int ok = 1;
+    for (int i = 0; i < 3; ++i)
+        check_mid(coord[i].mid, &ok); /* a tiny coordinate (CR-3): the exact stage */
+    if (!ok)
+        return;
+    dd_ball d1 = ball_of(pole[0], 0.0), d2 = ball_of(pole[1], 0.0);
+    dd_ball lam1 = ball_of(root[0], rel[0] * dd_abs_up(root[0]) * (1.0 + 0x1p-50)); /* proofs/cr.md CR-9 */
+    dd_ball lam2 = ball_of(root[1], rel[1] * dd_abs_up(root[1]) * (1.0 + 0x1p-50)); /* proofs/cr.md CR-9 */
+    dd_ball zz = ball_mul(coord[2], coord[2], &ok);
+    dd_ball m3 = ball_div(ball_mul(ball_mul(d1, d2, &ok), zz, &ok), ball_mul(lam1, lam2, &ok), &ok);
+    /* the exact frame's normal E3 = E1 x E2: each component an exact sum of
+     * four doubles (EFT-3), as a ball (CR-3) */
+    dd_ball e3[3];
+    for (int k = 0; k < 3 && ok; ++k) {
+        int a = (k + 1) % 3, b = (k + 2) % 3;
+        double t[4]; /* proofs/eft.md EFT-3: four doubles */
+        eft_det2(e1[a], e2[b], e1[b], e2[a], t);
+        /* CR-3's slack: a product with a zero factor, or of magnitude at least
+         * CR-2's minimum, is exact (so an exactly zero component, as in an
+         * axis-aligned frame, has radius 0) */
+        int inexact = (e1[a] != 0.0 && e2[b] != 0.0 && !(fabs(t[0]) >= dd_min_magnitude)) +
+                      (e1[b] != 0.0 && e2[a] != 0.0 && !(fabs(t[2]) >= dd_min_magnitude));
+        e3[k] = expansion_sum(t, 4, inexact * 0x1p-1074); /* proofs/cr.md CR-3: one underflow per product */
+    }
+    if (!ok)
+        return;
+    dd_ball v[3], w[3], vm[3], wm[3];
+    v[0] = ball_div(coord[0], ball_add(d1, m3, &ok), &ok);
+    v[1] = ball_div(coord[1], ball_add(d2, m3, &ok), &ok);
+    v[2] = ball_div(coord[2], m3, &ok);
+    if (circle) { /* lambda1 = d1 = d2, major's v = (y, -x, 0), orthogonal to c */
+        vm[0] = coord[1];
+        vm[1] = ball_of(dd_neg(coord[0].mid), coord[0].rad);
+        vm[2] = ball_of(dd_from(0.0), 0.0);
+    } else {
+        vm[0] = ball_div(coord[0], ball_sub(d1, lam1, &ok), &ok);
+        vm[1] = ball_div(coord[1], ball_sub(d2, lam1, &ok), &ok);
+        vm[2] = ball_div(coord[2], ball_of(dd_neg(lam1.mid), lam1.rad), &ok);
+    }
+    for (int k = 0; k < 3 && ok; ++k) {
+        w[k] = to_world_component(v, e1, e2, e3, k, &ok);
+        wm[k] = to_world_component(vm, e1, e2, e3, k, &ok);
+    }
+    if (!ok)
+        return;
+    dd_ball ww = norm2_ball(w, &ok);
+    dd_ball kk = ball_div(dot_balls(wm, w, &ok), ww, &ok);
+    dd_ball mp[3], cr[3];
+    for (int k = 0; k < 3; ++k)
+        mp[k] = ball_sub(wm[k], ball_mul(kk, w[k], &ok), &ok);
+    for (int k = 0; k < 3; ++k) {
+        int a = (k + 1) % 3, b = (k + 2) % 3;
+        cr[k] = ball_sub(ball_mul(w[a], mp[b], &ok), ball_mul(w[b], mp[a], &ok), &ok);
+    }
+    dd_ball mm = norm2_ball(mp, &ok);
+    dd_ball wwmm = ball_mul(ww, mm, &ok);
+    double dir[3], major[3], minor[3];
+    if (!ok || !round_unit(w, ww, dir) || !round_unit(mp, mm, major) || !round_unit(cr, wwmm, minor))
+        return;
+    for (int k = 0; k < 3; ++k) {
+        out->dir[k] = dir[k];
+        out->major[k] = major[k];
+        out->minor[k] = minor[k];
+    }
+    out->directions_decided = 1;
+}
+
+/*
  * CR-7: the solid angle of a cone with (1 + A^2)(1 + B^2) <= 9 * 4^k, k <= 20,
  * by W-7's AGM (solid_angle.c's omega_agm, operation for operation) in dd, from
  * the tangents' dd values A, B (each within rel of the exact one,
@@ -572,10 +894,12 @@ static void agm_solid_angle(dd A, dd B, double rel, ffei_cr_values *out)
 }
 
 static void cr_stage(const double center[3], const double axis_x[3], const double axis_y[3], double len_x,
-                     double len_y, double tan_major, double tan_minor, int solid_angle, ffei_cr_values *out)
+                     double len_y, double tan_major, double tan_minor, int solid_angle, int directions,
+                     ffei_cr_values *out)
 {
     out->kind_generic = 0;
     out->tan_major_decided = out->tan_minor_decided = out->solid_angle_decided = 0;
+    out->directions_decided = 0;
     out->tan_major = out->tan_minor = out->solid_angle = 0.0;
     if (!(len_x > 0.0) || !(len_y > 0.0) || !(tan_minor > 0.0) || !(tan_major >= tan_minor) ||
         !(tan_major < INFINITY))
@@ -711,6 +1035,8 @@ static void cr_stage(const double center[3], const double axis_x[3], const doubl
     static const int newton_steps[3] = {4, 16, 16};                  /* proofs/cr.md CR-4: caps (tuning) */
     static const double newton_tolerance[3] = {0x1p-50, 0x1p-100, 0x1p-100}; /* proofs/cr.md CR-4: tuning */
     dd root[2], lo[2], hi[2];
+    int by_slope[2] = {0, 0};
+    double slope_half[2], slope_rel[2];
     dd_ball rim_measure;
     const dd_ball *rim = NULL;
     double delta = 0.0;
@@ -744,10 +1070,16 @@ static void cr_stage(const double center[3], const double axis_x[3], const doubl
                 return;
         }
         refined = 1;
+        /* CR-4b first: a root enclosed by the slope needs no count test */
+        for (int j = 0; j < n_roots; ++j)
+            by_slope[j] = slope_enclosure(&s, j == 0 ? rim_j0 : NULL, &root[j], j, directions,
+                                          &slope_half[j], &slope_rel[j]);
         for (size_t i = 0; i < sizeof bracket_widths / sizeof bracket_widths[0] && !found; ++i) {
             delta = bracket_widths[i];
             found = 1;
             for (int j = 0; j < n_roots && found; ++j) {
+                if (by_slope[j])
+                    continue;
                 dd pole_down = j == 0 ? dd_from(0.0) : pole_up[j - 1];
                 lo[j] = test_point(root[j], delta, -1);
                 hi[j] = test_point(root[j], delta, 1);
@@ -764,25 +1096,53 @@ static void cr_stage(const double center[3], const double axis_x[3], const doubl
     }
     if (!found)
         return;
-    double lam_rel = (delta * (1.0 + 0x1p-50) + 2.0 * dd_op_error) * radius_inflation; /* proofs/cr.md CR-4 */
+    /* lam_rel: the largest relative radius of the enclosures, CR-4's brackets
+     * or CR-4b's slopes */
+    double count_rel = (delta * (1.0 + 0x1p-50) + 2.0 * dd_op_error) * radius_inflation; /* proofs/cr.md CR-4 */
+    double lam_rel = 0.0;
+    int any_slope = 0;
+    for (int j = 0; j < n_roots; ++j) {
+        double r = by_slope[j] ? slope_rel[j] : count_rel;
+        lam_rel = r > lam_rel ? r : lam_rel;
+        any_slope |= by_slope[j];
+    }
+    if (!any_slope)
+        lam_rel = count_rel; /* as CR-4 alone (also with every eigenvalue deflated) */
     /* the two positive eigenvalues, each a point (deflated) or an enclosure */
     dd mid[2], low[2], high[2];
+    double half[2] = {0.0, 0.0}; /* CR-4b's absolute half-widths (0: a point) */
     for (int j = 0; j < n_exact; ++j)
         mid[j] = low[j] = high[j] = exact[j];
     for (int j = 0; j < n_roots; ++j) {
         mid[n_exact + j] = root[j];
         low[n_exact + j] = lo[j];
         high[n_exact + j] = hi[j];
+        if (by_slope[j])
+            half[n_exact + j] = slope_half[j];
+        else if (any_slope) /* CR-4's bracket within count_rel |mu| of mu */
+            half[n_exact + j] = count_rel * dd_abs_up(root[j]) * (1.0 + 0x1p-50); /* proofs/cr.md CR-4b: rounded up */
     }
     int big = dd_sub(mid[0], mid[1]).hi > 0.0 ? 0 : 1;
     /* lambda1 >= low[big] > high[other] >= lambda2 proves lambda1 != lambda2: with
-     * z != 0 and l1, l2 > 0, the exact kind is generic (X-1, C-2) */
-    if (!(dd_sub(low[big], high[1 - big]).hi > 0.0))
+     * z != 0 and l1, l2 > 0, the exact kind is generic (X-1, C-2); with a
+     * slope's enclosure, mid[big] - mid[other] above the two half-widths
+     * (CR-4b: the dd difference within eps of itself) */
+    if (!any_slope && !(dd_sub(low[big], high[1 - big]).hi > 0.0))
+        return;
+    double gap_low = dd_sub(mid[big], mid[1 - big]).hi * (1.0 - 0x1p-48); /* proofs/cr.md CR-4b: below the difference */
+    double widths = (half[big] + half[1 - big]) * (1.0 + 0x1p-50); /* proofs/cr.md CR-4b: rounded up */
+    if (any_slope && !(gap_low > widths))
         return;
     out->kind_generic = 1;
     dd lambda1 = mid[big], lambda2 = mid[1 - big];
     root[0] = lambda1;
     root[1] = lambda2;
+    /* each eigenvalue's own relative radius, for the directions (CR-9): 0 for
+     * a deflated one, else its enclosure's (at most lam_rel) */
+    double own_rel[2] = {0.0, 0.0};
+    for (int j = 0; j < n_roots; ++j)
+        own_rel[n_exact + j] = by_slope[j] ? slope_rel[j] : count_rel;
+    double lambda_rel[2] = {own_rel[big], own_rel[1 - big]};
 
     /* CR-5: tan_major = lambda1 sqrt(lambda2) / (l1 l2 |z|), tan_minor =
      * lambda2 sqrt(lambda1) / (l1 l2 |z|), evaluated at the refined roots in
@@ -809,6 +1169,10 @@ static void cr_stage(const double center[3], const double axis_x[3], const doubl
         out->tan_minor = tmin.hi;
         out->tan_minor_decided = 1;
     }
+    /* CR-9: no deflation, or the circle's (lambda1 = d1 exactly); a deflated
+     * zero coordinate is left to the exact stage */
+    if (directions && (n_exact == 0 || l1 == l2))
+        cr_directions(coord, pole, root, lambda_rel, l1 == l2, fr.e1, fr.e2, out);
     if (!solid_angle)
         return;
     small_cone_solid_angle(tmaj, tmin, rel, out);
@@ -819,16 +1183,16 @@ static void cr_stage(const double center[3], const double axis_x[3], const doubl
 #ifdef FFEI_CR_STAGE_FMA_BUILD
 void ffei_cr_tangents_dd_fma(const double center[3], const double axis_x[3], const double axis_y[3],
                              double len_x, double len_y, double tan_major, double tan_minor, int solid_angle,
-                             ffei_cr_values *out)
+                             int directions, ffei_cr_values *out)
 {
-    cr_stage(center, axis_x, axis_y, len_x, len_y, tan_major, tan_minor, solid_angle, out);
+    cr_stage(center, axis_x, axis_y, len_x, len_y, tan_major, tan_minor, solid_angle, directions, out);
 }
 #else
 void ffei_cr_tangents_dd_portable(const double center[3], const double axis_x[3], const double axis_y[3],
                                   double len_x, double len_y, double tan_major, double tan_minor,
-                                  int solid_angle, ffei_cr_values *out)
+                                  int solid_angle, int directions, ffei_cr_values *out)
 {
-    cr_stage(center, axis_x, axis_y, len_x, len_y, tan_major, tan_minor, solid_angle, out);
+    cr_stage(center, axis_x, axis_y, len_x, len_y, tan_major, tan_minor, solid_angle, directions, out);
 }
 
 int ffei_cr_fma_available(void)
@@ -842,14 +1206,16 @@ int ffei_cr_fma_available(void)
 
 void ffei_cr_tangents_dd(const double center[3], const double axis_x[3], const double axis_y[3],
                          double len_x, double len_y, double tan_major, double tan_minor, int solid_angle,
-                         ffei_cr_values *out)
+                         int directions, ffei_cr_values *out)
 {
 #ifdef FFEI_CR_HAVE_FMA_BUILD
     if (ffei_cr_fma_available()) {
-        ffei_cr_tangents_dd_fma(center, axis_x, axis_y, len_x, len_y, tan_major, tan_minor, solid_angle, out);
+        ffei_cr_tangents_dd_fma(center, axis_x, axis_y, len_x, len_y, tan_major, tan_minor, solid_angle,
+                                directions, out);
         return;
     }
 #endif
-    ffei_cr_tangents_dd_portable(center, axis_x, axis_y, len_x, len_y, tan_major, tan_minor, solid_angle, out);
+    ffei_cr_tangents_dd_portable(center, axis_x, axis_y, len_x, len_y, tan_major, tan_minor, solid_angle,
+                                 directions, out);
 }
 #endif

@@ -107,6 +107,9 @@
 #define FFE_CR_AGM_ERROR_TAIL 0x1p-103 /* proofs/cr.md CR-7: the tail term of stage (b)'s AGM bound (6 n^2 + 50 n + 60) eps + 2^-103, above the propagated bound for n = 1..FFE_AGM_MAX_STEPS (cr_agm_checks, exact rationals). */
 #define FFE_CR_AGM_REGION_STEPS 20 /* proofs/cr.md CR-7: stage (b)'s AGM takes (1 + A^2)(1 + B^2) <= 9 * 4^k for k up to 20, where the exact sum of the Q_n is at least 2/(1 + 3 * 2^k), at a bound 2^k times that of k = 0 (cr_agm_checks for every k, exact rationals). */
 #define FFE_CR_AGM_MAX_STEPS 32 /* proofs/cr.md CR-7: stage (b)'s AGM loop bound (beyond W-7's region the scaled start p0 = 1 is about log2 R steps from sqrt(a g), each halving Q); cr_agm_checks propagates the bound for every n from 1 up to it. */
+#define FFE_CR_SLOPE_REACH 0x1p-20 /* proofs/cr.md CR-4b: a root is enclosed by the slope only within 2^-20 of every pole's distance from the refined mu, so that the distances, and the slope's lower bound, change by at most that share over the enclosure. */
+#define FFE_CR_SLOPE_MARGIN 0x1.ffffp-1 /* proofs/cr.md CR-4b: 1 - 2^-17, the factor on the computed slope sum_i w_lo_i / dist_up_i^2: below (1 + 2^-20)^-2 (the reach) times (1 + u)^-9 (its roundings) (cr_slope_checks, exact rationals). */
+#define FFE_CR_SLOPE_WIDEST 0x1p-64 /* proofs/cr.md CR-4b: the widest relative enclosure taken from the slope (CR-4's widest bracket; CR-5 needs lam_rel <= 2^-60). */
 #define FFE_CR_STOP_MARGIN 0x1p-40 /* proofs/cr.md CR-7: the relative margin by which stage (b)'s AGM stopping tests, evaluated in binary64 on the hi parts (a few roundings of 2^-53 each), are made stricter than the tests the bound assumes. */
 
 /* ---- the exact path (src/exact/exact.cpp); its range of max_bits is public: FFE_EXACT_MIN_BITS in include/ffe_exact.h ---- */

@@ -305,11 +305,15 @@ typedef struct ffei_cr_values {
     int kind_generic;
     int tan_major_decided, tan_minor_decided, solid_angle_decided;
     double tan_major, tan_minor, solid_angle;
+    /* with directions asked for: 1 when every component of dir, major and
+     * minor is decided (proofs/cr.md CR-9; the generic kind, no deflation) */
+    int directions_decided;
+    double dir[3], major[3], minor[3];
 } ffei_cr_values;
 FFEI_HIDDEN void ffei_cr_tangents_dd(const double center[3], const double axis_x[3],
                                      const double axis_y[3], double len_x, double len_y,
                                      double tan_major, double tan_minor, int solid_angle,
-                                     ffei_cr_values *out);
+                                     int directions, ffei_cr_values *out);
 /* The two builds of stage (b) (src/cr_stage.c, src/cr_stage_fma.c; identical
  * results, proofs/cr.md CR-2): libm's fma() and, on x86 with GNU C, the FMA
  * instruction. ffei_cr_tangents_dd calls the FMA build when
@@ -319,12 +323,12 @@ FFEI_HIDDEN void ffei_cr_tangents_dd(const double center[3], const double axis_x
 FFEI_HIDDEN void ffei_cr_tangents_dd_fma(const double center[3], const double axis_x[3],
                                          const double axis_y[3], double len_x, double len_y,
                                          double tan_major, double tan_minor, int solid_angle,
-                                         ffei_cr_values *out);
+                                         int directions, ffei_cr_values *out);
 #endif
 FFEI_HIDDEN void ffei_cr_tangents_dd_portable(const double center[3], const double axis_x[3],
                                               const double axis_y[3], double len_x, double len_y,
                                               double tan_major, double tan_minor, int solid_angle,
-                                              ffei_cr_values *out);
+                                              int directions, ffei_cr_values *out);
 FFEI_HIDDEN int ffei_cr_fma_available(void);
 /* The batch entry (src/batch.c, src/batch_simd.c). */
 

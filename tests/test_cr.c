@@ -86,14 +86,25 @@ int main(void)
         expect(same_values(&buf.cone, &ref), "out over the inputs gives the same result");
     }
 
-    /* a random sample against the exact path, bit for bit */
+    /* a random sample against the exact path, bit for bit: the axis frame,
+     * then random frames, disks (CR-9's circle) and near circles in random
+     * frames (the directions of stage (b), CR-9, must be decided for most
+     * generic inputs) */
     srand(20);
-    for (int i = 0; i < 200; ++i) {
+    int generic = 0, dirs_by_dd = 0;
+    for (int i = 0; i < 400; ++i) {
         double ce[3], lx = 0.1 + rand() / (double)RAND_MAX, ly = lx * (0.05 + 0.9 * rand() / (double)RAND_MAX);
+        double ax[3] = {ex[0], ex[1], ex[2]}, ay[3] = {ey[0], ey[1], ey[2]};
         for (int k = 0; k < 3; ++k)
             ce[k] = 4.0 * (rand() / (double)RAND_MAX - 0.5);
-        if (ffe_front_facing_correctly_rounded(ce, ex, ey, lx, ly, &got, &info) != FFE_OK ||
-            ffe_exact_front_facing(ce, ex, ey, lx, ly, FFE_EXACT_DEFAULT_MAX_BITS, &e) != FFE_OK) {
+        if (i >= 100)
+            random_frame(rand_uniform, ax, ay);
+        if (i >= 200 && i < 300)
+            ly = lx; /* a disk */
+        else if (i >= 300)
+            ly = lx * (1.0 - pow(10.0, -1.0 - 11.0 * rand_uniform())); /* 1 - 10^-1 .. 1 - 10^-12 */
+        if (ffe_front_facing_correctly_rounded(ce, ax, ay, lx, ly, &got, &info) != FFE_OK ||
+            ffe_exact_front_facing(ce, ax, ay, lx, ly, FFE_EXACT_DEFAULT_MAX_BITS, &e) != FFE_OK) {
             expect(0, "sample call");
             continue;
         }
@@ -101,9 +112,15 @@ int main(void)
                  same(got.solid_angle, e.solid_angle);
         for (int j = 0; j < 3 && e.directions >= 1; ++j)
             ok = ok && same(got.dir[j], e.dir[j]);
+        for (int j = 0; j < 3 && e.directions >= 2; ++j)
+            ok = ok && same(got.major[j], e.major[j]) && same(got.minor[j], e.minor[j]);
         expect(ok, "sample: bit-equal to the exact path");
         expect(info.directions == e.directions, "sample: info.directions");
+        generic += e.kind == FFE_KIND_GENERIC;
+        dirs_by_dd += e.kind == FFE_KIND_GENERIC && info.dir == FFE_CR_STAGE_DD;
     }
+    expect(generic >= 300 && dirs_by_dd >= generic * 9 / 10, "sample: directions decided by stage (b)");
+    printf("test_cr: sample, directions decided by stage (b) for %d of %d generic cones\n", dirs_by_dd, generic);
     /* near the rim seen from the plane (CR-8): observers within 1e-15 .. 1e-9
      * (relative) of the rim and of the plane, in a rotated frame; the values
      * bit-equal to the exact path's, and the tangents decided by stage (b)
@@ -202,6 +219,6 @@ int main(void)
     }
     if (failures)
         return 1;
-    printf("test_cr: correctly rounded entry: statuses, want, info, aliasing, 200 inputs bit-equal to the exact path, 60 near the rim, every want on every kind\n");
+    printf("test_cr: correctly rounded entry: statuses, want, info, aliasing, 400 inputs bit-equal to the exact path, 60 near the rim, every want on every kind\n");
     return 0;
 }

@@ -37,7 +37,11 @@ static int same_values(const ffei_cr_values *a, const ffei_cr_values *b)
            a->tan_minor_decided == b->tan_minor_decided && a->solid_angle_decided == b->solid_angle_decided &&
            memcmp(&a->tan_major, &b->tan_major, sizeof a->tan_major) == 0 &&
            memcmp(&a->tan_minor, &b->tan_minor, sizeof a->tan_minor) == 0 &&
-           memcmp(&a->solid_angle, &b->solid_angle, sizeof a->solid_angle) == 0;
+           memcmp(&a->solid_angle, &b->solid_angle, sizeof a->solid_angle) == 0 &&
+           a->directions_decided == b->directions_decided &&
+           (!a->directions_decided || (memcmp(a->dir, b->dir, sizeof a->dir) == 0 &&
+                                       memcmp(a->major, b->major, sizeof a->major) == 0 &&
+                                       memcmp(a->minor, b->minor, sizeof a->minor) == 0));
 }
 
 enum { FAMILIES = 12 };
@@ -122,7 +126,7 @@ int main(int argc, char **argv)
 {
     long n = argc > 1 ? atol(argv[1]) : 20000;
     int fma = ffei_cr_fma_available();
-    long failures = 0, compared = 0, decided = 0, omega_decided = 0, generic = 0;
+    long failures = 0, compared = 0, decided = 0, omega_decided = 0, directions_decided = 0, generic = 0;
     for (int f = 0; f < FAMILIES; ++f) {
         for (long i = 0; i < n; ++i) {
             double c[3], vx[3], vy[3], lx, ly;
@@ -133,20 +137,24 @@ int main(int argc, char **argv)
                 continue;
             ++generic;
             int omega = (int)(i & 1); /* with and without the solid angle */
+            int vectors = (int)((i >> 1) & 1); /* with and without the directions (CR-9) */
             ffei_cr_values portable, chosen;
-            ffei_cr_tangents_dd_portable(c, vx, vy, lx, ly, cone.tan_major, cone.tan_minor, omega, &portable);
-            ffei_cr_tangents_dd(c, vx, vy, lx, ly, cone.tan_major, cone.tan_minor, omega, &chosen);
-            int ok = same_values(&portable, &chosen) && (omega || !portable.solid_angle_decided);
+            ffei_cr_tangents_dd_portable(c, vx, vy, lx, ly, cone.tan_major, cone.tan_minor, omega, vectors,
+                                         &portable);
+            ffei_cr_tangents_dd(c, vx, vy, lx, ly, cone.tan_major, cone.tan_minor, omega, vectors, &chosen);
+            int ok = same_values(&portable, &chosen) && (omega || !portable.solid_angle_decided) &&
+                     (vectors || !portable.directions_decided);
 #ifdef FFEI_CR_HAVE_FMA_BUILD
             if (fma) {
                 ffei_cr_values hw;
-                ffei_cr_tangents_dd_fma(c, vx, vy, lx, ly, cone.tan_major, cone.tan_minor, omega, &hw);
+                ffei_cr_tangents_dd_fma(c, vx, vy, lx, ly, cone.tan_major, cone.tan_minor, omega, vectors, &hw);
                 ok = ok && same_values(&portable, &hw);
             }
 #endif
             ++compared;
             decided += portable.tan_major_decided;
             omega_decided += portable.solid_angle_decided;
+            directions_decided += portable.directions_decided;
             if (!ok && failures++ < 10)
                 fprintf(stderr,
                         "test_cr_variants: FAILED (%s): the builds differ at center %a %a %a, "
@@ -160,13 +168,19 @@ int main(int argc, char **argv)
                 decided, generic);
         return 1;
     }
+    if (!(directions_decided > generic / 8)) { /* a quarter asks for them */
+        fprintf(stderr, "test_cr_variants: FAILED: directions decided by stage (b) for only %ld of %ld\n",
+                directions_decided, generic);
+        return 1;
+    }
     if (failures) {
         fprintf(stderr, "test_cr_variants: %ld of %ld inputs differ\n", failures, compared);
         return 1;
     }
     printf("test_cr_variants: %ld generic inputs of %d families (tan_major decided by stage (b) for %ld, "
-           "the solid angle for %ld of the half that asks for it): %s identical bit for bit\n",
-           compared, FAMILIES, decided, omega_decided,
+           "the solid angle for %ld of the half that asks for it, the directions for %ld of the half that asks "
+           "for them): %s identical bit for bit\n",
+           compared, FAMILIES, decided, omega_decided, directions_decided,
            fma ? "the portable build, the FMA build and the dispatcher" : "the portable build and the dispatcher "
                                                                            "(no FMA instruction here)");
     return 0;

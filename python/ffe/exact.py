@@ -169,8 +169,10 @@ def correctly_rounded(center, axis_x, axis_y, len_x, len_y, want="all") -> Round
     the correctly rounded front-facing ellipse, decided by the cheapest of
     Ziv's three stages that can (include/ffe_exact.h, README). Fields not
     selected by want are None; a caller that needs no directions should say
-    so (want=("tangents", "solid_angle")): the directions are decided by the
-    exact stage only."""
+    so (want=("tangents", "solid_angle")): the directions cost stage (b) about
+    as much again, and the exact stage (about a millisecond) where their
+    double-double enclosures do not decide them (a deflated coordinate, very
+    near circles, a component near zero or a rounding midpoint)."""
     args = _ellipse_args(center, axis_x, axis_y, len_x, len_y)
     flags = _want_flags(want)
     out = ffi.new("ffe_cone *")

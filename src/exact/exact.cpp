@@ -908,7 +908,8 @@ extern "C" FFE_API ffe_status ffe_front_facing_correctly_rounded_want(
     // local problem in double-double (src/cr_stage.c) when the robust kind is generic
     if (cone.kind == FFE_KIND_GENERIC) {
         ffei_cr_values v;
-        ffei_cr_tangents_dd(center, axis_x, axis_y, len_x, len_y, cone.tan_major, cone.tan_minor, omega, &v);
+        ffei_cr_tangents_dd(center, axis_x, axis_y, len_x, len_y, cone.tan_major, cone.tan_minor, omega,
+                            vectors, &v);
         if (v.kind_generic)
             in.kind = FFE_CR_STAGE_DD;
         if (v.kind_generic && tangents && v.tan_major_decided) {
@@ -923,6 +924,17 @@ extern "C" FFE_API ffe_status ffe_front_facing_correctly_rounded_want(
             cone.solid_angle = v.solid_angle;
             in.solid_angle = FFE_CR_STAGE_DD;
         }
+        // CR-9: dir, major and minor, every component decided (the generic kind:
+        // the exact path defines all three, directions = 2)
+        if (v.kind_generic && vectors && v.directions_decided) {
+            for (int j = 0; j < 3; ++j) {
+                cone.dir[j] = v.dir[j];
+                cone.major[j] = v.major[j];
+                cone.minor[j] = v.minor[j];
+            }
+            in.dir = FFE_CR_STAGE_DD;
+            in.directions = 2;
+        }
         // stage (a), only where it can still spare the exact stage: the kind is the
         // one thing left and (b) did not prove it (C-6 certifies the generic kind)
         if (!in.kind && !(tangents || omega || vectors)) {
@@ -935,7 +947,7 @@ extern "C" FFE_API ffe_status ffe_front_facing_correctly_rounded_want(
     }
     // stage (c): the exact path, for the kind and for whatever is left
     bool left = !in.kind || (tangents && (!in.tan_major || !in.tan_minor)) ||
-                (omega && !in.solid_angle) || vectors;
+                (omega && !in.solid_angle) || (vectors && !in.dir);
     if (left) {
         ffe_exact_cone e;
         st = ffe_exact_front_facing(center, axis_x, axis_y, len_x, len_y,
@@ -958,7 +970,7 @@ extern "C" FFE_API ffe_status ffe_front_facing_correctly_rounded_want(
             cone.solid_angle = e.solid_angle;
             in.solid_angle = FFE_CR_STAGE_EXACT;
         }
-        if (vectors && e.directions >= 1) {
+        if (vectors && !in.dir && e.directions >= 1) {
             in.dir = FFE_CR_STAGE_EXACT;
             in.directions = e.directions;
             for (int j = 0; j < 3; ++j) {
