@@ -714,6 +714,10 @@ static int round_unit(const dd_ball u[3], dd_ball norm2, double out[3])
     int ok = 1;
     dd_ball len = ball_sqrt(norm2, &ok);
     for (int k = 0; k < 3 && ok; ++k) {
+        if (u[k].mid.hi == 0.0 && u[k].rad == 0.0) { /* exactly 0 (a deflated coordinate's term) */
+            out[k] = 0.0;
+            continue;
+        }
         dd_ball q = ball_div(u[k], len, &ok);
         if (!ok)
             break;
@@ -747,13 +751,14 @@ static dd_ball dot_balls(const dd_ball a[3], const dd_ball b[3], int *ok)
  * path defines them (proofs/exact.md X-5), from the enclosed eigenvalues
  * lambda1 > lambda2 > 0 (relative radii rel[]) of the undeflated problem:
  * -lambda3 = m3 = d1 d2 z^2 / (lambda1 lambda2) (S-3), dir's eigenvector
- * v_i = c_i / (d_i + m3), major's c_i / (d_i - lambda1) (a circle's: (y, -x,
- * 0), lambda1 = d1 = d2 exactly), mapped through the
+ * v_i = c_i / (d_i + m3), major's c_i / (d_i - lambda1) (major_axis -1; a
+ * circle's, major_axis 3: (y, -x, 0), lambda1 = d1 = d2 exactly; a deflated
+ * lambda1 = d_i of c_i = 0, major_axis i: e_i), mapped through the
  * exact frame E1, E2, E3 = E1 x E2, major orthogonalized against dir's w,
  * minor = w x m'. Nothing is written unless all nine are decided.
  */
 static void cr_directions(const dd_ball coord[3], const dd pole[2], const dd root[2], const double rel[2],
-                          int circle, const double *e1, const double *e2, ffei_cr_values *out)
+                          int major_axis, const double *e1, const double *e2, ffei_cr_values *out)
 {
     int ok = 1;
     for (int i = 0; i < 3; ++i)
@@ -785,14 +790,17 @@ static void cr_directions(const dd_ball coord[3], const dd pole[2], const dd roo
     v[0] = ball_div(coord[0], ball_add(d1, m3, &ok), &ok);
     v[1] = ball_div(coord[1], ball_add(d2, m3, &ok), &ok);
     v[2] = ball_div(coord[2], m3, &ok);
-    if (circle) { /* lambda1 = d1 = d2, major's v = (y, -x, 0), orthogonal to c */
+    if (major_axis == 3) { /* lambda1 = d1 = d2, major's v = (y, -x, 0), orthogonal to c */
         vm[0] = coord[1];
         vm[1] = ball_of(dd_neg(coord[0].mid), coord[0].rad);
         vm[2] = ball_of(dd_from(0.0), 0.0);
-    } else {
-        vm[0] = ball_div(coord[0], ball_sub(d1, lam1, &ok), &ok);
-        vm[1] = ball_div(coord[1], ball_sub(d2, lam1, &ok), &ok);
-        vm[2] = ball_div(coord[2], ball_of(dd_neg(lam1.mid), lam1.rad), &ok);
+    } else if (major_axis >= 0) { /* lambda1 = d_i deflated (c_i = 0): v = e_i */
+        for (int i = 0; i < 3; ++i)
+            vm[i] = ball_of(dd_from(i == major_axis ? 1.0 : 0.0), 0.0);
+    } else { /* v_i = c_i / (d_i - lambda1); exactly 0 where c_i is (lambda1 != d_i) */
+        dd_ball den[3] = {ball_sub(d1, lam1, &ok), ball_sub(d2, lam1, &ok), ball_of(dd_neg(lam1.mid), lam1.rad)};
+        for (int i = 0; i < 3; ++i)
+            vm[i] = coord[i].mid.hi == 0.0 && coord[i].rad == 0.0 ? coord[i] : ball_div(coord[i], den[i], &ok);
     }
     for (int k = 0; k < 3 && ok; ++k) {
         w[k] = to_world_component(v, e1, e2, e3, k, &ok);
@@ -976,7 +984,7 @@ static void cr_stage(const double center[3], const double axis_x[3], const doubl
     secular_dd s;
     s.n = 0;
     dd exact[2];
-    int n_exact = 0;
+    int n_exact = 0, exact_axis[2] = {0, 0}; /* the coordinate of each deflated pole */
     if (l1 == l2) {
         if (zero[0] && zero[1])
             return; /* lambda1 = lambda2 = l1^2: a circular cone, for the exact stage */
@@ -988,6 +996,7 @@ static void cr_stage(const double center[3], const double axis_x[3], const doubl
     } else {
         for (int i = 0; i < 2; ++i) {
             if (zero[i]) {
+                exact_axis[n_exact] = i;
                 exact[n_exact++] = pole[i];
                 continue;
             }
@@ -1169,10 +1178,12 @@ static void cr_stage(const double center[3], const double axis_x[3], const doubl
         out->tan_minor = tmin.hi;
         out->tan_minor_decided = 1;
     }
-    /* CR-9: no deflation, or the circle's (lambda1 = d1 exactly); a deflated
-     * zero coordinate is left to the exact stage */
-    if (directions && (n_exact == 0 || l1 == l2))
-        cr_directions(coord, pole, root, lambda_rel, l1 == l2, fr.e1, fr.e2, out);
+    /* CR-9: major's eigenvector from the formula, the circle's, or the axis of
+     * a deflated pole that is lambda1 (mid[big] one of exact[]) */
+    if (directions) {
+        int major_axis = l1 == l2 ? 3 : big < n_exact ? exact_axis[big] : -1;
+        cr_directions(coord, pole, root, lambda_rel, major_axis, fr.e1, fr.e2, out);
+    }
     if (!solid_angle)
         return;
     small_cone_solid_angle(tmaj, tmin, rel, out);

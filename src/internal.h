@@ -306,7 +306,7 @@ typedef struct ffei_cr_values {
     int tan_major_decided, tan_minor_decided, solid_angle_decided;
     double tan_major, tan_minor, solid_angle;
     /* with directions asked for: 1 when every component of dir, major and
-     * minor is decided (proofs/cr.md CR-9; the generic kind, no deflation) */
+     * minor is decided (proofs/cr.md CR-9; the generic kind proved) */
     int directions_decided;
     double dir[3], major[3], minor[3];
 } ffei_cr_values;

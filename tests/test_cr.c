@@ -88,11 +88,11 @@ int main(void)
 
     /* a random sample against the exact path, bit for bit: the axis frame,
      * then random frames, disks (CR-9's circle) and near circles in random
-     * frames (the directions of stage (b), CR-9, must be decided for most
-     * generic inputs) */
+     * frames, and exactly zero coordinates (the directions of stage (b),
+     * CR-9, must be decided for most generic inputs) */
     srand(20);
     int generic = 0, dirs_by_dd = 0;
-    for (int i = 0; i < 400; ++i) {
+    for (int i = 0; i < 500; ++i) {
         double ce[3], lx = 0.1 + rand() / (double)RAND_MAX, ly = lx * (0.05 + 0.9 * rand() / (double)RAND_MAX);
         double ax[3] = {ex[0], ex[1], ex[2]}, ay[3] = {ey[0], ey[1], ey[2]};
         for (int k = 0; k < 3; ++k)
@@ -101,8 +101,23 @@ int main(void)
             random_frame(rand_uniform, ax, ay);
         if (i >= 200 && i < 300)
             ly = lx; /* a disk */
-        else if (i >= 300)
+        else if (i >= 300 && i < 400)
             ly = lx * (1.0 - pow(10.0, -1.0 - 11.0 * rand_uniform())); /* 1 - 10^-1 .. 1 - 10^-12 */
+        if (i >= 400) { /* exactly zero coordinates (CR-4's deflation) in the axis frame */
+            for (int k = 0; k < 3; ++k) {
+                ax[k] = ex[k];
+                ay[k] = ey[k];
+            }
+            if (i % 3 != 1)
+                ce[0] = 0.0;
+            if (i % 3 != 0)
+                ce[1] = 0.0; /* i % 3 == 2: both, the frontal view */
+            if (i % 2) { /* the longer axis along y */
+                double t = lx;
+                lx = ly;
+                ly = t;
+            }
+        }
         if (ffe_front_facing_correctly_rounded(ce, ax, ay, lx, ly, &got, &info) != FFE_OK ||
             ffe_exact_front_facing(ce, ax, ay, lx, ly, FFE_EXACT_DEFAULT_MAX_BITS, &e) != FFE_OK) {
             expect(0, "sample call");
@@ -119,7 +134,7 @@ int main(void)
         generic += e.kind == FFE_KIND_GENERIC;
         dirs_by_dd += e.kind == FFE_KIND_GENERIC && info.dir == FFE_CR_STAGE_DD;
     }
-    expect(generic >= 300 && dirs_by_dd >= generic * 9 / 10, "sample: directions decided by stage (b)");
+    expect(generic >= 400 && dirs_by_dd >= generic * 9 / 10, "sample: directions decided by stage (b)");
     printf("test_cr: sample, directions decided by stage (b) for %d of %d generic cones\n", dirs_by_dd, generic);
     /* near the rim seen from the plane (CR-8): observers within 1e-15 .. 1e-9
      * (relative) of the rim and of the plane, in a rotated frame; the values
@@ -219,6 +234,6 @@ int main(void)
     }
     if (failures)
         return 1;
-    printf("test_cr: correctly rounded entry: statuses, want, info, aliasing, 400 inputs bit-equal to the exact path, 60 near the rim, every want on every kind\n");
+    printf("test_cr: correctly rounded entry: statuses, want, info, aliasing, 500 inputs bit-equal to the exact path, 60 near the rim, every want on every kind\n");
     return 0;
 }

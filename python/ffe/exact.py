@@ -171,8 +171,8 @@ def correctly_rounded(center, axis_x, axis_y, len_x, len_y, want="all") -> Round
     selected by want are None; a caller that needs no directions should say
     so (want=("tangents", "solid_angle")): the directions cost stage (b) about
     as much again, and the exact stage (about a millisecond) where their
-    double-double enclosures do not decide them (a deflated coordinate, very
-    near circles, a component near zero or a rounding midpoint)."""
+    double-double enclosures do not decide them (very near circles, a
+    component near zero or near a rounding midpoint)."""
     args = _ellipse_args(center, axis_x, axis_y, len_x, len_y)
     flags = _want_flags(want)
     out = ffi.new("ffe_cone *")

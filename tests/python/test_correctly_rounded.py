@@ -204,3 +204,40 @@ def test_near_the_rim_by_the_rim_form():
             total += 1
             decided += got.tan_major_stage == got.tan_minor_stage == "double_double"
     assert total >= 35 and decided >= 0.9 * total, (decided, total)
+
+
+
+def test_directions_by_stage_b():
+    """The directions of stage (b) (proofs/cr.md CR-9) equal the exact path's
+    bit for bit, and stage (b) decides them for at least 90% of the generic
+    cones: random frames and lengths, disks (the circle's major), and exactly
+    zero coordinates in signed-permutation frames (a deflated pole's axis, and
+    components that are exactly 0, whose sign must be the exact path's)."""
+    import itertools
+    import random
+    from ffe.testing import _assemble, _RandomDraw
+    rng = random.Random(22)
+    draw = _RandomDraw(rng)
+    perms = list(itertools.permutations(range(3)))
+    decided = total = 0
+    for k in range(120):
+        lx = rng.uniform(0.3, 1.5)
+        ly = lx if k % 4 == 1 else lx * rng.uniform(0.05, 0.95)
+        if k % 2:
+            lx, ly = ly, lx
+        loc = [rng.uniform(-2, 2), rng.uniform(-2, 2), rng.choice((-1, 1)) * rng.uniform(0.2, 2)]
+        frame = None  # a random rotation
+        if k % 4 >= 2:
+            p = rng.choice(perms)
+            ax, ay = [0.0] * 3, [0.0] * 3
+            ax[p[0]], ay[p[1]] = rng.choice((-1.0, 1.0)), rng.choice((-1.0, 1.0))
+            frame = (tuple(ax), tuple(ay))
+            if k % 3 != 1:
+                loc[0] = 0.0
+            if k % 3 != 0:
+                loc[1] = 0.0
+        got = check_against_exact(_assemble(draw, lx, ly, tuple(loc), frame))
+        if got.kind == "generic":
+            total += 1
+            decided += got.dir_stage == "double_double"
+    assert total >= 100 and decided >= 0.9 * total, (decided, total)
