@@ -288,7 +288,18 @@ static int refine_root(const secular_dd *s, const dd_ball *rim, dd start, dd bel
         else if (f.hi < 0.0)
             above = mu;
         dd step = dd_div(f, dd_from(slope));
+        /* converged: the step below tolerance times |mu|, or, for a root
+         * within 2^-20 |mu| of a pole, times that distance (the scale of
+         * Newton's quadratic convergence there: the near circles' lambda1
+         * would otherwise leave its steps to the next attempt), but never
+         * below 2^-100 |mu|, where dd's rounding makes f's sign noise
+         * (tuning only: CR-4 and CR-4b enclose whatever the iterates give) */
         int converged = fabs(step.hi) <= tolerance * fabs(mu.hi);
+        for (int i = 0; converged && i + 1 < s->n; ++i) { /* the nonzero poles (the last is 0: |mu|) */
+            double dist = fabs(s->d[i].hi - mu.hi), floor = 0x1p-100 * fabs(mu.hi); /* proofs/cr.md CR-4: tuning */
+            if (dist < 0x1p-20 * fabs(mu.hi)) /* proofs/cr.md CR-4: tuning */
+                converged = fabs(step.hi) <= (tolerance * dist > floor ? tolerance * dist : floor);
+        }
         mu = dd_sub(mu, step);
         if (!(fabs(mu.hi) < INFINITY))
             return 0;

@@ -116,7 +116,9 @@ static int orthonormalize(double *u, double *v)
 
 /* The exact path on the same input (make fuzz-exact; at most 512 bits):
  * the same status as the float path's checks, kind of classify equal to that
- * of front_facing, enclosures ordered around the values, values in range. */
+ * of front_facing, enclosures ordered around the values, values in range;
+ * and the correctly rounded entry bit-equal to it (the differential target of
+ * issue 20). */
 static void check_exact(const double *c, const double *u, const double *v, double lx, double ly,
                         ffe_status float_status)
 {
@@ -138,6 +140,25 @@ static void check_exact(const double *c, const double *u, const double *v, doubl
         fail("exact enclosure does not contain its value", NULL);
     if (!(e.tan_minor >= 0 && e.tan_minor <= e.tan_major) || !(e.solid_angle >= 0 && e.solid_angle <= TWO_PI + 1e-15))
         fail("exact values out of range", NULL);
+    /* the correctly rounded entry (its stages (b) and (c), proofs/cr.md)
+     * against the exact path, bit for bit: correctly rounded values are
+     * unique, so where both decided they agree whatever the precision */
+    ffe_cone r;
+    ffe_cr_info info;
+    ffe_status sr = ffe_front_facing_correctly_rounded(c, u, v, lx, ly, &r, &info);
+    if (sr != float_status && sr != FFE_ERR_EXACT_LIMIT)
+        fail("correctly rounded status differs", NULL);
+    if (sr != FFE_OK)
+        return;
+    if (r.kind != e.kind || memcmp(&r.tan_major, &e.tan_major, sizeof r.tan_major) != 0 ||
+        memcmp(&r.tan_minor, &e.tan_minor, sizeof r.tan_minor) != 0 ||
+        memcmp(&r.solid_angle, &e.solid_angle, sizeof r.solid_angle) != 0)
+        fail("correctly rounded values differ from the exact path's", &r);
+    if (info.directions >= 1 && e.directions >= 1 && memcmp(r.dir, e.dir, sizeof r.dir) != 0)
+        fail("correctly rounded dir differs from the exact path's", &r);
+    if (info.directions >= 2 && e.directions >= 2 &&
+        (memcmp(r.major, e.major, sizeof r.major) != 0 || memcmp(r.minor, e.minor, sizeof r.minor) != 0))
+        fail("correctly rounded major or minor differs from the exact path's", &r);
 }
 #endif
 
