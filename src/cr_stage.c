@@ -670,6 +670,14 @@ static dd_ball ball_mul(dd_ball a, dd_ball b, int *ok)
                           radius_inflation);
 }
 
+/* a times an exact double e (in CR-2's range): the product's rule with R_e = 0 */
+static dd_ball ball_mul_d(dd_ball a, double e, int *ok)
+{
+    dd m = dd_mul_d(a.mid, e);
+    check_mid(m, ok);
+    return ball_of(m, (fabs(e) * a.rad + op_rad(m)) * radius_inflation);
+}
+
 /* |a/b - mid| <= (a.rad + |a/b| b.rad) / (|b| - b.rad) + the quotient's error */
 static dd_ball ball_div(dd_ball a, dd_ball b, int *ok)
 {
@@ -707,11 +715,11 @@ static dd_ball to_world_component(const dd_ball v[3], const double *e1, const do
     int terms = 0;
     const double frame[2] = {e1[k], e2[k]};
     for (int i = 0; i < 3; ++i) {
-        dd_ball e = i < 2 ? ball_of(dd_from(frame[i]), 0.0) : e3[k];
-        if ((e.mid.hi == 0.0 && e.rad == 0.0) || (v[i].mid.hi == 0.0 && v[i].rad == 0.0))
+        int zero_e = i < 2 ? frame[i] == 0.0 : e3[k].mid.hi == 0.0 && e3[k].rad == 0.0;
+        if (zero_e || (v[i].mid.hi == 0.0 && v[i].rad == 0.0))
             continue;
-        check_mid(e.mid, ok); /* a subnormal axis component: the exact stage */
-        dd_ball t = ball_mul(v[i], e, ok);
+        check_mid(i < 2 ? dd_from(frame[i]) : e3[k].mid, ok); /* a subnormal axis component: the exact stage */
+        dd_ball t = i < 2 ? ball_mul_d(v[i], frame[i], ok) : ball_mul(v[i], e3[k], ok);
         sum = terms++ ? ball_add(sum, t, ok) : t;
     }
     return sum;
@@ -793,7 +801,13 @@ static void cr_directions(const dd_ball coord[3], const dd pole[2], const dd roo
          * axis-aligned frame, has radius 0) */
         int inexact = (e1[a] != 0.0 && e2[b] != 0.0 && !(fabs(t[0]) >= dd_min_magnitude)) +
                       (e1[b] != 0.0 && e2[a] != 0.0 && !(fabs(t[2]) >= dd_min_magnitude));
-        e3[k] = expansion_sum(t, 4, inexact * 0x1p-1074); /* proofs/cr.md CR-3: one underflow per product */
+        if (inexact) {
+            e3[k] = expansion_sum(t, 4, inexact * 0x1p-1074); /* proofs/cr.md CR-3: one underflow per product */
+            continue;
+        }
+        /* both products exact as dd: their difference, one dd sum (CR-9's rule) */
+        dd p = {t[0], t[1]}, q = {t[2], t[3]};
+        e3[k] = ball_add(ball_of(p, 0.0), ball_of(q, 0.0), &ok);
     }
     if (!ok)
         return;
