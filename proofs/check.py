@@ -1639,6 +1639,8 @@ def cr_ball_checks(op_share=1, samples=1500):
     def op_rad(m):
         return op_share * e_ * abs_up(m) * (1.0 + 2.0 ** -50)
 
+    under = 2.0 ** -1000  # ball_rad's term for underflowed roundings (none here)
+
     def rand_ball(positive=False):
         mag = rng.uniform(0.5, 2.0) * 2.0 ** rng.randint(-40, 40)
         q = Fraction(mag) * (1 + Fraction(rng.randint(-2 ** 40, 2 ** 40), 2 ** 95))
@@ -1661,13 +1663,13 @@ def cr_ball_checks(op_share=1, samples=1500):
             for side in (-1, 1):
                 m = dd_of(exact_mid * (1 + side * eps * Fraction(15, 16)))  # within eps, after its own rounding to a dd
                 if name == "add":
-                    rad = (ra + rb + op_rad(m)) * i_
+                    rad = (ra + rb + op_rad(m)) * i_ + under
                 elif name == "mul":
-                    rad = (abs_up(a) * rb + abs_up(b) * ra + ra * rb + op_rad(m)) * i_
+                    rad = (abs_up(a) * rb + abs_up(b) * ra + ra * rb + op_rad(m)) * i_ + under
                 else:
                     b_low = abs(b[0]) * (1.0 - 2.0 ** -52)
                     q = abs_up(m) * (1.0 + 2.0 ** -50)
-                    rad = ((ra + q * rb) / (b_low - rb) + op_rad(m)) * i_
+                    rad = ((ra + q * rb) / (b_low - rb) + op_rad(m)) * i_ + under
                 for x in points(a, ra):
                     for y in points(b, rb):
                         v = {"add": x + y, "mul": x * y, "div": x / y}[name]
@@ -1678,7 +1680,7 @@ def cr_ball_checks(op_share=1, samples=1500):
         root = Fraction(math.isqrt(q_.numerator * 2 ** 400 // q_.denominator), 2 ** 200)  # within 2^-200 of sqrt
         for side in (-1, 1):
             m = dd_of(root * (1 + side * eps * Fraction(15, 16)))  # within eps of the exact root
-            rad = Fraction((rp / math.sqrt(a_low) + op_rad(m)) * i_)
+            rad = Fraction((rp / math.sqrt(a_low) + op_rad(m)) * i_ + under)
             lo_, hi_ = val(m) - rad, val(m) + rad
             for x in points(p_, rp):  # sqrt(x) in [lo_, hi_] iff lo_^2 <= x <= hi_^2 (lo_ > 0)
                 bad["sqrt"] += not (lo_ > 0 and lo_ * lo_ <= x <= hi_ * hi_)

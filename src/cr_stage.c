@@ -496,6 +496,7 @@ static int slope_enclosure(const secular_dd *s, const dd_ball *rim, dd *mu_io, i
         if (t_lo >= 0x1p-1000) /* proofs/cr.md CR-4b: every intermediate normal */
             lo_sum += t_lo;
         double w_up = s->w[i].hi * (1.0 + 0x1p-52) + s->w_rad[i]; /* proofs/cr.md CR-2: |w| <= |w.hi| (1 + u) */
+        w_up = w_up > 0x1p-900 ? w_up : 0x1p-900; /* proofs/cr.md CR-4b: larger, so that no intermediate underflows */
         double t_up = (w_up / low) / low;
         up_sum += t_up >= 0x1p-1000 ? t_up : 0x1p-999; /* proofs/cr.md CR-4b: above an underflowed term */
     }
@@ -644,16 +645,29 @@ static double op_rad(dd mid) { return dd_op_error * dd_abs_up(mid) * (1.0 + 0x1p
 /* a product's or quotient's mid: 0 (from a zero operand) or in range */
 static void check_mid(dd m, int *ok) { *ok &= m.hi == 0.0 || in_range(m.hi); }
 
+/* a ball that is exactly 0 */
+static int exact_zero(dd_ball a) { return a.mid.hi == 0.0 && a.rad == 0.0; }
+
+/* An op's radius r rounded up: C-3's inflation for its roundings, and 2^-1000
+ * for any of them that underflowed (each at most 2^-1074, a handful per
+ * radius); 0 when the result is exactly 0 (a product or quotient of an exact
+ * zero, a sum of exact operands that is 0). */
+static double ball_rad(double r, int exact)
+{
+    return exact ? 0.0 : r * radius_inflation + 0x1p-1000; /* proofs/cr.md CR-9: underflowed roundings */
+}
+
 static dd_ball ball_add(dd_ball a, dd_ball b, int *ok)
 {
     dd m = dd_add(a.mid, b.mid);
-    double rad = (a.rad + b.rad + op_rad(m)) * radius_inflation;
+    int exact = a.rad == 0.0 && b.rad == 0.0 && m.hi == 0.0;
+    double rad = ball_rad(a.rad + b.rad + op_rad(m), exact);
     if (!(fabs(m.hi) <= dd_max_magnitude)) {
         *ok = 0;
         return ball_of(m, INFINITY);
     }
     if (fabs(m.hi) < dd_min_magnitude) /* below the range: the ball of mid 0 that holds it */
-        return ball_of(dd_from(0.0), (rad + dd_abs_up(m)) * radius_inflation);
+        return ball_of(dd_from(0.0), ball_rad(rad + dd_abs_up(m), exact));
     return ball_of(m, rad);
 }
 
@@ -666,8 +680,8 @@ static dd_ball ball_mul(dd_ball a, dd_ball b, int *ok)
 {
     dd m = dd_mul(a.mid, b.mid);
     check_mid(m, ok);
-    return ball_of(m, (dd_abs_up(a.mid) * b.rad + dd_abs_up(b.mid) * a.rad + a.rad * b.rad + op_rad(m)) *
-                          radius_inflation);
+    return ball_of(m, ball_rad(dd_abs_up(a.mid) * b.rad + dd_abs_up(b.mid) * a.rad + a.rad * b.rad + op_rad(m),
+                               exact_zero(a) || exact_zero(b)));
 }
 
 /* a times an exact double e (in CR-2's range): the product's rule with R_e = 0 */
@@ -675,7 +689,7 @@ static dd_ball ball_mul_d(dd_ball a, double e, int *ok)
 {
     dd m = dd_mul_d(a.mid, e);
     check_mid(m, ok);
-    return ball_of(m, (fabs(e) * a.rad + op_rad(m)) * radius_inflation);
+    return ball_of(m, ball_rad(fabs(e) * a.rad + op_rad(m), exact_zero(a)));
 }
 
 /* |a/b - mid| <= (a.rad + |a/b| b.rad) / (|b| - b.rad) + the quotient's error */
@@ -689,7 +703,7 @@ static dd_ball ball_div(dd_ball a, dd_ball b, int *ok)
     dd m = dd_div(a.mid, b.mid);
     check_mid(m, ok);
     double q = dd_abs_up(m) * (1.0 + 0x1p-50); /* proofs/cr.md CR-9: |a/b| <= |m| (1 + eps) */
-    return ball_of(m, ((a.rad + q * b.rad) / (b_low - b.rad) + op_rad(m)) * radius_inflation);
+    return ball_of(m, ball_rad((a.rad + q * b.rad) / (b_low - b.rad) + op_rad(m), exact_zero(a)));
 }
 
 /* |sqrt(a) - mid| <= a.rad / sqrt(|a|) + the square root's error (a > 0) */
@@ -702,7 +716,7 @@ static dd_ball ball_sqrt(dd_ball a, int *ok)
     }
     dd m = dd_sqrt(a.mid);
     *ok &= in_range(m.hi);
-    return ball_of(m, (a.rad / sqrt(a_low) + op_rad(m)) * radius_inflation);
+    return ball_of(m, ball_rad(a.rad / sqrt(a_low) + op_rad(m), 0));
 }
 
 /* sum_i v_i E_i[k] for the world component k: a term whose frame component
