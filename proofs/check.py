@@ -1095,6 +1095,127 @@ def cr_agm_checks(claim=None, sensitivity_claim=1):
           (1 + F(1, 2 ** 52)) ** 8 * (1 - margin) <= 1)
 
 
+def agm_positive_propagation(u, n_max, term_bound, tail_bound, gap_bound):
+    """CR-7b's rounding bound of the positive-term AGM (src/cr_stage.c,
+    agm_positive_solid_angle) for n = 2..n_max computed eps_j, operations each
+    within u. The forward rules are W-8 (d)'s (agm_propagation: a, g, p, P = pp,
+    G = ag relatively, eps absolutely within E); 1 + eps = 2P/(P + G) and
+    1 - eps = 2G/(P + G) are quotients of positive numbers. Backward, each of
+    S_j, D_j is other + t with other in {1, 1 + eps_j, 1 - eps_j} (relatively
+    within r_pm) and t = |eps_j| X/2, X in {S_(j+1), D_(j+1)} (within rho): the
+    exact T = other + t is at least X/4 (|eps| >= 1/2) or 1/2 (|eps| < 1/2, also
+    when the computed sign is not the exact one, |eps| <= E), so E X/2 <= 2 E T,
+    |t| <= T and other + |t| <= (1 + 4E) T; hence rho_j <= (1 + u)(1 +
+    max(r_pm, rho)(1 + 4E) + 2E(1 + rho) + u(1 + 2E)(1 + rho)) - 1. The start:
+    S_N = 1 + eps_N/2 (one rounding) is within E_N/2 + |eps_N eps_(N+1)|/2 of
+    the exact S_N = 1 + eps_N S_(N+1)/2 (|S_(N+1) - 1| <= |eps_(N+1)|), with
+    |eps~_N| <= term_bound, |eps~_N eps~_(N+1)| <= tail_bound (the tests) and
+    |eps~_(N+1)| <= 1 + E_(N+1); S_N >= 1 - term_bound - E_N. Then M and the
+    final roundings as agm_propagation."""
+    mul = functools.partial(err_mul, u=u)
+    quo = functools.partial(err_quo, u=u)
+    root = functools.partial(err_root, u=u)
+    add = functools.partial(err_add, u=u)
+    ra = rg = root(add(u, Fraction(0)))
+    rp = Fraction(0)
+    E, rpm, rag = [], [], []
+    for j in range(n_max):
+        rG, rP = mul(ra, rg), mul(rp, rp)
+        e0 = (rP + rG) / (2 * (1 - max(rP, rG)))
+        E.append(_up(e0 + (1 + e0) * ((1 + u) ** 2 / (1 - u) - 1)))
+        rs = add(rP, rG)
+        rpm.append(max(quo(rP, rs), quo(rG, rs)))
+        rp = _up((1 + max((1 + rp) * (1 + u) - 1, (1 + rG) / (1 - rp) - 1)) * (1 + u) ** 2 - 1)
+        ra, rg = add(ra, rg), root(rG)
+        rag.append((ra, rg))
+    bounds = {}
+    for n in range(2, n_max + 1):
+        N = n - 2
+        prod = tail_bound + term_bound * E[N + 1] + E[N] * (1 + E[N + 1]) + E[N] * E[N + 1]
+        low = 1 - term_bound - E[N]
+        rho = _up((E[N] / 2 + prod / 2 + u * (1 + term_bound) * (1 + u)) / low)
+        for j in range(N - 1, -1, -1):
+            e = E[j]
+            rho = _up((1 + u) * (1 + max(rpm[j], rho) * (1 + 4 * e) + 2 * e * (1 + rho)
+                                 + u * (1 + 2 * e) * (1 + rho)) - 1)
+        ra, rg = rag[n - 1]
+        d = gap_bound * (1 + ra) / (1 - u) + ra + rg
+        rm = (1 + add(ra, rg)) * (1 + (d / (1 - d)) ** 2 / 8) - 1
+        bounds[n] = (1 + u) ** 5 * (1 + rho) / (1 - rm) - 1
+    return bounds
+
+
+def cr_agm_positive_checks(claim=None):
+    """CR-7b (proofs/cr.md): stage (b)'s AGM beyond CR-7's regions, its sum of
+    the Q_n taken backward in positive terms. (i) sympy: the recursions of S_n
+    and D_n = 2 - S_n in either sign of eps, and 1 +- eps = 2P/(P + G),
+    2G/(P + G). (ii) mpmath at 60 digits: the recursion with the code's stopping
+    tests gives W-2's R_J form on wide cones (A to 1e15, B to A) within 2^-105,
+    in at most FFE_CR_AGM_POSITIVE_MAX_STEPS steps. (iii) exact rationals:
+    agm_positive_propagation at eps = FFE_DD_OP_ERROR lies below (n^3 + 10 n^2 +
+    50 n + 60) eps for n = 2..FFE_CR_AGM_POSITIVE_MAX_STEPS (the self-test
+    claims (n^2 + 50 n + 60) eps)."""
+    F = Fraction
+    e, Sv, Pv, Gv = sp.symbols("eps S P G", real=True)
+    S_n = 1 + e * Sv / 2
+    ok = (sp.expand((1 - e) + e * (2 - Sv) / 2 - (2 - S_n)) == 0          # D_n, eps >= 0
+          and sp.expand((1 + e) + (-e) * (2 - Sv) / 2 - S_n) == 0           # S_n, eps < 0
+          and sp.expand(1 + (-e) * Sv / 2 - (2 - S_n)) == 0)                # D_n, eps < 0
+    epq = (Pv - Gv) / (Pv + Gv)
+    ok = ok and sp.simplify(1 + epq - 2 * Pv / (Pv + Gv)) == 0 and sp.simplify(1 - epq - 2 * Gv / (Pv + Gv)) == 0
+    check("CR-7b", "S_n = 1 + eps S'/2 = (1 + eps) + |eps| D'/2 (eps < 0), D_n = 2 - S_n = (1 - eps) + eps D'/2 "
+          "(eps >= 0) = 1 + |eps| S'/2 (eps < 0), D' = 2 - S'; 1 +- eps = 2P/(P + G), 2G/(P + G)", ok)
+    n_max = K["FFE_CR_AGM_POSITIVE_MAX_STEPS"]
+    term, tail, gap = K["FFE_AGM_TERM_BOUND"], K["FFE_CR_AGM_TAIL_BOUND"], K["FFE_CR_AGM_GAP_BOUND"]
+    worst_rep, most = mp.mpf(0), 0
+    with mp.workdps(60):
+        term_m, tail_m, gap_m = (mp.mpf(v.numerator) / v.denominator for v in (term, tail, gap))
+        for A, B in ((mp.mpf(10) ** 6, 1), (mp.mpf(10) ** 9, mp.mpf(10) ** 6), (mp.mpf(10) ** 15, mp.mpf(10) ** 15),
+                     (mp.mpf(10) ** 15, mp.mpf("0.001")), (mp.mpf(10) ** 7, mp.mpf(10) ** 7), (3000, 2000),
+                     (mp.mpf(10) ** 12, 5), (mp.mpf(10) ** 9, mp.mpf("0.003"))):
+            a, g, p, pp = mp.sqrt(1 + A * A), mp.sqrt(1 + B * B), mp.mpf(1), mp.mpf(1)
+            eps, plus, minus, last = [], [], [], None
+            for n in range(n_max):
+                ag = a * g
+                eps.append((pp - ag) / (pp + ag))
+                plus.append(2 * pp / (pp + ag))
+                minus.append(2 * ag / (pp + ag))
+                p = (pp + ag) / (2 * p)
+                pp = p * p
+                a, g = (a + g) / 2, mp.sqrt(a * g)
+                if n >= 1 and abs(eps[n - 1]) <= term_m and abs(eps[n - 1] * eps[n]) <= tail_m and a - g <= gap_m * a:
+                    last = n - 1
+                    break
+            if last is None:
+                worst_rep = mp.inf
+                continue
+            most = max(most, last + 2)
+            S, D = 1 + eps[last] / 2, 1 - eps[last] / 2
+            for j in range(last - 1, -1, -1):
+                if eps[j] >= 0:
+                    S, D = 1 + eps[j] * S / 2, minus[j] + eps[j] * D / 2
+                else:
+                    S, D = plus[j] - eps[j] * D / 2, 1 - eps[j] * S / 2
+            om = mp.pi * A * B * S / ((a + g) / 2)
+            ref = 4 * A * B * mp.elliprj(0, 1 + A * A, 1 + B * B, 1) / 3
+            worst_rep = max(worst_rep, abs(om / ref - 1))
+    check("CR-7b", "the backward positive-term sum with the stopping tests gives W-2's R_J form on wide cones "
+          "(A to 1e15) within %s <= 2^-105 (the tail |eps_N eps_(N+1)|/2 and M's 2^-107), in at most %d of "
+          "FFE_CR_AGM_POSITIVE_MAX_STEPS = %d steps (mpmath, 60 digits)"
+          % (mp.nstr(worst_rep, 3), most, n_max), worst_rep <= mp.mpf(2) ** -105 and most <= n_max, tool="mpmath")
+    eps_u = K["FFE_DD_OP_ERROR"]
+    claim = claim or (lambda n: (((K["FFE_CR_AGM_POSITIVE_ERROR_CUBIC"] * n + K["FFE_CR_AGM_POSITIVE_ERROR_QUADRATIC"])
+                                  * n + K["FFE_AGM_ERROR_LINEAR"]) * n + K["FFE_AGM_ERROR_BASE"]) * eps_u)
+    bounds = agm_positive_propagation(eps_u, n_max, term, tail, gap)
+    worst = max(b / claim(n) for n, b in bounds.items())
+    check("CR-7b", "the positive-term dd AGM: the propagated bound for n = 2..%d computed eps_j at eps = %s lies "
+          "below (%d n^3 + %d n^2 + %d n + %d) eps (n = 2: %.1f eps, 16: %.0f eps, %d: %.0f eps; at most %.3f of it)"
+          % (n_max, p2(eps_u), K["FFE_CR_AGM_POSITIVE_ERROR_CUBIC"], K["FFE_CR_AGM_POSITIVE_ERROR_QUADRATIC"],
+             K["FFE_AGM_ERROR_LINEAR"], K["FFE_AGM_ERROR_BASE"], float(bounds[2] / eps_u), float(bounds[16] / eps_u),
+             n_max, float(bounds[n_max] / eps_u), float(worst)),
+          worst <= 1, tool="fractions")
+
+
 def carlson_rounding_checks(claim=None):
     """W-8 (c), Carlson's duplication in solid_angle.c (carlson_rj0 with
     x = 0, y = fl(1 + fl(B^2)), z = fl(1 + fl(A^2)), p = 1, delta =
@@ -2315,7 +2436,7 @@ CHECKS = (symbolic_checks, derivation_checks, secular_model_checks, circle_check
           exact_truncation_checks,
           same_cone_checks, numeric_checks, bounds_checks,
           far_field_checks, certify_checks, tolerance_checks, tol_plain_coordinate_checks,
-          tol_root_bound_checks, cr_checks, cr_agm_checks, cr_rim_checks, cr_slope_checks, cr_ball_checks, shipped_constant_checks, agm_rounding_checks,
+          tol_root_bound_checks, cr_checks, cr_agm_checks, cr_agm_positive_checks, cr_rim_checks, cr_slope_checks, cr_ball_checks, shipped_constant_checks, agm_rounding_checks,
           carlson_rounding_checks, carlson_shifted_rounding_checks, rounding_count_checks, eft5_model_checks,
           sampling_checks, gappa_checks, coq_checks)
 
@@ -2334,6 +2455,7 @@ SHIPPED_MUTATIONS = (
     ("FFE_DD_OP_ERROR", "0x1p-106"),            # below the dd operations' measured errors (CR-2)
     ("FFE_CR_AGM_TAIL_BOUND", "0x1p-90"),       # the dd AGM stopping with a tail above its bound (CR-7)
     ("FFE_CR_SLOPE_MARGIN", "0x1.004p+0"),      # the slope's lower bound above the slope (CR-4b)
+    ("FFE_CR_AGM_POSITIVE_ERROR_QUADRATIC", "0"),  # the positive-term AGM's bound below its propagation (CR-7b)
 )
 
 
@@ -2440,6 +2562,7 @@ def main():
         agm_rounding_checks(claim=lambda n: (n * n + 5 * n + 10) * U + Fraction(1, 2 ** 56))
         cr_agm_checks(claim=lambda n: (n * n + 5 * n + 10) * Fraction(1, 2 ** 101) + Fraction(1, 2 ** 103),
                       sensitivity_claim=0.5)
+        cr_agm_positive_checks(claim=lambda n: (n * n + 50 * n + 60) * Fraction(1, 2 ** 101))
         cr_rim_checks(rim_sign=1, keep=2, bound_rest=False, div_claim=Fraction(101, 100), samples=200)
         cr_ball_checks(op_share=0, samples=300)
         cr_slope_checks(samples=200, newton_claim=1 + 2.0 ** -30)

@@ -6,7 +6,8 @@
  * Newton's method and enclosed by sign tests of the secular function (the
  * method of src/certify.c at about 2^-100 instead of 2^-43), the tangents
  * from the enclosed roots, the solid angle from them (the series of small
- * cones, W-7's AGM for the others up to (1 + A^2)(1 + B^2) = 9 * 4^20), and
+ * cones, W-7's AGM for the others up to (1 + A^2)(1 + B^2) = 9 * 4^20 and
+ * its sum in positive terms beyond, CR-7b), and
  * the rounding decided when the enclosure of an exact value holds no rounding
  * midpoint (CR-1).
  *
@@ -870,6 +871,86 @@ static void cr_directions(const dd_ball coord[3], const dd pole[2], const dd roo
 }
 
 /*
+ * CR-7b: beyond CR-7's regions, W-7's AGM with its sum of the Q_n taken
+ * backward in positive terms, whose bound does not grow with the cancellation.
+ * With S_n = sum_(k >= n) Q_k / Q_n = 1 + eps_n S_(n+1)/2 and D_n = 2 - S_n
+ * (both in (0, 2)): S_n = 1 + eps_n S_(n+1)/2, D_n = (1 - eps_n) + eps_n D_(n+1)/2
+ * for eps_n >= 0, and S_n = (1 + eps_n) + |eps_n| D_(n+1)/2, D_n = 1 + |eps_n|
+ * S_(n+1)/2 otherwise, with 1 + eps = 2 pp/(pp + ag) and 1 - eps = 2 ag/(pp + ag)
+ * formed as quotients of positive numbers. The forward loop is CR-7's; it stops
+ * once |eps_N| <= 2^-20, |eps_N eps_(N+1)| <= 2^-106 and a - g <= 2^-52 a, and
+ * the backward sum starts from S_N = 1 + eps_N/2, D_N = 1 - eps_N/2 (within
+ * |eps_N eps_(N+1)|/2). Omega = ((pi A) B) S_0 / ((a + g)/2), within
+ * (n^3 + 10 n^2 + 50 n + 60) eps for n computed eps_j, plus the data's 2.01 rel.
+ */
+static void agm_positive_solid_angle(dd A, dd B, double rel, ffei_cr_values *out)
+{
+    dd eps[FFE_CR_AGM_POSITIVE_MAX_STEPS], one_plus[FFE_CR_AGM_POSITIVE_MAX_STEPS],
+        one_minus[FFE_CR_AGM_POSITIVE_MAX_STEPS];
+    dd a = dd_sqrt(dd_add_d(dd_mul(A, A), 1.0)), g = dd_sqrt(dd_add_d(dd_mul(B, B), 1.0));
+    dd p = dd_from(1.0), pp = dd_from(1.0), ag = dd_mul(a, g);
+    int last = -1; /* N: the last eps_j the backward sum reads */
+    for (int n = 0; n < FFE_CR_AGM_POSITIVE_MAX_STEPS; ++n) {
+        if (!in_range(pp.hi) || !in_range(ag.hi))
+            return;
+        dd tot = dd_add(pp, ag), dif = dd_sub(pp, ag);
+        dd twice_pp = {2.0 * pp.hi, 2.0 * pp.lo}, twice_ag = {2.0 * ag.hi, 2.0 * ag.lo};
+        eps[n] = dd_in_range_or_zero(dif) ? dd_div(dif, tot) : dd_from(0.0);
+        if (!dd_in_range_or_zero(dif) || !dd_in_range_or_zero(eps[n]))
+            return;
+        one_plus[n] = dd_div(twice_pp, tot);
+        one_minus[n] = dd_div(twice_ag, tot);
+        if (!in_range(one_plus[n].hi) || !in_range(one_minus[n].hi))
+            return;
+        dd twice_p = {2.0 * p.hi, 2.0 * p.lo};
+        p = dd_div(tot, twice_p);
+        pp = dd_mul(p, p);
+        dd an = dd_half(dd_add(a, g));
+        g = dd_sqrt(ag);
+        a = an;
+        ag = dd_mul(a, g);
+        /* the tests on the hi parts, stricter by the margin (CR-7) */
+        if (n >= 1) {
+            double e_prev = fabs(eps[n - 1].hi), e_now = fabs(eps[n].hi);
+            if (e_prev <= agm_term_bound * stop_strict && e_prev * e_now <= cr_agm_tail_bound * stop_strict &&
+                dd_sub(a, g).hi <= cr_agm_gap_bound * stop_strict * a.hi) {
+                last = n - 1;
+                break;
+            }
+        }
+    }
+    if (last < 0)
+        return;
+    dd half_eps = dd_half(eps[last]);
+    dd s = dd_add_d(half_eps, 1.0), d = dd_add_d(dd_neg(half_eps), 1.0);
+    for (int j = last - 1; j >= 0; --j) {
+        dd e = eps[j];
+        int negative = e.hi < 0.0;
+        dd mag = negative ? dd_neg(e) : e;
+        dd es = dd_half(dd_mul(mag, s)), ed = dd_half(dd_mul(mag, d));
+        if (!dd_in_range_or_zero(es) || !dd_in_range_or_zero(ed))
+            return;
+        dd s_next = negative ? dd_add(one_plus[j], ed) : dd_add_d(es, 1.0);
+        dd d_next = negative ? dd_add_d(es, 1.0) : dd_add(one_minus[j], ed);
+        s = s_next;
+        d = d_next;
+        if (!in_range(s.hi) || !in_range(d.hi))
+            return;
+    }
+    dd m = dd_half(dd_add(a, g));
+    dd pi = {FFE_PI, FFE_PI_LO};
+    dd om = dd_div(dd_mul(dd_mul(dd_mul(pi, A), B), s), m);
+    double n = (double)(last + 2); /* the eps_j computed: eps_0 .. eps_(N+1) */
+    double ops = (((FFE_CR_AGM_POSITIVE_ERROR_CUBIC * n + FFE_CR_AGM_POSITIVE_ERROR_QUADRATIC) * n +
+                   FFE_AGM_ERROR_LINEAR) * n + FFE_AGM_ERROR_BASE) * dd_op_error;
+    double rad = (ops + 2.01 * rel) * (1.0 + 0x1p-40) * radius_inflation; /* proofs/cr.md CR-7b (as CR-7) */
+    if (rounds_to_hi(om, rad * dd_abs_up(om))) {
+        out->solid_angle = om.hi;
+        out->solid_angle_decided = 1;
+    }
+}
+
+/*
  * CR-7: the solid angle of a cone with (1 + A^2)(1 + B^2) <= 9 * 4^k, k <= 20,
  * by W-7's AGM (solid_angle.c's omega_agm, operation for operation) in dd, from
  * the tangents' dd values A, B (each within rel of the exact one,
@@ -889,8 +970,10 @@ static void agm_solid_angle(dd A, dd B, double rel, ffei_cr_values *out)
     double region = (1.0 + A.hi * A.hi) * (1.0 + B.hi * B.hi), region_bound = agm_region * stop_strict;
     double cancellation = 1.0;
     for (int k = 0; !(region <= region_bound); ++k) {
-        if (k == FFE_CR_AGM_REGION_STEPS)
+        if (k == FFE_CR_AGM_REGION_STEPS) {
+            agm_positive_solid_angle(A, B, rel, out);
             return;
+        }
         region_bound *= 4.0; /* proofs/cr.md CR-7: the next region, 9 * 4^(k + 1) */
         cancellation *= 2.0;
     }

@@ -141,7 +141,7 @@ int main(void)
      * bit-equal to the exact path's, and the tangents decided by stage (b)
      * for most of them (before the rim form, 39% of such inputs) */
     {
-        int n = 0, by_dd = 0;
+        int n = 0, by_dd = 0, omega_by_dd = 0;
         srand(8);
         for (int i = 0; i < 60; ++i) {
             double t = 6.283185307179586 * rand() / (double)RAND_MAX, ct = cos(t), st = sin(t);
@@ -161,8 +161,39 @@ int main(void)
                    "near the rim: bit-equal to the exact path");
             n += e.kind == FFE_KIND_GENERIC;
             by_dd += e.kind == FFE_KIND_GENERIC && info.tan_major == FFE_CR_STAGE_DD && info.tan_minor == FFE_CR_STAGE_DD;
+            omega_by_dd += e.kind == FFE_KIND_GENERIC && info.solid_angle == FFE_CR_STAGE_DD;
         }
         expect(n >= 50 && by_dd >= 0.9 * n, "near the rim: the tangents of at least 90% decided by stage (b)");
+        /* the wide cones among them, (1 + A^2)(1 + B^2) beyond 9 * 4^20, by CR-7b's
+         * positive-term AGM (before it, about a third of such inputs went to the exact stage) */
+        expect(omega_by_dd >= 0.9 * n, "near the rim: the solid angle of at least 90% decided by stage (b)");
+        /* just above the ellipse (1e-16 .. 1e-6 of l1 off the plane, inside the rim):
+         * cones with Omega near 2 pi and both tangents large, beyond CR-7's regions
+         * for most; CR-7b decides their solid angle (before it, the exact stage did) */
+        int above = 0, above_by_dd = 0;
+        for (int i = 0; i < 40; ++i) {
+            double t = 6.283185307179586 * rand_uniform(), ct = cos(t), st = sin(t);
+            double ax[3] = {ct, st * 0.6, st * 0.8}, ay[3] = {-st, ct * 0.6, ct * 0.8}, nz[3] = {0.0, -0.8, 0.6};
+            double lx = 0.5 + rand_uniform(), ly = i % 4 ? lx * (0.1 + 0.8 * rand_uniform()) : lx;
+            double r = 0.95 * sqrt(rand_uniform()), phi = 6.283185307179586 * rand_uniform(), ce[3];
+            double lc[3] = {lx * r * cos(phi), ly * r * sin(phi), (i % 2 ? 1.0 : -1.0) * lx * pow(10.0, -16.0 + 10.0 * rand_uniform())};
+            for (int k = 0; k < 3; ++k)
+                ce[k] = lc[0] * ax[k] + lc[1] * ay[k] + lc[2] * nz[k];
+            if (ffe_front_facing_correctly_rounded_want(ce, ax, ay, lx, ly, FFE_WANT_TANGENTS | FFE_WANT_SOLID_ANGLE,
+                                                        &got, &info) != FFE_OK ||
+                ffe_exact_front_facing(ce, ax, ay, lx, ly, FFE_EXACT_DEFAULT_MAX_BITS, &e) != FFE_OK) {
+                expect(0, "just above the ellipse: call");
+                continue;
+            }
+            expect(got.kind == e.kind && same(got.tan_major, e.tan_major) && same(got.tan_minor, e.tan_minor) &&
+                       same(got.solid_angle, e.solid_angle),
+                   "just above the ellipse: bit-equal to the exact path");
+            int wide = (1.0 + e.tan_major * e.tan_major) * (1.0 + e.tan_minor * e.tan_minor) > 0x1.2p+43; /* proofs/cr.md CR-7: 9 * 4^20 */
+            above += wide;
+            above_by_dd += wide && info.solid_angle == FFE_CR_STAGE_DD;
+        }
+        expect(above >= 25 && above_by_dd >= 0.9 * above, "just above the ellipse: the solid angle of at least 90% of the wide cones decided by stage (b)");
+        printf("test_cr: just above the ellipse, solid angles of %d of %d wide cones decided by stage (b)\n", above_by_dd, above);
         /* the same near the rim in a frame with a component of 2^-400, whose
          * product with the center is below CR-3's exact range: the rim form is
          * not available (CR-8), CR-4's attempts run from the robust start */
@@ -180,7 +211,8 @@ int main(void)
             expect(got.kind == e.kind && same(got.tan_major, e.tan_major) && same(got.tan_minor, e.tan_minor),
                    "near the rim, tiny frame component: bit-equal to the exact path");
         }
-        printf("test_cr: near the rim, tangents decided by stage (b) for %d of %d generic cones\n", by_dd, n);
+        printf("test_cr: near the rim, tangents decided by stage (b) for %d, solid angles for %d, of %d generic cones\n",
+               by_dd, omega_by_dd, n);
     }
     /* every want (0..15) on every kind: the kind is the exact one (also for want 0, the
      * kind alone, which may be proved by stage (a)), each selected value the full call's
