@@ -2257,6 +2257,85 @@ def coq_checks(tighten=False):
                     "all theorems proved", "make setup installs coq and libcoq-flocq")
 
 
+def sampling_local_stop_checks(drop_edge_term=False, slope_roundings=None, samples=400):
+    """proofs/sampling.md SA-5b: the local stop's residual bound. (i) sympy:
+    X/(a^2 cos^2 chi) = X/((a - X)(a + X)), and |T'| decreases on [0, a)
+    (d|T'|/dX = |T'| L with L the negative of a sum of nonnegative terms for
+    b <= a). (ii) The bound of sup |d ln|T'|/dX| over a step [x1, x2] that
+    src/sample.c's local_residual_bound computes (replayed in binary64) lies
+    above mpmath's |L| on 33 points of the step, and |T'| there below
+    |T'(X)|/(1 - L step), on random cones and steps up to 2^-16 X, a quarter of
+    them within 2^-20 .. 2^-32 a of the edge (the self-test drops the edge term
+    X/((a - X)(a + X)) and fails). (iii) The slope's rounding: strip_slope
+    replayed in binary64 (the center's R_J exact) within (x/(a - x) +
+    FFE_SAMPLE_SLOPE_ROUNDINGS) u of mpmath's value (the self-test claims 4 u
+    and fails)."""
+    import random
+    Xs, As, Bs = sp.symbols("X a b", positive=True)
+    check("SA-5b", "X/(a^2 cos^2 chi) = X/((a - X)(a + X)) with cos^2 chi = 1 - X^2/a^2",
+          sp.simplify(Xs / (As ** 2 * (1 - Xs ** 2 / As ** 2)) - Xs / ((As - Xs) * (As + Xs))) == 0)
+    rng = random.Random(21)
+    u = 2.0 ** -53
+    rounds = K["FFE_SAMPLE_SLOPE_ROUNDINGS"] if slope_roundings is None else slope_roundings
+    worst_l, worst_t, worst_s, n_checked = 0.0, 0.0, 0.0, 0
+    with mp.workdps(40):
+        def slope_mp(a, b, x):  # |T'(x)| R_J(0, alpha, beta, 1)
+            a, b, x = mp.mpf(a), mp.mpf(b), mp.mpf(x)
+            c2 = 1 - (x / a) ** 2
+            return 3 * mp.sqrt(c2) / (a * (1 + x * x) * mp.sqrt(1 + x * x + b * b * c2))
+
+        def curv_mp(a, b, x):  # |d ln|T'| / dX|
+            a, b, x = mp.mpf(a), mp.mpf(b), mp.mpf(x)
+            c2 = 1 - (x / a) ** 2
+            return x / (a * a * c2) + 2 * x / (1 + x * x) + x * (1 - b * b / (a * a)) / (1 + x * x + b * b * c2)
+
+        for i in range(samples):
+            a = 10.0 ** rng.uniform(-2, 3)
+            b = a * 10.0 ** rng.uniform(-3, 0)
+            if i % 4 == 0:
+                X = a * (1.0 - 2.0 ** rng.uniform(-32, -20))
+            else:
+                X = a * rng.uniform(0.0, 1.0)
+            step_signed = X * 2.0 ** rng.uniform(-40, -16) * (1 if rng.random() < 0.5 else -1)
+            nxt = X + step_signed
+            x1, x2 = min(X, nxt), max(X, nxt)
+            step = x2 - x1
+            if not (x2 < a) or not (step > 0):
+                continue
+            # local_residual_bound's L, in binary64 as the code evaluates it
+            rr = b / a
+            k = (1.0 - rr) * (1.0 + rr)
+            rest = x2 * (2.0 + k) if x2 < 0.5 else 1.0 + 0.5 * k
+            edge_term = 0.0 if drop_edge_term else x2 / ((a - x2) * (a + x2))
+            curv = (edge_term + rest) * (1.0 + 2.0 ** -40)
+            if not (curv * step < 0.5):
+                continue
+            n_checked += 1
+            s0 = slope_mp(a, b, X)
+            for j in range(33):
+                t = mp.mpf(x1) + (mp.mpf(x2) - mp.mpf(x1)) * j / 32
+                worst_l = max(worst_l, float(curv_mp(a, b, t) / curv))
+                worst_t = max(worst_t, float(slope_mp(a, b, t) / s0 * (1 - curv * step)))
+            # strip_slope in binary64 with the center's R_J = 1 (exact)
+            sigma = min(X / a, 1.0)
+            c2 = (1.0 - sigma) * (1.0 + sigma)
+            e = 1.0 + X * X
+            g = e + (b * b) * c2
+            sl = 3.0 * math.sqrt(c2) / (a * 1.0 * e * math.sqrt(g))
+            allowed = (X / (a - X) + rounds) * u
+            worst_s = max(worst_s, float(abs(mp.mpf(sl) / slope_mp(a, b, X) - 1) / allowed))
+    check("SA-5b", "the local stop's L bounds |d ln|T'|/dX| over the step and |T'| there is below |T'(X)|/(1 - L step), "
+          "%d random steps (a quarter within 2^-20..2^-32 a of the edge): at most %.3f and %.3f of the bounds "
+          "(mpmath, 33 points each)" % (n_checked, worst_l, worst_t) if max(worst_l, worst_t) < 0.999 else
+          "the local stop's L bounds |d ln|T'|/dX| over the step and |T'| there is below |T'(X)|/(1 - L step), "
+          "%d random steps (a quarter within 2^-20..2^-32 a of the edge): within 1 - %.1e and 1 - %.1e of the bounds "
+          "(mpmath, 33 points each)" % (n_checked, 1 - worst_l, 1 - worst_t),
+          n_checked >= samples // 2 and worst_l <= 1 and worst_t <= 1, tool="mpmath")
+    check("SA-5b", "strip_slope's roundings (binary64 replay, the center's R_J exact) within (x/(a - x) + %d) u of "
+          "mpmath's slope on the same steps: at most %.3f of it" % (rounds, worst_s),
+          worst_s <= 1, tool="mpmath")
+
+
 def sampling_checks(tail_claim=None):
     """proofs/sampling.md SA-1..SA-10: the strip map's measure, its tail in
     Carlson's shifted form, the slope, the in-slab and closed-form maps, the
@@ -2438,7 +2517,7 @@ CHECKS = (symbolic_checks, derivation_checks, secular_model_checks, circle_check
           far_field_checks, certify_checks, tolerance_checks, tol_plain_coordinate_checks,
           tol_root_bound_checks, cr_checks, cr_agm_checks, cr_agm_positive_checks, cr_rim_checks, cr_slope_checks, cr_ball_checks, shipped_constant_checks, agm_rounding_checks,
           carlson_rounding_checks, carlson_shifted_rounding_checks, rounding_count_checks, eft5_model_checks,
-          sampling_checks, gappa_checks, coq_checks)
+          sampling_checks, sampling_local_stop_checks, gappa_checks, coq_checks)
 
 # For the self-test: changes of *shipped* values, each written into a copy of
 # src/ffe_constants.h; the checks that read the constant run against the copy and at
@@ -2573,6 +2652,7 @@ def main():
         # SA-3 without the shift of p: R_J(omega, alpha + omega, beta + omega, 1)
         sampling_checks(tail_claim=lambda a, b, om: mp.mpf(2) / 3 * a * b * mp.elliprj(om, 1 + a * a + om,
                                                                                        1 + b * b + om, 1))
+        sampling_local_stop_checks(drop_edge_term=True, slope_roundings=1, samples=200)
         gappa_checks(tighten=True)
         coq_checks(tighten=True)
         failed = [r for r in results if not r[2]]

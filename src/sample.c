@@ -344,6 +344,37 @@ static double strip_start(const ffe_sampler *s, double w)
     return a * sn;
 }
 
+/* SA-5b: an upper bound of the residual |T(X + step) - w| left by a Newton
+ * or Halley step (before the rounding of X + step), beyond the noise of r:
+ * 2 |r| (|den - 1| + slope_rel) for the step's linear part (den >= 1/2 the
+ * step's denominator, 1 for Newton; slope_rel bounds the computed slope's
+ * relative error) and sup |T''| step^2/2 <= slope (1 + slope_rel) L step^2
+ * over the step, with L >= sup |d ln|T'| / dX| from the ends x1 < x2 of the
+ * step, where L step < 1/2 (then sup |T'| <= |T'(X)|/(1 - L step) <= 2 |T'(X)|).
+ * INFINITY where the bound is not used: L step >= 1/2, x2 >= a, or a relative
+ * error of the slope above 2^-20 (X within about 2^-33 a of a). */
+static double local_residual_bound(const ffe_sampler *s, double X, double next, double r, double slope,
+                                   double den)
+{
+    double a = s->tan_major, b = s->tan_minor;
+    double x1 = next < X ? next : X, x2 = next < X ? X : next, step = x2 - x1;
+    /* proofs/sampling.md SA-5b: the computed slope (at X <= x2) within slope_rel: the
+     * center's R_J, the roundings, and cos^2 chi's sensitivity sigma/(1 - sigma) to the
+     * rounding of sigma, at most x2/(a - x2) */
+    double edge = x2 / (a - x2);
+    double slope_rel = (s->rj_center_error + (edge + FFE_SAMPLE_SLOPE_ROUNDINGS) * FFE_UNIT_ROUNDOFF) * (1.0 + 0x1p-19);
+    /* L's terms: X/(a^2 cos^2 chi) = X/((a - X)(a + X)), increasing in X; and
+     * 2X/(1 + X^2) + X (1 - b^2/a^2)/(1 + X^2 + b^2 cos^2 chi) <= x2 (2 + k) or 1 + k/2 */
+    double rr = b / a, k = (1.0 - rr) * (1.0 + rr);
+    double rest = x2 < 0.5 ? x2 * (2.0 + k) : 1.0 + 0.5 * k; /* proofs/sampling.md SA-5b */
+    double curv = (x2 / ((a - x2) * (a + x2)) + rest) * (1.0 + 0x1p-40); /* proofs/sampling.md SA-5b */
+    if (!(x2 < a) || !(slope_rel <= 0x1p-20) || !(curv * step < 0.5)) /* proofs/sampling.md SA-5b */
+        return INFINITY;
+    double linear = 2.0 * fabs(r) * (fabs(den - 1.0) + slope_rel);
+    double quadratic = slope * (1.0 + slope_rel) * curv * step * step;
+    return (linear + quadratic) * (1.0 + 0x1p-40); /* proofs/sampling.md SA-5b: the bound's own roundings */
+}
+
 /* X = tan(xi) in [0, a] with T(X) = w, 0 <= w <= 1 (SA-5). */
 static double strip_solve(const ffe_sampler *s, double w)
 {
@@ -381,20 +412,22 @@ static double strip_solve(const ffe_sampler *s, double w)
         double slope = strip_slope(s, X, &curvature);
         double newton = r / slope;
         double denominator = 1.0 + 0.5 * newton * curvature;
-        double next = X + (denominator > 0.5 ? newton / denominator : newton);
+        int halley = denominator > 0.5;
+        double next = X + (halley ? newton / denominator : newton);
         int bisected = !(next > lo && next < hi);
         if (bisected)
             next = 0.5 * (lo + hi);
         double step = fabs(next - X);
         /* stop on a step of one ulp, or once the residual is within the noise
            bound and the steps no longer halve (the noise floor), or when the
-           local model says the step just taken lands within the resolution:
-           Newton's remainder |T''| step^2 / 2 <= u w / 4 for a step below
-           2^-16 of X (SA-5) */
+           step just taken provably lands within the resolution: SA-5b's bound
+           of the residual at X + step, beyond r's noise, at most u w / 4, for
+           a Newton or Halley step below 2^-16 of X */
         if (step <= FFE_SAMPLE_STEP_RATIO * X || (fabs(r) <= noise && step > 0.5 * last_step))
             break;
         if (!bisected && step <= FFE_SAMPLE_LOCAL_STEP * X
-            && 0.5 * slope * fabs(curvature) * step * step <= FFE_SAMPLE_LOCAL_RESIDUAL * w) {
+            && local_residual_bound(s, X, next, r, slope, halley ? denominator : 1.0)
+                   <= FFE_SAMPLE_LOCAL_RESIDUAL * w) {
             best = next;
             best_r = 0.0;
             X = next;

@@ -170,6 +170,24 @@ KINLINE vd KN(vstrip_tail_)(const ffe_sampler *s, vd X, vi lanes, vd *steps)
     return VSEL(in, rj / s->rj_center, VS(0.0));
 }
 
+/* local_residual_bound of src/sample.c (SA-5b), the same operations in the same order */
+KINLINE vd KN(vlocal_residual_bound_)(const ffe_sampler *s, vd X, vd next, vd r, vd slope, vd den)
+{
+    double a = s->tan_major, b = s->tan_minor;
+    vi below = VLT(next, X);
+    vd x1 = VSEL(below, next, X), x2 = VSEL(below, X, next), step = x2 - x1;
+    vd edge = x2 / (a - x2);
+    /* proofs/sampling.md SA-5b: the slope's relative bound, used up to 2^-20 */
+    vd slope_rel = (s->rj_center_error + (edge + FFE_SAMPLE_SLOPE_ROUNDINGS) * FFE_UNIT_ROUNDOFF) * (1.0 + 0x1p-19);
+    double rr = b / a, k = (1.0 - rr) * (1.0 + rr);
+    vd rest = VSEL(VLT(x2, VS(0.5)), x2 * (2.0 + k), VS(1.0 + 0.5 * k)); /* proofs/sampling.md SA-5b */
+    vd curv = (x2 / ((a - x2) * (a + x2)) + rest) * (1.0 + 0x1p-40); /* proofs/sampling.md SA-5b */
+    vi usable = VLT(x2, VS(a)) & VLE(slope_rel, VS(0x1p-20)) & VLT(curv * step, VS(0.5)); /* proofs/sampling.md SA-5b */
+    vd linear = 2.0 * VABS(r) * (VABS(den - 1.0) + slope_rel);
+    vd quadratic = slope * (1.0 + slope_rel) * curv * step * step;
+    return VSEL(usable, (linear + quadratic) * (1.0 + 0x1p-40), VS(INFINITY)); /* proofs/sampling.md SA-5b */
+}
+
 /* strip_solve of src/sample.c for w in (0, 1), the cone with a series */
 KINLINE vd KN(vstrip_solve_)(const ffe_sampler *s, vd w)
 {
@@ -205,13 +223,15 @@ KINLINE vd KN(vstrip_solve_)(const ffe_sampler *s, vd w)
         vd slope = 3.0 * KSQRT(cos2_chi) / (a * s->rj_center * e * KSQRT(g));
         vd newton = r / slope;
         vd denominator = 1.0 + 0.5 * newton * curvature;
-        vd next = X + VSEL(VGT(denominator, VS(0.5)), newton / denominator, newton);
+        vi halley = VGT(denominator, VS(0.5));
+        vd next = X + VSEL(halley, newton / denominator, newton);
         vi bisected = ~(VGT(next, lo) & VLT(next, hi));
         next = VSEL(bisected, 0.5 * (lo + hi), next);
         vd step = VABS(next - X);
         act &= ~(VLE(step, FFE_SAMPLE_STEP_RATIO * X) | (VLE(VABS(r), noise) & VGT(step, 0.5 * last_step)));
         vi local = act & ~bisected & VLE(step, FFE_SAMPLE_LOCAL_STEP * X)
-                   & VLE(0.5 * slope * VABS(curvature) * step * step, FFE_SAMPLE_LOCAL_RESIDUAL * w);
+                   & VLE(KN(vlocal_residual_bound_)(s, X, next, r, slope, VSEL(halley, denominator, VS(1.0))),
+                         FFE_SAMPLE_LOCAL_RESIDUAL * w);
         best = VSEL(local, next, best);
         act &= ~local;
         last_step = VSEL(act, step, last_step);
