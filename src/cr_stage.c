@@ -447,9 +447,6 @@ static const double slope_widest = FFE_CR_SLOPE_WIDEST;
  * tests. rim: f's rim form (CR-8), as in count_test_dd. With newton, the
  * interval Newton step (6.) may move *mu_io and narrow the enclosure.
  */
-/* proofs/cr.md CR-4b 7.: the cap on the interval Newton steps (tuning; any number is sound) */
-enum { interval_newton_steps = 3 };
-
 static int slope_enclosure(const secular_dd *s, const dd_ball *rim, dd *mu_io, int j, int newton,
                            double *half, double *rel)
 {
@@ -492,66 +489,44 @@ static int slope_enclosure(const secular_dd *s, const dd_ball *rim, dd *mu_io, i
      * the root, |f'| lies in [m2, M2] (the distances within h of their
      * bounds, the weights within their radii); f(mu) in [f_lo, f_hi]; so
      * lambda - mu = f(mu) / |f'(xi)| lies in [a, b], each end rounded
-     * outward by 2^-50 of itself. Repeated (CR-4b 7.) at the new mid while
-     * the width is still well above its floor 2 rad/m2, up to interval_newton_steps
-     * steps: each needs the enclosure to hold the root and h <= 2^-20 of the
-     * distances at its own center, checked again. */
-    for (int step_count = 0;; ++step_count) {
-        double lo_sum = 0.0, up_sum = 0.0;
-        for (int i = 0; i < s->n; ++i) {
-            double up = dist_up[i] + h, low = dist_lo[i] - h; /* proofs/cr.md CR-4b: h <= 2^-20 dist_lo */
-            double t_lo = w_lo[i] >= 0x1p-900 ? (w_lo[i] / up) / up : 0.0; /* proofs/cr.md CR-4b: no underflow */
-            if (t_lo >= 0x1p-1000) /* proofs/cr.md CR-4b: every intermediate normal */
-                lo_sum += t_lo;
-            double w_up = s->w[i].hi * (1.0 + 0x1p-52) + s->w_rad[i]; /* proofs/cr.md CR-2: |w| <= |w.hi| (1 + u) */
-            w_up = w_up > 0x1p-900 ? w_up : 0x1p-900; /* proofs/cr.md CR-4b: larger, so that no intermediate underflows */
-            double t_up = (w_up / low) / low;
-            up_sum += t_up >= 0x1p-1000 ? t_up : 0x1p-999; /* proofs/cr.md CR-4b: above an underflowed term */
-        }
-        double m2 = lo_sum * (1.0 - 0x1p-48), big_m2 = up_sum * (1.0 + 0x1p-48); /* proofs/cr.md CR-4b: eight roundings */
-        double f_rad = (fabs(f.hi) * 0x1p-52 + rad) * (1.0 + 0x1p-50); /* proofs/cr.md CR-4b: |f - f.hi| + rad, rounded up */
-        double f_lo = f.hi - f_rad, f_hi = f.hi + f_rad;
-        double a, b;
-        if (f_lo > 0.0) {
-            a = f_lo / big_m2;
-            b = f_hi / m2;
-        } else if (f_hi < 0.0) {
-            a = f_lo / m2;
-            b = f_hi / big_m2;
-        } else {
-            a = f_lo / m2;
-            b = f_hi / m2;
-        }
-        a -= fabs(a) * 0x1p-50; /* proofs/cr.md CR-4b: outward, for at most six roundings */
-        b += fabs(b) * 0x1p-50; /* proofs/cr.md CR-4b: outward */
-        double step = 0.5 * (a + b);
-        dd mid = dd_add_d(mu, step);
-        double h2 = (0.5 * (b - a) + fabs(step) * 0x1p-52 + dd_op_error * dd_abs_up(mid) * (1.0 + 0x1p-50)) *
-                    radius_inflation; /* proofs/cr.md CR-4b: step's rounding, the sum's */
-        if (!(m2 > 0.0) || !(big_m2 < INFINITY) || !(h2 < h) || !in_range(mid.hi))
-            return 1; /* the enclosure before this step stands */
-        mu = mid;
-        h = h2;
-        *mu_io = mid;
-        *half = h2;
-        *rel = h2 / (fabs(mid.hi) * (1.0 - 0x1p-52)) * radius_inflation; /* proofs/cr.md CR-2 */
-        /* another step only while the width is above 16 times its floor (tuning) */
-        if (step_count + 1 >= interval_newton_steps || !(h2 > 16.0 * (2.0 * rad / m2))) /* proofs/cr.md CR-4b 7.: tuning */
-            return 1;
-        /* the next step's data at the new center: its distances, and h within 2^-20 of them */
-        if (!pole_distances(s, mu, den, den_abs, den_rad, &poles) || poles != j + 1)
-            return 1;
-        nearest = INFINITY;
-        for (int i = 0; i < s->n; ++i) {
-            dist_lo[i] = (den_abs[i] - den_rad[i]) * (1.0 - 0x1p-50); /* proofs/cr.md CR-4b: rounded down */
-            dist_up[i] = (dd_abs_up(den[i]) + den_rad[i]) * (1.0 + 0x1p-50); /* proofs/cr.md CR-4b: rounded up */
-            nearest = dist_lo[i] < nearest ? dist_lo[i] : nearest;
-        }
-        if (!(h <= slope_reach * nearest))
-            return 1;
-        f = rim ? rim_form_value(s, rim, mu, den, den_abs, den_rad, &rad)
-                : plain_value(s, den, den_abs, den_rad, &rad);
+     * outward by 2^-50 of itself. */
+    double lo_sum = 0.0, up_sum = 0.0;
+    for (int i = 0; i < s->n; ++i) {
+        double up = dist_up[i] + h, low = dist_lo[i] - h; /* proofs/cr.md CR-4b: h <= 2^-20 dist_lo */
+        double t_lo = w_lo[i] >= 0x1p-900 ? (w_lo[i] / up) / up : 0.0; /* proofs/cr.md CR-4b: no underflow */
+        if (t_lo >= 0x1p-1000) /* proofs/cr.md CR-4b: every intermediate normal */
+            lo_sum += t_lo;
+        double w_up = s->w[i].hi * (1.0 + 0x1p-52) + s->w_rad[i]; /* proofs/cr.md CR-2: |w| <= |w.hi| (1 + u) */
+        w_up = w_up > 0x1p-900 ? w_up : 0x1p-900; /* proofs/cr.md CR-4b: larger, so that no intermediate underflows */
+        double t_up = (w_up / low) / low;
+        up_sum += t_up >= 0x1p-1000 ? t_up : 0x1p-999; /* proofs/cr.md CR-4b: above an underflowed term */
     }
+    double m2 = lo_sum * (1.0 - 0x1p-48), big_m2 = up_sum * (1.0 + 0x1p-48); /* proofs/cr.md CR-4b: eight roundings */
+    double f_rad = (fabs(f.hi) * 0x1p-52 + rad) * (1.0 + 0x1p-50); /* proofs/cr.md CR-4b: |f - f.hi| + rad, rounded up */
+    double f_lo = f.hi - f_rad, f_hi = f.hi + f_rad;
+    double a, b;
+    if (f_lo > 0.0) {
+        a = f_lo / big_m2;
+        b = f_hi / m2;
+    } else if (f_hi < 0.0) {
+        a = f_lo / m2;
+        b = f_hi / big_m2;
+    } else {
+        a = f_lo / m2;
+        b = f_hi / m2;
+    }
+    a -= fabs(a) * 0x1p-50; /* proofs/cr.md CR-4b: outward, for at most six roundings */
+    b += fabs(b) * 0x1p-50; /* proofs/cr.md CR-4b: outward */
+    double step = 0.5 * (a + b);
+    dd mid = dd_add_d(mu, step);
+    double h2 = (0.5 * (b - a) + fabs(step) * 0x1p-52 + dd_op_error * dd_abs_up(mid) * (1.0 + 0x1p-50)) *
+                radius_inflation; /* proofs/cr.md CR-4b: step's rounding, the sum's */
+    if (!(m2 > 0.0) || !(big_m2 < INFINITY) || !(h2 < h) || !in_range(mid.hi))
+        return 1; /* the first enclosure stands */
+    *mu_io = mid;
+    *half = h2;
+    *rel = h2 / (fabs(mid.hi) * (1.0 - 0x1p-52)) * radius_inflation; /* proofs/cr.md CR-2 */
+    return 1;
 }
 
 /* proofs/cr.md CR-4: the relative half-widths of the test brackets (any width is sound). */
