@@ -2268,8 +2268,9 @@ def sampling_local_stop_checks(drop_edge_term=False, slope_roundings=None, sampl
     them within 2^-20 .. 2^-32 a of the edge (the self-test drops the edge term
     X/((a - X)(a + X)) and fails). (iii) The slope's rounding: strip_slope
     replayed in binary64 (the center's R_J exact) within (x/(a - x) +
-    FFE_SAMPLE_SLOPE_ROUNDINGS) u of mpmath's value (the self-test claims 4 u
-    and fails)."""
+    FFE_SAMPLE_SLOPE_ROUNDINGS) u of mpmath's value (the self-test claims 1 u
+    and fails). The L of (ii) is checked against mpmath's derivative of
+    log |T'| at one step in eight."""
     import random
     Xs, As, Bs = sp.symbols("X a b", positive=True)
     check("SA-5b", "X/(a^2 cos^2 chi) = X/((a - X)(a + X)) with cos^2 chi = 1 - X^2/a^2",
@@ -2277,7 +2278,7 @@ def sampling_local_stop_checks(drop_edge_term=False, slope_roundings=None, sampl
     rng = random.Random(21)
     u = 2.0 ** -53
     rounds = K["FFE_SAMPLE_SLOPE_ROUNDINGS"] if slope_roundings is None else slope_roundings
-    worst_l, worst_t, worst_s, n_checked = 0.0, 0.0, 0.0, 0
+    worst_l, worst_t, worst_s, worst_d, n_checked = 0.0, 0.0, 0.0, 0.0, 0
     with mp.workdps(40):
         def slope_mp(a, b, x):  # |T'(x)| R_J(0, alpha, beta, 1)
             a, b, x = mp.mpf(a), mp.mpf(b), mp.mpf(x)
@@ -2312,10 +2313,14 @@ def sampling_local_stop_checks(drop_edge_term=False, slope_roundings=None, sampl
                 continue
             n_checked += 1
             s0 = slope_mp(a, b, X)
+            if n_checked % 8 == 1:  # the hand-written L against the derivative of log |T'|
+                worst_d = max(worst_d, float(abs(curv_mp(a, b, X) + mp.diff(lambda t: mp.log(slope_mp(a, b, t)), X))
+                                             / curv_mp(a, b, X)))
             for j in range(33):
                 t = mp.mpf(x1) + (mp.mpf(x2) - mp.mpf(x1)) * j / 32
                 worst_l = max(worst_l, float(curv_mp(a, b, t) / curv))
-                worst_t = max(worst_t, float(slope_mp(a, b, t) / s0 * (1 - curv * step)))
+                allowed = 1 / (1 - mp.mpf(curv) * mp.mpf(step)) - 1  # the growth of |T'| the bound allows
+                worst_t = max(worst_t, float((slope_mp(a, b, t) / s0 - 1) / allowed))
             # strip_slope in binary64 with the center's R_J = 1 (exact)
             sigma = min(X / a, 1.0)
             c2 = (1.0 - sigma) * (1.0 + sigma)
@@ -2324,13 +2329,14 @@ def sampling_local_stop_checks(drop_edge_term=False, slope_roundings=None, sampl
             sl = 3.0 * math.sqrt(c2) / (a * 1.0 * e * math.sqrt(g))
             allowed = (X / (a - X) + rounds) * u
             worst_s = max(worst_s, float(abs(mp.mpf(sl) / slope_mp(a, b, X) - 1) / allowed))
-    check("SA-5b", "the local stop's L bounds |d ln|T'|/dX| over the step and |T'| there is below |T'(X)|/(1 - L step), "
-          "%d random steps (a quarter within 2^-20..2^-32 a of the edge): at most %.3f and %.3f of the bounds "
-          "(mpmath, 33 points each)" % (n_checked, worst_l, worst_t) if max(worst_l, worst_t) < 0.999 else
-          "the local stop's L bounds |d ln|T'|/dX| over the step and |T'| there is below |T'(X)|/(1 - L step), "
-          "%d random steps (a quarter within 2^-20..2^-32 a of the edge): within 1 - %.1e and 1 - %.1e of the bounds "
-          "(mpmath, 33 points each)" % (n_checked, 1 - worst_l, 1 - worst_t),
+    check("SA-5b", "the local stop's L bounds |d ln|T'|/dX| over the step, and |T'| there grows by at most "
+          "1/(1 - L step) - 1: %d random steps (a quarter within 2^-20..2^-32 a of the edge), the largest ratios to "
+          "the bounds 1 - %.1e and 1 - %.1e (tight at x2 near the edge; mpmath, 33 points each)"
+          % (n_checked, 1 - worst_l, 1 - worst_t),
           n_checked >= samples // 2 and worst_l <= 1 and worst_t <= 1, tool="mpmath")
+    check("SA-5b", "L = X/(a^2 cos^2 chi) + 2X/(1 + X^2) + X k/(1 + X^2 + b^2 cos^2 chi) is -d log|T'|/dX "
+          "(mpmath's numerical derivative at %d of the steps: within %.1e)" % ((n_checked + 7) // 8, worst_d),
+          worst_d < 1e-20, tool="mpmath")
     check("SA-5b", "strip_slope's roundings (binary64 replay, the center's R_J exact) within (x/(a - x) + %d) u of "
           "mpmath's slope on the same steps: at most %.3f of it" % (rounds, worst_s),
           worst_s <= 1, tool="mpmath")
