@@ -105,11 +105,16 @@ def worst_cases():
 
 
 def test_worst_cases_replay():
-    """The exact tangents closest to a rounding midpoint found by
-    tests/python/cr_search.py (mpmath oracle): still bit-equal to the exact
-    path, whatever stage decides them."""
+    """The exact tangents and solid angles closest to a rounding midpoint found
+    by tests/python/cr_search.py (mpmath oracle), on every family including
+    the wide cones near the rim and just above the ellipse: still bit-equal to
+    the exact path, whatever stage decides them."""
     cases = worst_cases()
     assert len(cases) >= 20
+    text = open(WORST).read()
+    for label in ("near_the_rim", "just_above", "near_edge-on", "thin", "circles,_near-circles"):
+        for output in ("tan_major", "tan_minor", "solid_angle"):
+            assert "# %s %s " % (label, output) in text, (label, output)
     for case in cases:
         check_against_exact(case)
 
