@@ -149,6 +149,7 @@ int main(int argc, char **argv)
     static const char *const outputs[5] = {"kind", "tan_major", "tan_minor", "solid_angle", "dir"};
     for (int s = 0; s <= NSCENES; ++s) {
         const char *scene = cr_scene_name(s);
+        restart_generator(); /* each scene from the start: independent of N (bench/scenes.h) */
         for (size_t i = 0; i < n; ++i)
             make_cr_input(s, &in[i]);
         static const unsigned wants[3] = {FFE_WANT_TANGENTS, FFE_WANT_TANGENTS | FFE_WANT_SOLID_ANGLE,

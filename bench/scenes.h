@@ -12,7 +12,14 @@
 
 typedef struct { double c[3], vx[3], vy[3], lx, ly; } input;
 
-static unsigned long long state = 88172645463325252ULL;
+#define BENCH_SEED 88172645463325252ULL
+static unsigned long long state = BENCH_SEED;
+
+/* The generator back at its start: bench/bench_cr.c draws each scene from
+ * here, so that its inputs do not depend on N or on the scenes before it, and
+ * are the first N of bench/cr_count.c's (one scene per process). */
+static inline void restart_generator(void) { state = BENCH_SEED; }
+
 static double uniform(void)
 {
     state ^= state << 13; state ^= state >> 7; state ^= state << 17;
