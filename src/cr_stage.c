@@ -870,6 +870,43 @@ static void cr_directions(const dd_ball coord[3], const dd pole[2], const dd roo
     out->directions_decided = 1;
 }
 
+/* W-7's AGM in dd (CR-7; CR-7b runs the same operations): the scaled start
+ * a0 = sqrt(1 + A^2), g0 = sqrt(1 + B^2) and a0 g0 (p0 = pp0 = 1); */
+static void agm_start(dd A, dd B, dd *a, dd *g, dd *ag)
+{
+    *a = dd_sqrt(dd_add_d(dd_mul(A, A), 1.0));
+    *g = dd_sqrt(dd_add_d(dd_mul(B, B), 1.0));
+    *ag = dd_mul(*a, *g);
+}
+
+/* and, after a step's eps from tot = pp + ag, the rest of the step:
+ * p = tot/(2p), pp = p p, a, g = (a + g)/2, sqrt(a g), ag = a g. */
+static void agm_advance(dd tot, dd *p, dd *pp, dd *a, dd *g, dd *ag)
+{
+    dd twice_p = {2.0 * p->hi, 2.0 * p->lo};
+    *p = dd_div(tot, twice_p);
+    *pp = dd_mul(*p, *p);
+    dd an = dd_half(dd_add(*a, *g));
+    *g = dd_sqrt(*ag);
+    *a = an;
+    *ag = dd_mul(*a, *g);
+}
+
+/* CR-7 and CR-7b: Omega = ((pi A) B) sum / ((a + g)/2), pi as a dd, decided
+ * (CR-1) with the radius of the operations' bound ops and the data's 2.01 rel,
+ * their product absorbed by the inflation. */
+static void agm_decide(dd A, dd B, dd sum, dd a, dd g, double ops, double rel, ffei_cr_values *out)
+{
+    dd m = dd_half(dd_add(a, g));
+    dd pi = {FFE_PI, FFE_PI_LO};
+    dd om = dd_div(dd_mul(dd_mul(dd_mul(pi, A), B), sum), m);
+    double rad = (ops + 2.01 * rel) * (1.0 + 0x1p-40) * radius_inflation; /* proofs/cr.md CR-7, CR-7b */
+    if (rounds_to_hi(om, rad * dd_abs_up(om))) {
+        out->solid_angle = om.hi;
+        out->solid_angle_decided = 1;
+    }
+}
+
 /*
  * CR-7b: beyond CR-7's regions, W-7's AGM with its sum of the Q_n taken
  * backward in positive terms, whose bound does not grow with the cancellation.
@@ -887,28 +924,22 @@ static void agm_positive_solid_angle(dd A, dd B, double rel, ffei_cr_values *out
 {
     dd eps[FFE_CR_AGM_POSITIVE_MAX_STEPS], one_plus[FFE_CR_AGM_POSITIVE_MAX_STEPS],
         one_minus[FFE_CR_AGM_POSITIVE_MAX_STEPS];
-    dd a = dd_sqrt(dd_add_d(dd_mul(A, A), 1.0)), g = dd_sqrt(dd_add_d(dd_mul(B, B), 1.0));
-    dd p = dd_from(1.0), pp = dd_from(1.0), ag = dd_mul(a, g);
+    dd a, g, ag, p = dd_from(1.0), pp = dd_from(1.0);
+    agm_start(A, B, &a, &g, &ag);
     int last = -1; /* N: the last eps_j the backward sum reads */
     for (int n = 0; n < FFE_CR_AGM_POSITIVE_MAX_STEPS; ++n) {
         if (!in_range(pp.hi) || !in_range(ag.hi))
             return;
         dd tot = dd_add(pp, ag), dif = dd_sub(pp, ag);
-        dd twice_pp = {2.0 * pp.hi, 2.0 * pp.lo}, twice_ag = {2.0 * ag.hi, 2.0 * ag.lo};
-        eps[n] = dd_in_range_or_zero(dif) ? dd_div(dif, tot) : dd_from(0.0);
-        if (!dd_in_range_or_zero(dif) || !dd_in_range_or_zero(eps[n]))
+        if (!dd_in_range_or_zero(dif))
             return;
+        eps[n] = dd_div(dif, tot);
+        dd twice_pp = {2.0 * pp.hi, 2.0 * pp.lo}, twice_ag = {2.0 * ag.hi, 2.0 * ag.lo};
         one_plus[n] = dd_div(twice_pp, tot);
         one_minus[n] = dd_div(twice_ag, tot);
-        if (!in_range(one_plus[n].hi) || !in_range(one_minus[n].hi))
+        if (!dd_in_range_or_zero(eps[n]) || !in_range(one_plus[n].hi) || !in_range(one_minus[n].hi))
             return;
-        dd twice_p = {2.0 * p.hi, 2.0 * p.lo};
-        p = dd_div(tot, twice_p);
-        pp = dd_mul(p, p);
-        dd an = dd_half(dd_add(a, g));
-        g = dd_sqrt(ag);
-        a = an;
-        ag = dd_mul(a, g);
+        agm_advance(tot, &p, &pp, &a, &g, &ag);
         /* the tests on the hi parts, stricter by the margin (CR-7) */
         if (n >= 1) {
             double e_prev = fabs(eps[n - 1].hi), e_now = fabs(eps[n].hi);
@@ -937,17 +968,10 @@ static void agm_positive_solid_angle(dd A, dd B, double rel, ffei_cr_values *out
         if (!in_range(s.hi) || !in_range(d.hi))
             return;
     }
-    dd m = dd_half(dd_add(a, g));
-    dd pi = {FFE_PI, FFE_PI_LO};
-    dd om = dd_div(dd_mul(dd_mul(dd_mul(pi, A), B), s), m);
     double n = (double)(last + 2); /* the eps_j computed: eps_0 .. eps_(N+1) */
     double ops = (((FFE_CR_AGM_POSITIVE_ERROR_CUBIC * n + FFE_CR_AGM_POSITIVE_ERROR_QUADRATIC) * n +
                    FFE_AGM_ERROR_LINEAR) * n + FFE_AGM_ERROR_BASE) * dd_op_error;
-    double rad = (ops + 2.01 * rel) * (1.0 + 0x1p-40) * radius_inflation; /* proofs/cr.md CR-7b (as CR-7) */
-    if (rounds_to_hi(om, rad * dd_abs_up(om))) {
-        out->solid_angle = om.hi;
-        out->solid_angle_decided = 1;
-    }
+    agm_decide(A, B, s, a, g, ops, rel, out);
 }
 
 /*
@@ -977,26 +1001,19 @@ static void agm_solid_angle(dd A, dd B, double rel, ffei_cr_values *out)
         region_bound *= 4.0; /* proofs/cr.md CR-7: the next region, 9 * 4^(k + 1) */
         cancellation *= 2.0;
     }
-    dd a = dd_sqrt(dd_add_d(dd_mul(A, A), 1.0)), g = dd_sqrt(dd_add_d(dd_mul(B, B), 1.0));
-    dd pp = dd_from(1.0), p = dd_from(1.0), q = dd_from(1.0), sum = dd_from(1.0);
-    dd ag = dd_mul(a, g);
+    dd a, g, ag, pp = dd_from(1.0), p = dd_from(1.0), q = dd_from(1.0), sum = dd_from(1.0);
+    agm_start(A, B, &a, &g, &ag);
     int steps = 0;
     for (int n = 0; n < FFE_CR_AGM_MAX_STEPS; ++n) {
         dd dif = dd_sub(pp, ag), tot = dd_add(pp, ag);
         if (!dd_in_range_or_zero(dif))
             return;
         dd eps = dd_div(dif, tot);
-        dd twice_p = {2.0 * p.hi, 2.0 * p.lo};
-        p = dd_div(tot, twice_p);
-        pp = dd_mul(p, p);
         q = dd_half(dd_mul(q, eps));
         if (!dd_in_range_or_zero(eps) || !dd_in_range_or_zero(q))
             return;
         sum = dd_add(sum, q);
-        dd an = dd_half(dd_add(a, g));
-        g = dd_sqrt(ag);
-        a = an;
-        ag = dd_mul(a, g);
+        agm_advance(tot, &p, &pp, &a, &g, &ag);
         /* W-7's three tests at dd precision, in binary64 on the hi parts, made
          * stricter by the margin (CR-7) */
         double next_dif = fabs(dd_sub(pp, ag).hi), next_tot = dd_add(pp, ag).hi;
@@ -1010,17 +1027,9 @@ static void agm_solid_angle(dd A, dd B, double rel, ffei_cr_values *out)
     }
     if (!steps)
         return;
-    dd m = dd_half(dd_add(a, g));
-    dd pi = {FFE_PI, FFE_PI_LO};
-    dd om = dd_div(dd_mul(dd_mul(dd_mul(pi, A), B), sum), m);
     double ops = (FFE_AGM_ERROR_QUADRATIC * (double)steps * steps + FFE_AGM_ERROR_LINEAR * (double)steps +
                   FFE_AGM_ERROR_BASE) * dd_op_error * cancellation + FFE_CR_AGM_ERROR_TAIL * cancellation;
-    /* the data (2.01 rel) and the operations, their product absorbed by the inflation */
-    double rad = (ops + 2.01 * rel) * (1.0 + 0x1p-40) * radius_inflation; /* proofs/cr.md CR-7 */
-    if (rounds_to_hi(om, rad * dd_abs_up(om))) {
-        out->solid_angle = om.hi;
-        out->solid_angle_decided = 1;
-    }
+    agm_decide(A, B, sum, a, g, ops, rel, out);
 }
 
 static void cr_stage(const double center[3], const double axis_x[3], const double axis_y[3], double len_x,

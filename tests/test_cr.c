@@ -38,6 +38,35 @@ static int same_values(const ffe_cone *a, const ffe_cone *b)
     return ok;
 }
 
+/* The correctly rounded tangents and solid angle of the ellipse (lx, ly) in
+ * the frame turned by t (axes (cos t, 0.6 sin t, 0.8 sin t), (-sin t,
+ * 0.6 cos t, 0.8 cos t), normal (0, -0.8, 0.6)), the observer at lc in that
+ * frame, against the exact path bit for bit (the checks named "WHERE: call"
+ * and "WHERE: bit-equal to the exact path"); 1, with *info and *e, when both
+ * calls succeed. */
+static int turned_frame_check(double t, const double lc[3], double lx, double ly, const char *where,
+                              ffe_cr_info *info, ffe_exact_cone *e)
+{
+    double ct = cos(t), st = sin(t), ce[3];
+    double ax[3] = {ct, st * 0.6, st * 0.8}, ay[3] = {-st, ct * 0.6, ct * 0.8}, nz[3] = {0.0, -0.8, 0.6};
+    for (int k = 0; k < 3; ++k)
+        ce[k] = lc[0] * ax[k] + lc[1] * ay[k] + lc[2] * nz[k];
+    ffe_cone got;
+    char what[160];
+    if (ffe_front_facing_correctly_rounded_want(ce, ax, ay, lx, ly, FFE_WANT_TANGENTS | FFE_WANT_SOLID_ANGLE, &got,
+                                                info) != FFE_OK ||
+        ffe_exact_front_facing(ce, ax, ay, lx, ly, FFE_EXACT_DEFAULT_MAX_BITS, e) != FFE_OK) {
+        snprintf(what, sizeof what, "%s: call", where);
+        expect(0, what);
+        return 0;
+    }
+    snprintf(what, sizeof what, "%s: bit-equal to the exact path", where);
+    expect(got.kind == e->kind && same(got.tan_major, e->tan_major) && same(got.tan_minor, e->tan_minor) &&
+               same(got.solid_angle, e->solid_angle),
+           what);
+    return 1;
+}
+
 int main(void)
 {
     const double c[3] = {0.3, 0.2, 2.0}, ex[3] = {1, 0, 0}, ey[3] = {0, 1, 0};
@@ -144,21 +173,11 @@ int main(void)
         int n = 0, by_dd = 0, omega_by_dd = 0;
         srand(8);
         for (int i = 0; i < 60; ++i) {
-            double t = 6.283185307179586 * rand() / (double)RAND_MAX, ct = cos(t), st = sin(t);
-            double ax[3] = {ct, st * 0.6, st * 0.8}, ay[3] = {-st, ct * 0.6, ct * 0.8}, nz[3] = {0.0, -0.8, 0.6};
-            double lx = 0.5 + rand_uniform(), ly = lx * (0.1 + 0.8 * rand_uniform()), lc[3], ce[3];
+            double t = 6.283185307179586 * rand() / (double)RAND_MAX;
+            double lx = 0.5 + rand_uniform(), ly = lx * (0.1 + 0.8 * rand_uniform()), lc[3];
             near_rim_point(rand_uniform, lx, ly, -15.0, -9.0, lc);
-            for (int k = 0; k < 3; ++k)
-                ce[k] = lc[0] * ax[k] + lc[1] * ay[k] + lc[2] * nz[k];
-            if (ffe_front_facing_correctly_rounded_want(ce, ax, ay, lx, ly, FFE_WANT_TANGENTS | FFE_WANT_SOLID_ANGLE,
-                                                        &got, &info) != FFE_OK ||
-                ffe_exact_front_facing(ce, ax, ay, lx, ly, FFE_EXACT_DEFAULT_MAX_BITS, &e) != FFE_OK) {
-                expect(0, "near the rim: call");
+            if (!turned_frame_check(t, lc, lx, ly, "near the rim", &info, &e))
                 continue;
-            }
-            expect(got.kind == e.kind && same(got.tan_major, e.tan_major) && same(got.tan_minor, e.tan_minor) &&
-                       same(got.solid_angle, e.solid_angle),
-                   "near the rim: bit-equal to the exact path");
             n += e.kind == FFE_KIND_GENERIC;
             by_dd += e.kind == FFE_KIND_GENERIC && info.tan_major == FFE_CR_STAGE_DD && info.tan_minor == FFE_CR_STAGE_DD;
             omega_by_dd += e.kind == FFE_KIND_GENERIC && info.solid_angle == FFE_CR_STAGE_DD;
@@ -172,22 +191,12 @@ int main(void)
          * for most; CR-7b decides their solid angle (before it, the exact stage did) */
         int above = 0, above_by_dd = 0;
         for (int i = 0; i < 40; ++i) {
-            double t = 6.283185307179586 * rand_uniform(), ct = cos(t), st = sin(t);
-            double ax[3] = {ct, st * 0.6, st * 0.8}, ay[3] = {-st, ct * 0.6, ct * 0.8}, nz[3] = {0.0, -0.8, 0.6};
+            double t = 6.283185307179586 * rand_uniform();
             double lx = 0.5 + rand_uniform(), ly = i % 4 ? lx * (0.1 + 0.8 * rand_uniform()) : lx;
-            double r = 0.95 * sqrt(rand_uniform()), phi = 6.283185307179586 * rand_uniform(), ce[3];
+            double r = 0.95 * sqrt(rand_uniform()), phi = 6.283185307179586 * rand_uniform();
             double lc[3] = {lx * r * cos(phi), ly * r * sin(phi), (i % 2 ? 1.0 : -1.0) * lx * pow(10.0, -16.0 + 10.0 * rand_uniform())};
-            for (int k = 0; k < 3; ++k)
-                ce[k] = lc[0] * ax[k] + lc[1] * ay[k] + lc[2] * nz[k];
-            if (ffe_front_facing_correctly_rounded_want(ce, ax, ay, lx, ly, FFE_WANT_TANGENTS | FFE_WANT_SOLID_ANGLE,
-                                                        &got, &info) != FFE_OK ||
-                ffe_exact_front_facing(ce, ax, ay, lx, ly, FFE_EXACT_DEFAULT_MAX_BITS, &e) != FFE_OK) {
-                expect(0, "just above the ellipse: call");
+            if (!turned_frame_check(t, lc, lx, ly, "just above the ellipse", &info, &e))
                 continue;
-            }
-            expect(got.kind == e.kind && same(got.tan_major, e.tan_major) && same(got.tan_minor, e.tan_minor) &&
-                       same(got.solid_angle, e.solid_angle),
-                   "just above the ellipse: bit-equal to the exact path");
             int wide = (1.0 + e.tan_major * e.tan_major) * (1.0 + e.tan_minor * e.tan_minor) > 0x1.2p+43; /* proofs/cr.md CR-7: 9 * 4^20 */
             above += wide;
             above_by_dd += wide && info.solid_angle == FFE_CR_STAGE_DD;
