@@ -1469,6 +1469,65 @@ def certify_checks(rule_shift=0, widen=None, power=2):
           worst <= 0, tool="mpmath")
 
 
+# src/dd.h, operation by operation (binary64 by Python floats, fma exact in
+# rationals and rounded once), on dd pairs (hi, lo): dd_emul_fast is Fast2Sum,
+# the others are named as in src/dd.h and src/eft.h
+def dd_emul_fma(a, b, c_):
+    return float(Fraction(a) * Fraction(b) + Fraction(c_))  # exact, rounded once
+
+
+def dd_emul_two_sum(a, b):
+    s_ = a + b
+    bb = s_ - a
+    return s_, (a - (s_ - bb)) + (b - bb)
+
+
+def dd_emul_fast(a, b):
+    h = a + b
+    return h, b - (h - a)
+
+
+def dd_emul_two_prod(a, b):
+    p_ = a * b
+    return p_, dd_emul_fma(a, b, -p_)
+
+
+def dd_emul_add(x_, y_):
+    s_, e = dd_emul_two_sum(x_[0], y_[0])
+    t, f = dd_emul_two_sum(x_[1], y_[1])
+    v = dd_emul_fast(s_, e + t)
+    return dd_emul_fast(v[0], f + v[1])
+
+
+def dd_emul_add_d(x_, y_):
+    s_, e = dd_emul_two_sum(x_[0], y_)
+    return dd_emul_fast(s_, x_[1] + e)
+
+
+def dd_emul_mul(x_, y_):
+    p_, e = dd_emul_two_prod(x_[0], y_[0])
+    t = dd_emul_fma(x_[1], y_[0], x_[0] * y_[1])
+    return dd_emul_fast(p_, e + t)
+
+
+def dd_emul_div(x_, y_):
+    q_ = x_[0] / y_[0]
+    r = dd_emul_mul(y_, (q_, 0.0))
+    d_ = (x_[0] - r[0]) + (x_[1] - r[1])
+    return dd_emul_fast(q_, d_ / y_[0])
+
+
+def dd_emul_sqrt(x_):
+    s_ = math.sqrt(x_[0])
+    p_, e = dd_emul_two_prod(s_, s_)
+    r = (x_[0] - p_) - e + x_[1]
+    return dd_emul_fast(s_, r / (2.0 * s_))
+
+
+DD_EMULATION = (dd_emul_fma, dd_emul_two_sum, dd_emul_fast, dd_emul_two_prod, dd_emul_add, dd_emul_add_d,
+                dd_emul_mul, dd_emul_div, dd_emul_sqrt)
+
+
 def cr_checks(op_claim=None, half_gap=Fraction(1, 2), data_claim=4):
     """CR-1, CR-2, CR-5 (proofs/cr.md). op_claim, half_gap and data_claim make
     the statements wrong for the self-test: an operation bound of 2u^2, the
@@ -1480,49 +1539,7 @@ def cr_checks(op_claim=None, half_gap=Fraction(1, 2), data_claim=4):
     measured = Fraction(16, 2 ** 106) if op_claim is None else op_claim  # 16 u^2, half of eps
     U2 = Fraction(1, 2 ** 106)
 
-    def fma(a, b, c_):
-        return float(Fraction(a) * Fraction(b) + Fraction(c_))  # exact, rounded once
-
-    def two_sum(a, b):
-        s_ = a + b
-        bb = s_ - a
-        return s_, (a - (s_ - bb)) + (b - bb)
-
-    def fast(a, b):
-        h = a + b
-        return h, b - (h - a)
-
-    def two_prod(a, b):
-        p_ = a * b
-        return p_, fma(a, b, -p_)
-
-    # src/dd.h, operation by operation
-    def add(x_, y_):
-        s_, e = two_sum(x_[0], y_[0])
-        t, f = two_sum(x_[1], y_[1])
-        v = fast(s_, e + t)
-        return fast(v[0], f + v[1])
-
-    def add_d(x_, y_):
-        s_, e = two_sum(x_[0], y_)
-        return fast(s_, x_[1] + e)
-
-    def mul(x_, y_):
-        p_, e = two_prod(x_[0], y_[0])
-        t = fma(x_[1], y_[0], x_[0] * y_[1])
-        return fast(p_, e + t)
-
-    def div(x_, y_):
-        q_ = x_[0] / y_[0]
-        r = mul(y_, (q_, 0.0))
-        d_ = (x_[0] - r[0]) + (x_[1] - r[1])
-        return fast(q_, d_ / y_[0])
-
-    def sqrt_(x_):
-        s_ = math.sqrt(x_[0])
-        p_, e = two_prod(s_, s_)
-        r = (x_[0] - p_) - e + x_[1]
-        return fast(s_, r / (2.0 * s_))
+    fma, two_sum, fast, two_prod, add, add_d, mul, div, sqrt_ = DD_EMULATION
 
     def rand_dd(scale=0):
         h = rng.uniform(1, 2) * 2.0 ** rng.randint(-60 + scale, 60 + scale) * rng.choice([1, -1])
@@ -1620,6 +1637,155 @@ def cr_checks(op_claim=None, half_gap=Fraction(1, 2), data_claim=4):
           "(1681 grid points)", worst5 <= 0, tool="mpmath")
 
 
+def slope_replay(ws, den, den_abs, den_rad, f_hi_part, rad, x_abs, x_q, direction=1.0, newton_claim=1):
+    """CR-4b's steps 1.-4. and 6. as slope_from_distances in src/cr_stage.c
+    computes them (binary64 by Python floats; the weights exact doubles), from
+    the distances den (hi parts), their bounds den_abs and radii den_rad, f's
+    hi part and radius at the point x (|x.hi| = x_abs, exact value x_q; mu, or
+    CR-4c's t with direction -1). None if the enclosure is not accepted, else
+    (h, the interval Newton step's new point, exact, and its half-width h2)."""
+    reach, margin, widest = (float(K["FFE_CR_SLOPE_REACH"]), float(K["FFE_CR_SLOPE_MARGIN"]),
+                             float(K["FFE_CR_SLOPE_WIDEST"]))
+    e_, i_ = float(K["FFE_DD_OP_ERROR"]), float(K["FFE_RADIUS_INFLATION"])
+    nearest, slope = math.inf, 0.0
+    for wv, v, a, r in zip(ws, den, den_abs, den_rad):
+        dist_lo = (a - r) * (1.0 - 2.0 ** -50)
+        dist_up = (abs(v) * (1.0 + 2.0 ** -52) + r) * (1.0 + 2.0 ** -50)
+        nearest = min(nearest, dist_lo)
+        w_lo = wv * (1.0 - 2.0 ** -52) - 0.0
+        term = (w_lo / dist_up) / dist_up if w_lo >= 2.0 ** -900 else 0.0
+        if term >= 2.0 ** -1000:
+            slope += term
+    m = slope * margin
+    phi = (abs(f_hi_part) * (1.0 + 2.0 ** -52) + rad) * i_  # as the code: |f.hi| up, plus the radius
+    h = phi / m * i_
+    rel = h / (x_abs * (1.0 - 2.0 ** -52)) * i_
+    if not (h <= reach * nearest and rel <= widest):
+        return None
+    # 6.: the interval Newton step, as the code computes it (the weights exact)
+    lo_sum = up_sum = 0.0
+    for wv, v, a, r in zip(ws, den, den_abs, den_rad):
+        dist_lo = (a - r) * (1.0 - 2.0 ** -50)
+        dist_up = (abs(v) * (1.0 + 2.0 ** -52) + r) * (1.0 + 2.0 ** -50)
+        up, low = dist_up + h, dist_lo - h
+        w_lo = wv * (1.0 - 2.0 ** -52) - 0.0
+        t_lo = (w_lo / up) / up if w_lo >= 2.0 ** -900 else 0.0
+        lo_sum += t_lo if t_lo >= 2.0 ** -1000 else 0.0
+        t_up = ((wv * (1.0 + 2.0 ** -52) + 0.0) / low) / low
+        up_sum += t_up if t_up >= 2.0 ** -1000 else 2.0 ** -999
+    m2, big_m2 = lo_sum * (1.0 - 2.0 ** -48) * newton_claim, up_sum * (1.0 + 2.0 ** -48)
+    f_rad = (abs(f_hi_part) * 2.0 ** -52 + rad) * (1.0 + 2.0 ** -50)
+    f_lo, f_hi = f_hi_part - f_rad, f_hi_part + f_rad
+    if f_lo > 0:
+        a, b = f_lo / big_m2, f_hi / m2
+    elif f_hi < 0:
+        a, b = f_lo / m2, f_hi / big_m2
+    else:
+        a, b = f_lo / m2, f_hi / m2
+    a -= abs(a) * 2.0 ** -50
+    b += abs(b) * 2.0 ** -50
+    step = 0.5 * (a + b)
+    mid_q = x_q + Fraction(direction * step)  # the code's dd_add_d, within eps of this; eps is in h2
+    h2 = (0.5 * (b - a) + abs(step) * 2.0 ** -52 + e_ * abs(float(mid_q)) * (1.0 + 2.0 ** -49)) * i_
+    return h, mid_q, h2
+
+
+def cr_shifted_checks(samples=300, direction=-1.0):
+    """CR-4c (proofs/cr.md): the near circles' lambda1 enclosed in the shifted
+    variable t = d_k - mu. On random secular problems with poles 1 - l2/l1 =
+    2^-20 .. 2^-56 apart and t a dd up to 2^-60 relatively (or a few units of
+    its last place) off the exact distance of the major root to its nearest
+    pole, the code's steps in binary64 (shifted_distances: delta_i and
+    den_i = delta_i + t by src/dd.h's sum, as DD_EMULATION replays it;
+    plain_value's dd evaluation and radius; slope_from_distances by
+    slope_replay): (a) each den_i within den_rad of the exact d_i - mu, in
+    exact rationals; (b) every accepted enclosure [t - h, t + h] and the
+    interval Newton step's [t' - h2, t' + h2] bracket the exact root's t (F
+    increases in t). The self-test's direction = +1 moves t the wrong way."""
+    import random
+    rng = random.Random(43)
+    e_, i_ = float(K["FFE_DD_OP_ERROR"]), float(K["FFE_RADIUS_INFLATION"])
+    add, div = dd_emul_add, dd_emul_div
+
+    def F(ws, ds, mu):
+        return 1 - sum(Fraction(w) / (Fraction(d) - mu) for w, d in zip(ws, ds))
+
+    accepted = bad = tighter = bad2 = den_bad = best_rel = 0
+    for n in range(samples):
+        a1 = rng.uniform(0.2, 1.0)
+        a2 = a1 * (1 - rng.uniform(1, 2) * 2.0 ** -rng.randint(20, 56))
+        if not a2 < a1:
+            continue
+        ws = [rng.uniform(0.01, 1) ** 2 * 10.0 ** rng.randint(-4, 0) for _ in range(3)]
+        ds = [a1, a2, 0.0]
+        lo_, hi_ = Fraction(a2), Fraction(a1)  # the major root, in (a2, a1)
+        width = (hi_ - lo_) * Fraction(1, 2 ** 140)
+        while hi_ - lo_ > width:
+            mid = (lo_ + hi_) / 2
+            if F(ws, ds, mid) > 0:
+                lo_ = mid
+            else:
+                hi_ = mid
+        lam = lo_
+        k = 0 if Fraction(a1) - lam <= lam - Fraction(a2) else 1
+        t_exact = Fraction(ds[k]) - lam
+        target = t_exact * (1 + Fraction(rng.choice((-1, 1)), 2 ** rng.randint(60, 104))) if n % 2 else t_exact
+        th = float(target)
+        tl = float(target - Fraction(th))
+        for _ in range(rng.randint(0, 8)):
+            tl = math.nextafter(tl, math.inf if n % 4 < 2 else -math.inf)
+        t = (th, tl)
+        t_q = Fraction(th) + Fraction(tl)
+        # shifted_distances, as the code computes them
+        den, den_abs, den_rad = [], [], []
+        for i, d in enumerate(ds):
+            if i == k:
+                v, r = t, 0.0
+            else:
+                delta = (-ds[k], 0.0) if d == 0.0 else add((d, 0.0), (-ds[k], 0.0))
+                delta_rad = 0.0 if d == 0.0 else e_ * (abs(delta[0]) * (1.0 + 2.0 ** -52)) * i_
+                v = add(delta, t)
+                r = (delta_rad + e_ * (abs(v[0]) * (1.0 + 2.0 ** -52))) * i_
+            den.append(v)
+            den_abs.append(abs(v[0]) * (1.0 - 2.0 ** -52))
+            den_rad.append(r)
+            exact = Fraction(d) - (Fraction(ds[k]) - t_q)
+            den_bad += abs(exact - Fraction(v[0]) - Fraction(v[1])) > Fraction(r)
+        if not all(r < 0.5 * a for r, a in zip(den_rad, den_abs)) or sum(v[0] < 0 for v in den) != 2:
+            continue
+        # plain_value in dd with its radius (the weights exact doubles)
+        f, rad, abs_sum = (1.0, 0.0), 0.0, 0.0
+        for w, v, a, r in zip(ws, den, den_abs, den_rad):
+            term = div((w, 0.0), v)
+            at = abs(term[0]) * (1.0 + 2.0 ** -52)
+            rel_den = r / a
+            rad += (0.0 + (w * (1.0 + 2.0 ** -52)) * rel_den) / (a * (1.0 - rel_den)) + e_ * at
+            abs_sum += at
+            f = add(f, (-term[0], -term[1]))
+        rad = (rad + 3.0 * e_ * (1.0 + abs_sum) * (1.0 + 2.0 ** -50)) * i_
+        got = slope_replay(ws, [v[0] for v in den], den_abs, den_rad, f[0], rad, abs(th), t_q, direction)
+        if got is None:
+            continue
+        h, mid_q, h2 = got
+
+        def Ft(tv):
+            return F(ws, ds, Fraction(ds[k]) - tv)
+
+        accepted += 1
+        bad += not (Ft(t_q - Fraction(h)) <= 0 <= Ft(t_q + Fraction(h)))
+        if h2 < h:
+            tighter += 1
+            bad2 += not (Ft(mid_q - Fraction(h2)) <= 0 <= Ft(mid_q + Fraction(h2)))
+            best_rel = max(best_rel, float(Fraction(h2) / abs(t_exact)))
+    check("CR-4c", "shifted_distances on %d near-circle secular problems (poles 2^-20 .. 2^-56 apart): every den_i "
+          "within den_rad of the exact d_i - mu (%d violations, exact rationals)" % (samples, den_bad),
+          den_bad == 0, tool="fractions")
+    check("CR-4c", "slope_from_distances in t = d_k - mu: every accepted [t - h, t + h] (%d accepted, %d failures) "
+          "and interval Newton [t' - h2, t' + h2] (%d tighter, %d failures; the widest h2 / t %s) brackets the "
+          "exact root's t, exact rationals" % (accepted, bad, tighter, bad2, p2(best_rel) if best_rel else "0"),
+          bad == 0 and bad2 == 0 and accepted >= samples * 3 // 4 and tighter >= accepted // 3, tool="fractions")
+
+
 def cr_slope_checks(samples=400, newton_claim=1):
     """CR-4b (proofs/cr.md), the enclosure of a root by the slope: (a) the
     margin's inequality in exact rationals; (b) the code's binary64 steps
@@ -1683,48 +1849,12 @@ def cr_slope_checks(samples=400, newton_claim=1):
         den_rad = [e_ * (abs(v) * (1.0 + 2.0 ** -52)) * i_ if d != 0.0 else 0.0 for v, d in zip(den, ds)]
         if not all(r < 0.5 * a for r, a in zip(den_rad, den_abs)) or sum(v < 0 for v in den) != j + 1:
             continue
-        nearest, slope = math.inf, 0.0
-        for wv, v, a, r in zip(ws, den, den_abs, den_rad):
-            dist_lo = (a - r) * (1.0 - 2.0 ** -50)
-            dist_up = (abs(v) * (1.0 + 2.0 ** -52) + r) * (1.0 + 2.0 ** -50)
-            nearest = min(nearest, dist_lo)
-            w_lo = wv * (1.0 - 2.0 ** -52) - 0.0
-            term = (w_lo / dist_up) / dist_up if w_lo >= 2.0 ** -900 else 0.0
-            if term >= 2.0 ** -1000:
-                slope += term
-        m = slope * m_
-        phi = (abs(f_hi_part) * (1.0 + 2.0 ** -52) + rad) * i_  # as the code: |f.hi| up, plus the radius
-        h = phi / m * i_
-        rel = h / (abs(mu) * (1.0 - 2.0 ** -52)) * i_
-        if not (h <= r_ * nearest and rel <= w_):
+        got = slope_replay(ws, den, den_abs, den_rad, f_hi_part, rad, abs(mu), mu_q, 1.0, newton_claim)
+        if got is None:
             continue
+        h, mid_q, h2 = got
         accepted += 1
         bad += not (F(ws, ds, mu_q - Fraction(h)) >= 0 >= F(ws, ds, mu_q + Fraction(h)))
-        # 6.: the interval Newton step, as the code computes it (the weights exact)
-        lo_sum = up_sum = 0.0
-        for wv, v, a, r in zip(ws, den, den_abs, den_rad):
-            dist_lo = (a - r) * (1.0 - 2.0 ** -50)
-            dist_up = (abs(v) * (1.0 + 2.0 ** -52) + r) * (1.0 + 2.0 ** -50)
-            up, low = dist_up + h, dist_lo - h
-            w_lo = wv * (1.0 - 2.0 ** -52) - 0.0
-            t_lo = (w_lo / up) / up if w_lo >= 2.0 ** -900 else 0.0
-            lo_sum += t_lo if t_lo >= 2.0 ** -1000 else 0.0
-            t_up = ((wv * (1.0 + 2.0 ** -52) + 0.0) / low) / low
-            up_sum += t_up if t_up >= 2.0 ** -1000 else 2.0 ** -999
-        m2, big_m2 = lo_sum * (1.0 - 2.0 ** -48) * newton_claim, up_sum * (1.0 + 2.0 ** -48)
-        f_rad = (abs(f_hi_part) * 2.0 ** -52 + rad) * (1.0 + 2.0 ** -50)
-        f_lo, f_hi = f_hi_part - f_rad, f_hi_part + f_rad
-        if f_lo > 0:
-            a, b = f_lo / big_m2, f_hi / m2
-        elif f_hi < 0:
-            a, b = f_lo / m2, f_hi / big_m2
-        else:
-            a, b = f_lo / m2, f_hi / m2
-        a -= abs(a) * 2.0 ** -50
-        b += abs(b) * 2.0 ** -50
-        step = 0.5 * (a + b)
-        mid_q = mu_q + Fraction(step)  # the code's dd_add_d, within eps of this; eps is in h2
-        h2 = (0.5 * (b - a) + abs(step) * 2.0 ** -52 + e_ * abs(float(mid_q)) * (1.0 + 2.0 ** -49)) * i_
         if h2 < h:
             tighter += 1
             bad2 += not (F(ws, ds, mid_q - Fraction(h2)) >= 0 >= F(ws, ds, mid_q + Fraction(h2)))
@@ -2521,7 +2651,7 @@ CHECKS = (symbolic_checks, derivation_checks, secular_model_checks, circle_check
           exact_truncation_checks,
           same_cone_checks, numeric_checks, bounds_checks,
           far_field_checks, certify_checks, tolerance_checks, tol_plain_coordinate_checks,
-          tol_root_bound_checks, cr_checks, cr_agm_checks, cr_agm_positive_checks, cr_rim_checks, cr_slope_checks, cr_ball_checks, shipped_constant_checks, agm_rounding_checks,
+          tol_root_bound_checks, cr_checks, cr_agm_checks, cr_agm_positive_checks, cr_rim_checks, cr_slope_checks, cr_shifted_checks, cr_ball_checks, shipped_constant_checks, agm_rounding_checks,
           carlson_rounding_checks, carlson_shifted_rounding_checks, rounding_count_checks, eft5_model_checks,
           sampling_checks, sampling_local_stop_checks, gappa_checks, coq_checks)
 
@@ -2651,6 +2781,7 @@ def main():
         cr_rim_checks(rim_sign=1, keep=2, bound_rest=False, div_claim=Fraction(101, 100), samples=200)
         cr_ball_checks(op_share=0, samples=300)
         cr_slope_checks(samples=200, newton_claim=1 + 2.0 ** -30)
+        cr_shifted_checks(samples=150, direction=1.0)
         carlson_rounding_checks(claim=lambda m: (10 * m + 20) * U + Fraction(1, 2 ** 58))
         carlson_shifted_rounding_checks(claim=lambda m: (10 * m + 20) * U + Fraction(1, 2 ** 58))
         rounding_count_checks(claimed=4)

@@ -447,15 +447,40 @@ static const double slope_widest = FFE_CR_SLOPE_WIDEST;
  * tests. rim: f's rim form (CR-8), as in count_test_dd. With newton, the
  * interval Newton step (6.) may move *mu_io and narrow the enclosure.
  */
+/* inlined into both callers where the compiler allows (GNU C): out of line,
+ * the call costs CR-4b's path about 100 instructions per input */
+#if defined(__GNUC__)
+#define SLOPE_INLINE static inline __attribute__((always_inline))
+#else
+#define SLOPE_INLINE static
+#endif
+SLOPE_INLINE int slope_from_distances(const secular_dd *s, const dd_ball *rim, dd mu, const dd den[3],
+                                      const double den_abs[3], const double den_rad[3], int newton,
+                                      double direction, dd *x_io, double *half, double *rel);
+
 static int slope_enclosure(const secular_dd *s, const dd_ball *rim, dd *mu_io, int j, int newton,
                            double *half, double *rel)
 {
-    dd mu = *mu_io;
     dd den[3];
-    double den_abs[3], den_rad[3], dist_lo[3], dist_up[3], w_lo[3];
+    double den_abs[3], den_rad[3];
     int poles;
-    if (!pole_distances(s, mu, den, den_abs, den_rad, &poles) || poles != j + 1)
+    if (!pole_distances(s, *mu_io, den, den_abs, den_rad, &poles) || poles != j + 1)
         return 0; /* not inside the j-th root's pole interval */
+    return slope_from_distances(s, rim, *mu_io, den, den_abs, den_rad, newton, 1.0, mu_io, half, rel);
+}
+
+/* CR-4b's steps 1.-4. and 6. from the distances den_i of the evaluation
+ * point mu to the poles (radii den_rad about the exact d_i - mu): the
+ * enclosure's absolute half-width *half, *rel = *half / |x| for the point x
+ * (*x_io) in its own variable: mu itself (direction 1), or CR-4c's
+ * t = d_k - mu (direction -1), which the interval Newton step moves by
+ * direction times its step. rim: f's rim form at mu (CR-8), or NULL. */
+SLOPE_INLINE int slope_from_distances(const secular_dd *s, const dd_ball *rim, dd mu, const dd den[3],
+                                      const double den_abs[3], const double den_rad[3], int newton,
+                                      double direction, dd *x_io, double *half, double *rel)
+{
+    dd x = *x_io;
+    double dist_lo[3], dist_up[3], w_lo[3];
     double nearest = INFINITY, slope = 0.0;
     for (int i = 0; i < s->n; ++i) {
         dist_lo[i] = (den_abs[i] - den_rad[i]) * (1.0 - 0x1p-50); /* proofs/cr.md CR-4b: rounded down */
@@ -476,7 +501,7 @@ static int slope_enclosure(const secular_dd *s, const dd_ball *rim, dd *mu_io, i
                : plain_value(s, den, den_abs, den_rad, &rad);
     double phi = (dd_abs_up(f) + rad) * radius_inflation;
     double h = phi / m * radius_inflation;
-    double r = h / (fabs(mu.hi) * (1.0 - 0x1p-52)) * radius_inflation; /* proofs/cr.md CR-2: |mu| >= |mu.hi| (1 - u) */
+    double r = h / (fabs(x.hi) * (1.0 - 0x1p-52)) * radius_inflation; /* proofs/cr.md CR-2: |x| >= |x.hi| (1 - u) */
     if (!(h <= slope_reach * nearest) || !(r <= slope_widest))
         return 0;
     *half = h;
@@ -518,14 +543,42 @@ static int slope_enclosure(const secular_dd *s, const dd_ball *rim, dd *mu_io, i
     a -= fabs(a) * 0x1p-50; /* proofs/cr.md CR-4b: outward, for at most six roundings */
     b += fabs(b) * 0x1p-50; /* proofs/cr.md CR-4b: outward */
     double step = 0.5 * (a + b);
-    dd mid = dd_add_d(mu, step);
+    dd mid = dd_add_d(x, direction * step); /* exact product: direction is +-1 */
     double h2 = (0.5 * (b - a) + fabs(step) * 0x1p-52 + dd_op_error * dd_abs_up(mid) * (1.0 + 0x1p-50)) *
                 radius_inflation; /* proofs/cr.md CR-4b: step's rounding, the sum's */
     if (!(m2 > 0.0) || !(big_m2 < INFINITY) || !(h2 < h) || !in_range(mid.hi))
         return 1; /* the first enclosure stands */
-    *mu_io = mid;
+    *x_io = mid;
     *half = h2;
     *rel = h2 / (fabs(mid.hi) * (1.0 - 0x1p-52)) * radius_inflation; /* proofs/cr.md CR-2 */
+    return 1;
+}
+
+/*
+ * CR-4c: the distances d_i - mu at mu = d_k - t, from the pole d_k: den_k =
+ * t exactly, den_i = delta_i + t with delta_i = d_i - d_k (a dd within
+ * delta_rad[i] of the exact difference; the pole 0's -d_k is exact), so
+ * within delta_rad[i] + eps |den_i| of the exact d_i - mu (CR-2: a sum's
+ * error is relative to its result, however much it cancels). The
+ * conditions and *poles as pole_distances'.
+ */
+static int shifted_distances(const secular_dd *s, int k, const dd delta[3], const double delta_rad[3], dd t,
+                             dd den[3], double den_abs[3], double den_rad[3], int *poles)
+{
+    *poles = 0;
+    for (int i = 0; i < s->n; ++i) {
+        if (i == k) {
+            den[i] = t;
+            den_rad[i] = 0.0;
+        } else {
+            den[i] = dd_add(delta[i], t);
+            den_rad[i] = (delta_rad[i] + dd_op_error * dd_abs_up(den[i])) * radius_inflation;
+        }
+        den_abs[i] = fabs(den[i].hi) * (1.0 - 0x1p-52); /* proofs/cr.md CR-2: a lower bound of |den| */
+        if (!(den_rad[i] < 0.5 * den_abs[i]) || !in_range(den[i].hi))
+            return 0;
+        *poles += den[i].hi < 0.0;
+    }
     return 1;
 }
 
@@ -632,7 +685,7 @@ static dd dd_half(dd x)
  * cleared when a result leaves the range otherwise (the bounds then do not
  * hold) or a divisor or a square root's argument is not proved away from 0.
  */
-static dd_ball ball_of(dd v, double rad)
+static inline dd_ball ball_of(dd v, double rad)
 {
     dd_ball b;
     b.mid = v;
@@ -658,7 +711,7 @@ static double ball_rad(double r, int exact)
     return exact ? 0.0 : r * radius_inflation + 0x1p-1000; /* proofs/cr.md CR-9: underflowed roundings */
 }
 
-static dd_ball ball_add(dd_ball a, dd_ball b, int *ok)
+static inline dd_ball ball_add(dd_ball a, dd_ball b, int *ok)
 {
     dd m = dd_add(a.mid, b.mid);
     int exact = a.rad == 0.0 && b.rad == 0.0 && m.hi == 0.0;
@@ -672,12 +725,12 @@ static dd_ball ball_add(dd_ball a, dd_ball b, int *ok)
     return ball_of(m, rad);
 }
 
-static dd_ball ball_sub(dd_ball a, dd_ball b, int *ok)
+static inline dd_ball ball_sub(dd_ball a, dd_ball b, int *ok)
 {
     return ball_add(a, ball_of(dd_neg(b.mid), b.rad), ok);
 }
 
-static dd_ball ball_mul(dd_ball a, dd_ball b, int *ok)
+static inline dd_ball ball_mul(dd_ball a, dd_ball b, int *ok)
 {
     dd m = dd_mul(a.mid, b.mid);
     check_mid(m, ok);
@@ -686,7 +739,7 @@ static dd_ball ball_mul(dd_ball a, dd_ball b, int *ok)
 }
 
 /* a times an exact double e (in CR-2's range): the product's rule with R_e = 0 */
-static dd_ball ball_mul_d(dd_ball a, double e, int *ok)
+static inline dd_ball ball_mul_d(dd_ball a, double e, int *ok)
 {
     dd m = dd_mul_d(a.mid, e);
     check_mid(m, ok);
@@ -694,7 +747,7 @@ static dd_ball ball_mul_d(dd_ball a, double e, int *ok)
 }
 
 /* |a/b - mid| <= (a.rad + |a/b| b.rad) / (|b| - b.rad) + the quotient's error */
-static dd_ball ball_div(dd_ball a, dd_ball b, int *ok)
+static inline dd_ball ball_div(dd_ball a, dd_ball b, int *ok)
 {
     double b_low = fabs(b.mid.hi) * (1.0 - 0x1p-52); /* proofs/cr.md CR-2: a lower bound of |b| */
     if (!in_range(b.mid.hi) || !(b.rad < 0.5 * b_low)) {
@@ -781,6 +834,67 @@ static dd_ball dot_balls(const dd_ball a[3], const dd_ball b[3], int *ok)
 }
 
 /*
+ * CR-4c: the distances to the poles of s's positive root j (ascending),
+ * lambda1 here, when it lies near a nonzero pole d_k (the near circles'
+ * major eigenvalue, within 10^-15 of both poles: lambda1's own enclosure,
+ * a few units of its dd's last place, leaves d_k - lambda1 uncertain in its
+ * 17th digit, and major's eigenvector c_i / (d_i - lambda1) with it). In
+ * the variable t = d_k - mu the distances are shifted_distances', accurate
+ * relatively to themselves: Newton's method in t (dF/dt = sum w_i / den_i^2;
+ * tuning, its iterates need no analysis), then CR-4b's enclosure of t from
+ * them (plain form; the interval Newton step moves t by minus its step).
+ * lambda1_rel: lambda1's own relative radius. dist[i]: the ball of d_i -
+ * lambda1 for each i of s. 0 when not needed or not proved (the caller keeps
+ * lambda1's own ball).
+ */
+static int shifted_root_distances(const secular_dd *s, int j, dd lambda1, double lambda1_rel, dd_ball dist[3])
+{
+    int k = -1;
+    double nearest = 0x1p-20 * fabs(lambda1.hi); /* proofs/cr.md CR-4c: tuning, near a pole */
+    for (int i = 0; i + 1 < s->n; ++i) { /* the nonzero poles (the last is 0) */
+        double d = fabs(dd_sub(s->d[i], lambda1).hi);
+        if (d < nearest) {
+            nearest = d;
+            k = i;
+        }
+    }
+    /* tuning: where lambda1's own ball leaves d_k - lambda1 a relative radius
+     * below 2^-80, it decides major's roundings as well (no shift) */
+    if (k < 0 || lambda1_rel * fabs(lambda1.hi) <= 0x1p-80 * nearest) /* proofs/cr.md CR-4c: tuning */
+        return 0;
+    dd delta[3];
+    double delta_rad[3];
+    for (int i = 0; i < s->n; ++i) {
+        delta[i] = i == k ? dd_from(0.0) : s->d[i].hi == 0.0 ? dd_neg(s->d[k]) : dd_sub(s->d[i], s->d[k]);
+        delta_rad[i] = i == k || s->d[i].hi == 0.0 ? 0.0 : dd_op_error * dd_abs_up(delta[i]) * radius_inflation;
+    }
+    dd t = dd_sub(s->d[k], lambda1), den[3];
+    double den_abs[3], den_rad[3], rad, half, rel;
+    int poles;
+    for (int it = 0; it < 3; ++it) { /* proofs/cr.md CR-4c: tuning */
+        if (!shifted_distances(s, k, delta, delta_rad, t, den, den_abs, den_rad, &poles) || poles != j + 1)
+            return 0;
+        dd f = plain_value(s, den, den_abs, den_rad, &rad);
+        double slope = 0.0;
+        for (int i = 0; i < s->n; ++i)
+            slope += s->w[i].hi / den[i].hi / den[i].hi;
+        if (!(slope > 0.0) || !(fabs(f.hi) < INFINITY))
+            return 0;
+        dd step = dd_div(f, dd_from(slope));
+        t = dd_sub(t, step);
+        if (fabs(step.hi) <= 0x1p-60 * fabs(t.hi)) /* proofs/cr.md CR-4c: tuning */
+            break;
+    }
+    if (!shifted_distances(s, k, delta, delta_rad, t, den, den_abs, den_rad, &poles) || poles != j + 1 ||
+        !slope_from_distances(s, NULL, lambda1, den, den_abs, den_rad, 1, -1.0, &t, &half, &rel) ||
+        !shifted_distances(s, k, delta, delta_rad, t, den, den_abs, den_rad, &poles) || poles != j + 1)
+        return 0;
+    for (int i = 0; i < s->n; ++i) /* proofs/cr.md CR-4c: |(d_i - lambda1) - den_i| <= den_rad + half */
+        dist[i] = ball_of(den[i], ball_rad(den_rad[i] + half, 0));
+    return 1;
+}
+
+/*
  * CR-9: dir, major and minor correctly rounded per component, as the exact
  * path defines them (proofs/exact.md X-5), from the enclosed eigenvalues
  * lambda1 > lambda2 > 0 (relative radii rel[]) of the undeflated problem:
@@ -792,7 +906,8 @@ static dd_ball dot_balls(const dd_ball a[3], const dd_ball b[3], int *ok)
  * minor = w x m'. Nothing is written unless all nine are decided.
  */
 static void cr_directions(const dd_ball coord[3], const dd pole[2], const dd root[2], const double rel[2],
-                          int major_axis, const double *e1, const double *e2, ffei_cr_values *out)
+                          int major_axis, const dd_ball *major_dist, const double *e1, const double *e2,
+                          ffei_cr_values *out)
 {
     int ok = 1;
     for (int i = 0; i < 3; ++i)
@@ -839,6 +954,8 @@ static void cr_directions(const dd_ball coord[3], const dd pole[2], const dd roo
             vm[i] = ball_of(dd_from(i == major_axis ? 1.0 : 0.0), 0.0);
     } else { /* v_i = c_i / (d_i - lambda1); exactly 0 where c_i is (lambda1 != d_i) */
         dd_ball den[3] = {ball_sub(d1, lam1, &ok), ball_sub(d2, lam1, &ok), ball_of(dd_neg(lam1.mid), lam1.rad)};
+        for (int i = 0; major_dist && i < 3; ++i)
+            den[i] = major_dist[i]; /* CR-4c's, near a pole */
         for (int i = 0; i < 3; ++i)
             vm[i] = coord[i].mid.hi == 0.0 && coord[i].rad == 0.0 ? coord[i] : ball_div(coord[i], den[i], &ok);
     }
@@ -1313,7 +1430,16 @@ static void cr_stage(const double center[3], const double axis_x[3], const doubl
      * a deflated pole that is lambda1 (mid[big] one of exact[]) */
     if (directions) {
         int major_axis = l1 == l2 ? 3 : big < n_exact ? exact_axis[big] : -1;
-        cr_directions(coord, pole, root, lambda_rel, major_axis, fr.e1, fr.e2, out);
+        /* CR-4c: lambda1 near a pole, its distances to the poles in the
+         * shifted variable, mapped from s's poles to the coordinates' (the
+         * ones of zero coordinates are not used: major's v_i is 0 there) */
+        dd_ball dist[3], major_dist[3];
+        int shifted = major_axis < 0 && shifted_root_distances(&s, big - n_exact, lambda1, lambda_rel[0], dist);
+        for (int i = 0, m = 0; shifted && i < 3; ++i) {
+            major_dist[i] = i < 2 && zero[i] ? ball_of(dd_from(1.0), 0.0) : dist[m];
+            m += i == 2 || !zero[i];
+        }
+        cr_directions(coord, pole, root, lambda_rel, major_axis, shifted ? major_dist : NULL, fr.e1, fr.e2, out);
     }
     if (!solid_angle)
         return;

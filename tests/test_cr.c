@@ -38,6 +38,19 @@ static int same_values(const ffe_cone *a, const ffe_cone *b)
     return ok;
 }
 
+/* every value of the correctly rounded cone bit-equal to the exact path's
+ * (the directions where the exact path defines them) */
+static int equal_to_exact(const ffe_cone *got, const ffe_exact_cone *e)
+{
+    int ok = got->kind == e->kind && same(got->tan_major, e->tan_major) && same(got->tan_minor, e->tan_minor) &&
+             same(got->solid_angle, e->solid_angle);
+    for (int j = 0; j < 3 && e->directions >= 1; ++j)
+        ok = ok && same(got->dir[j], e->dir[j]);
+    for (int j = 0; j < 3 && e->directions >= 2; ++j)
+        ok = ok && same(got->major[j], e->major[j]) && same(got->minor[j], e->minor[j]);
+    return ok;
+}
+
 /* The correctly rounded tangents and solid angle of the ellipse (lx, ly) in
  * the frame turned by t (axes (cos t, 0.6 sin t, 0.8 sin t), (-sin t,
  * 0.6 cos t, 0.8 cos t), normal (0, -0.8, 0.6)), the observer at lc in that
@@ -152,19 +165,39 @@ int main(void)
             expect(0, "sample call");
             continue;
         }
-        int ok = got.kind == e.kind && same(got.tan_major, e.tan_major) && same(got.tan_minor, e.tan_minor) &&
-                 same(got.solid_angle, e.solid_angle);
-        for (int j = 0; j < 3 && e.directions >= 1; ++j)
-            ok = ok && same(got.dir[j], e.dir[j]);
-        for (int j = 0; j < 3 && e.directions >= 2; ++j)
-            ok = ok && same(got.major[j], e.major[j]) && same(got.minor[j], e.minor[j]);
-        expect(ok, "sample: bit-equal to the exact path");
+        expect(equal_to_exact(&got, &e), "sample: bit-equal to the exact path");
         expect(info.directions == e.directions, "sample: info.directions");
         generic += e.kind == FFE_KIND_GENERIC;
         dirs_by_dd += e.kind == FFE_KIND_GENERIC && info.dir == FFE_CR_STAGE_DD;
     }
     expect(generic >= 400 && dirs_by_dd >= generic * 9 / 10, "sample: directions decided by stage (b)");
     printf("test_cr: sample, directions decided by stage (b) for %d of %d generic cones\n", dirs_by_dd, generic);
+    /* near circles, 1 - l2/l1 from 10^-16 to 10^-9, in random frames: major's
+     * eigenvector c_i / (d_i - lambda1) needs lambda1's distance to the poles
+     * (both within about the gap of it) to more digits than lambda1's own dd
+     * holds; CR-4c's shifted enclosure gives it (before it, stage (b) decided
+     * the directions of 84 of these 120, and the test failed) */
+    {
+        int n = 0, by_dd = 0;
+        srand(21);
+        for (int i = 0; i < 120; ++i) {
+            double ce[3], lx = 0.1 + rand_uniform(), ax[3], ay[3];
+            double ly = lx * (1.0 - pow(10.0, -16.0 + 7.0 * rand_uniform()));
+            for (int k = 0; k < 3; ++k)
+                ce[k] = 4.0 * (rand_uniform() - 0.5);
+            random_frame(rand_uniform, ax, ay);
+            if (ffe_front_facing_correctly_rounded(ce, ax, ay, lx, ly, &got, &info) != FFE_OK ||
+                ffe_exact_front_facing(ce, ax, ay, lx, ly, FFE_EXACT_DEFAULT_MAX_BITS, &e) != FFE_OK) {
+                expect(0, "near circles: call");
+                continue;
+            }
+            expect(equal_to_exact(&got, &e), "near circles: bit-equal to the exact path");
+            n += e.kind == FFE_KIND_GENERIC;
+            by_dd += e.kind == FFE_KIND_GENERIC && info.dir == FFE_CR_STAGE_DD;
+        }
+        expect(n >= 100 && by_dd >= 0.9 * n, "near circles: directions of at least 90% decided by stage (b)");
+        printf("test_cr: near circles, directions decided by stage (b) for %d of %d generic cones\n", by_dd, n);
+    }
     /* near the rim seen from the plane (CR-8): observers within 1e-15 .. 1e-9
      * (relative) of the rim and of the plane, in a rotated frame; the values
      * bit-equal to the exact path's, and the tangents decided by stage (b)
