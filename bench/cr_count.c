@@ -14,8 +14,9 @@
  * dd (the robust tangents and stage (b), ffei_cr_tangents_dd, the FMA build
  * where the processor has FMA), dd_portable (the same with the portable build,
  * libm's fma), dd_omega (dd with the solid angle too, CR-6, CR-7), dd_all (the
- * robust tangents and directions, as the correctly rounded entry asks for them,
- * and stage (b) with the solid angle and the directions, CR-9). SCENE: an index
+ * robust tangents, as the correctly rounded entry asks for them (the robust
+ * directions only where the exact stage defines none), and stage (b) with the
+ * solid angle and the directions, CR-9). SCENE: an index
  * into bench/scenes.h (NSCENES: near_rim). Per-call instructions: (Ir(MODE) - Ir(none)) / N, as
  * bench/cr_count.sh computes them.
  */
@@ -56,8 +57,7 @@ int main(int argc, char **argv)
                 sum += c.tan_major + b.tan_major;
         } else if (!strcmp(mode, "dd") || !strcmp(mode, "dd_omega") || !strcmp(mode, "dd_all")) {
             int omega = mode[2] != '\0', vectors = !strcmp(mode, "dd_all");
-            unsigned robust_want = FFE_WANT_TANGENTS | (vectors ? FFE_WANT_DIR | FFE_WANT_AXES : 0u);
-            if (ffe_front_facing_want(in.c, in.vx, in.vy, in.lx, in.ly, robust_want, &c) == FFE_OK &&
+            if (ffe_front_facing_want(in.c, in.vx, in.vy, in.lx, in.ly, FFE_WANT_TANGENTS, &c) == FFE_OK &&
                 c.kind == FFE_KIND_GENERIC) {
                 ffei_cr_tangents_dd(in.c, in.vx, in.vy, in.lx, in.ly, c.tan_major, c.tan_minor, omega, vectors, &v);
                 decided += v.tan_major_decided + v.tan_minor_decided + v.solid_angle_decided + v.directions_decided;

@@ -6,7 +6,7 @@
 # tangents alone, stage (a), and the robust tangents + stage (b) (portable build
 # with libm's fma; the build the dispatcher chooses), and the latter with the
 # solid angle (CR-6, CR-7), and with the directions too (CR-9: the full result's
-# stage (b), the robust call asked for the tangents and directions). Usage: bench/cr_count.sh BINARY [N]
+# stage (b); the robust call asked for the tangents alone, as the entry asks). Usage: bench/cr_count.sh BINARY [N]
 set -e
 bin=$1
 n=${2:-2000}

@@ -888,12 +888,12 @@ extern "C" FFE_API ffe_status ffe_front_facing_correctly_rounded_want(
 {
     // the robust call validates the inputs and out first (the statuses of every
     // entry, in the same order); want comes after them. Only the tangents (the
-    // starts of stage (b)) and the directions asked for: the robust solid angle
-    // is never returned (stage (b) or (c) decides it), nor are the robust
-    // directions of the generic kind (the exact stage's are)
+    // starts of stage (b)): the robust solid angle is never returned (stage (b)
+    // or (c) decides it), and the robust directions only where the exact path
+    // defines none (a second call below, rare: each value of a want subset is
+    // the full call's, so the result is the same as asking for them here)
     ffe_cone cone;
-    const unsigned robust_want = FFE_WANT_TANGENTS | (want & (FFE_WANT_DIR | FFE_WANT_AXES));
-    ffe_status st = ffe_front_facing_want(center, axis_x, axis_y, len_x, len_y, robust_want,
+    ffe_status st = ffe_front_facing_want(center, axis_x, axis_y, len_x, len_y, FFE_WANT_TANGENTS,
                                           out ? &cone : nullptr);
     if (st != FFE_OK)
         return st;
@@ -969,6 +969,18 @@ extern "C" FFE_API ffe_status ffe_front_facing_correctly_rounded_want(
         if (omega && !in.solid_angle) {
             cone.solid_angle = e.solid_angle;
             in.solid_angle = FFE_CR_STAGE_EXACT;
+        }
+        if (vectors && !in.dir && e.directions < 2) { // the robust directions where the exact path has none
+            ffe_cone r;
+            st = ffe_front_facing_want(center, axis_x, axis_y, len_x, len_y,
+                                       FFE_WANT_TANGENTS | (want & (FFE_WANT_DIR | FFE_WANT_AXES)), &r);
+            if (st != FFE_OK)
+                return st;
+            for (int j = 0; j < 3; ++j) {
+                cone.dir[j] = r.dir[j];
+                cone.major[j] = r.major[j];
+                cone.minor[j] = r.minor[j];
+            }
         }
         if (vectors && !in.dir && e.directions >= 1) {
             in.dir = FFE_CR_STAGE_EXACT;
