@@ -1637,13 +1637,16 @@ def cr_checks(op_claim=None, half_gap=Fraction(1, 2), data_claim=4):
           "(1681 grid points)", worst5 <= 0, tool="mpmath")
 
 
-def slope_replay(ws, den, den_abs, den_rad, f_hi_part, rad, x_abs, x_q, direction=1.0, newton_claim=1):
+def slope_replay(ws, den, den_abs, den_rad, f_hi_part, rad, x_abs, x_q, direction=1.0, newton_claim=1,
+                 from_start=False):
     """CR-4b's steps 1.-4. and 6. as slope_from_distances in src/cr_stage.c
     computes them (binary64 by Python floats; the weights exact doubles), from
     the distances den (hi parts), their bounds den_abs and radii den_rad, f's
     hi part and radius at the point x (|x.hi| = x_abs, exact value x_q; mu, or
     CR-4c's t with direction -1). None if the enclosure is not accepted, else
-    (h, the interval Newton step's new point, exact, and its half-width h2)."""
+    (h, the interval Newton step's new point, exact, and its half-width h2).
+    from_start: the code's newton = 2 (CR-4b 7.), the width checked only on
+    the enclosure returned (h2's when it narrows, else h)."""
     reach, margin, widest = (float(K["FFE_CR_SLOPE_REACH"]), float(K["FFE_CR_SLOPE_MARGIN"]),
                              float(K["FFE_CR_SLOPE_WIDEST"]))
     e_, i_ = float(K["FFE_DD_OP_ERROR"]), float(K["FFE_RADIUS_INFLATION"])
@@ -1660,7 +1663,7 @@ def slope_replay(ws, den, den_abs, den_rad, f_hi_part, rad, x_abs, x_q, directio
     phi = (abs(f_hi_part) * (1.0 + 2.0 ** -52) + rad) * i_  # as the code: |f.hi| up, plus the radius
     h = phi / m * i_
     rel = h / (x_abs * (1.0 - 2.0 ** -52)) * i_
-    if not (h <= reach * nearest and rel <= widest):
+    if not (h <= reach * nearest and (from_start or rel <= widest)):
         return None
     # 6.: the interval Newton step, as the code computes it (the weights exact)
     lo_sum = up_sum = 0.0
@@ -1687,6 +1690,10 @@ def slope_replay(ws, den, den_abs, den_rad, f_hi_part, rad, x_abs, x_q, directio
     step = 0.5 * (a + b)
     mid_q = x_q + Fraction(direction * step)  # the code's dd_add_d, within eps of this; eps is in h2
     h2 = (0.5 * (b - a) + abs(step) * 2.0 ** -52 + e_ * abs(float(mid_q)) * (1.0 + 2.0 ** -49)) * i_
+    if from_start:
+        final = h2 / (abs(float(mid_q)) * (1.0 - 2.0 ** -52)) * i_ if h2 < h else rel
+        if not final <= widest:
+            return None
     return h, mid_q, h2
 
 
@@ -1810,8 +1817,8 @@ def cr_slope_checks(samples=400, newton_claim=1):
     def F(ws, ds, mu):
         return 1 - sum(Fraction(w) / (Fraction(d) - mu) for w, d in zip(ws, ds))
 
-    accepted = bad = tighter = bad2 = 0
-    for k in range(samples):
+    def problem(k):
+        """a random secular problem and its j-th root (exact, to about 2^-110)"""
         a1 = rng.uniform(0.2, 1.0)
         a2 = a1 * (rng.uniform(0.01, 0.999) if k % 3 else 1 - 2.0 ** -rng.randint(10, 40))
         ws = [rng.uniform(0, 1) ** 2 * 10.0 ** rng.randint(-6, 0) for _ in range(3)]
@@ -1826,16 +1833,13 @@ def cr_slope_checks(samples=400, newton_claim=1):
                 hi_ = mid
             if hi_ - lo_ <= lo_ * Fraction(1, 2 ** 110):
                 break
-        # mu: a dd near the root (hi + lo), a few units of lo's last place off, or
-        # (every other sample) 2^-60 .. 2^-100 off, as Newton's iterate near a pole
-        target = lo_
-        if k % 2:
-            target = lo_ * (1 + Fraction(rng.choice((-1, 1)), 2 ** rng.randint(60, 100)))
-        hi = float(target)
-        lo = float(target - Fraction(hi))
-        for _ in range(rng.randint(0, 8)):
-            lo = math.nextafter(lo, math.inf if k % 4 < 2 else -math.inf)
+        return ws, ds, j, lo_
+
+    def replay(ws, ds, j, hi, lo, from_start=False):
+        """slope_enclosure's steps at mu = hi + lo: None, or (mu, h, mid, h2)"""
         mu_q = Fraction(hi) + Fraction(lo)
+        if any(Fraction(d) == mu_q for d in ds):
+            return None  # on a pole: the code's den = 0 is outside CR-2's range
         fm = F(ws, ds, mu_q)
         # the evaluation's radius as CR-4's plain form gives it: 3 eps (1 + sum |t_i|)
         # and the rounding of f to its hi part
@@ -1844,25 +1848,59 @@ def cr_slope_checks(samples=400, newton_claim=1):
                + float(abs(fm - Fraction(f_hi_part))) * 2) * i_
         # the code's steps, den = d - mu rounded to nearest with CR-4's radius
         den = [float(Fraction(d) - mu_q) for d in ds]
-        mu = hi
         den_abs = [abs(v) * (1.0 - 2.0 ** -52) for v in den]
         den_rad = [e_ * (abs(v) * (1.0 + 2.0 ** -52)) * i_ if d != 0.0 else 0.0 for v, d in zip(den, ds)]
         if not all(r < 0.5 * a for r, a in zip(den_rad, den_abs)) or sum(v < 0 for v in den) != j + 1:
-            continue
-        got = slope_replay(ws, den, den_abs, den_rad, f_hi_part, rad, abs(mu), mu_q, 1.0, newton_claim)
+            return None
+        got = slope_replay(ws, den, den_abs, den_rad, f_hi_part, rad, abs(hi), mu_q, 1.0, newton_claim,
+                           from_start)
+        return None if got is None else (mu_q,) + got
+
+    def brackets(ws, ds, centre, half):
+        return F(ws, ds, centre - Fraction(half)) >= 0 >= F(ws, ds, centre + Fraction(half))
+
+    accepted = bad = tighter = bad2 = 0
+    for k in range(samples):
+        ws, ds, j, root = problem(k)
+        # mu: a dd near the root (hi + lo), a few units of lo's last place off, or
+        # (every other sample) 2^-60 .. 2^-100 off, as Newton's iterate near a pole
+        target = root
+        if k % 2:
+            target = root * (1 + Fraction(rng.choice((-1, 1)), 2 ** rng.randint(60, 100)))
+        hi = float(target)
+        lo = float(target - Fraction(hi))
+        for _ in range(rng.randint(0, 8)):
+            lo = math.nextafter(lo, math.inf if k % 4 < 2 else -math.inf)
+        got = replay(ws, ds, j, hi, lo)
         if got is None:
             continue
-        h, mid_q, h2 = got
+        mu_q, h, mid_q, h2 = got
         accepted += 1
-        bad += not (F(ws, ds, mu_q - Fraction(h)) >= 0 >= F(ws, ds, mu_q + Fraction(h)))
+        bad += not brackets(ws, ds, mu_q, h)
         if h2 < h:
             tighter += 1
-            bad2 += not (F(ws, ds, mid_q - Fraction(h2)) >= 0 >= F(ws, ds, mid_q + Fraction(h2)))
+            bad2 += not brackets(ws, ds, mid_q, h2)
+    # CR-4b 7.: from the float start (a double 2^-44 .. 2^-53 off the root, as
+    # the roots implied by the robust tangents), newton = 2
+    started = bad3 = 0
+    for k in range(samples):
+        ws, ds, j, root = problem(k)
+        hi = float(root * (1 + Fraction(rng.choice((-1, 1)), 2 ** rng.randint(44, 53))))
+        got = replay(ws, ds, j, hi, 0.0, from_start=True)
+        if got is None:
+            continue
+        mu_q, h, mid_q, h2 = got
+        started += 1
+        bad3 += not brackets(ws, ds, mu_q, h) or (h2 < h and not brackets(ws, ds, mid_q, h2))
     check("CR-4b", "slope_enclosure's steps in binary64 on %d secular problems (mu a dd 0-8 units of its lo part's last place, or 2^-60 .. 2^-100, from a root): "
           "every accepted [mu - h, mu + h] brackets the root (%d accepted, exact rationals)" % (samples, accepted),
           bad == 0 and accepted >= samples // 2, tool="fractions")
     check("CR-4b", "the interval Newton step's [mid - h2, mid + h2] brackets the root too (%d of them tighter than "
           "h, %d failures, exact rationals)" % (tighter, bad2), bad2 == 0 and tighter >= accepted // 3, tool="fractions")
+    check("CR-4b", "7.: from a double start 2^-44 .. 2^-53 off the root (newton = 2, the width checked after the "
+          "step): every accepted enclosure and interval Newton step brackets the root (%d of %d accepted, %d "
+          "failures, exact rationals)" % (started, samples, bad3),
+          bad3 == 0 and started >= samples // 2, tool="fractions")
 
 
 def cr_ball_checks(op_share=1, samples=1500):

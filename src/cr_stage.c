@@ -445,7 +445,9 @@ static const double slope_widest = FFE_CR_SLOPE_WIDEST;
  * slope_reach of every pole's distance. 1 (*half: an absolute half-width,
  * *rel: a bound of it over |mu|) if proved; 0 sends the root to CR-4's count
  * tests. rim: f's rim form (CR-8), as in count_test_dd. With newton, the
- * interval Newton step (6.) may move *mu_io and narrow the enclosure.
+ * interval Newton step (6.) may move *mu_io and narrow the enclosure; with
+ * newton = 2 (mu the float start, CR-4b 7.) the enclosure before the step
+ * may be wider than slope_widest, the one returned may not.
  */
 /* inlined into both callers where the compiler allows (GNU C): out of line,
  * the call costs CR-4b's path about 100 instructions per input */
@@ -502,7 +504,8 @@ SLOPE_INLINE int slope_from_distances(const secular_dd *s, const dd_ball *rim, d
     double phi = (dd_abs_up(f) + rad) * radius_inflation;
     double h = phi / m * radius_inflation;
     double r = h / (fabs(x.hi) * (1.0 - 0x1p-52)) * radius_inflation; /* proofs/cr.md CR-2: |x| >= |x.hi| (1 - u) */
-    if (!(h <= slope_reach * nearest) || !(r <= slope_widest))
+    /* newton = 2 (from the float start): the width is checked after the step */
+    if (!(h <= slope_reach * nearest) || !(newton == 2 || r <= slope_widest))
         return 0;
     *half = h;
     *rel = r;
@@ -547,11 +550,11 @@ SLOPE_INLINE int slope_from_distances(const secular_dd *s, const dd_ball *rim, d
     double h2 = (0.5 * (b - a) + fabs(step) * 0x1p-52 + dd_op_error * dd_abs_up(mid) * (1.0 + 0x1p-50)) *
                 radius_inflation; /* proofs/cr.md CR-4b: step's rounding, the sum's */
     if (!(m2 > 0.0) || !(big_m2 < INFINITY) || !(h2 < h) || !in_range(mid.hi))
-        return 1; /* the first enclosure stands */
+        return r <= slope_widest; /* the first enclosure stands */
     *x_io = mid;
     *half = h2;
     *rel = h2 / (fabs(mid.hi) * (1.0 - 0x1p-52)) * radius_inflation; /* proofs/cr.md CR-2 */
-    return 1;
+    return *rel <= slope_widest;
 }
 
 /*
@@ -1305,7 +1308,37 @@ static void cr_stage(const double center[3], const double axis_x[3], const doubl
         e_est -= s.w[i].hi / s.d[i].hi;
     int near_rim = fabs(e_est) <= 0x1p-16; /* proofs/cr.md CR-8: tuning */
     int order[3] = {near_rim ? 2 : 0, near_rim ? 0 : 1, near_rim ? 1 : 2};
-    int refined = 0; /* whether root[] holds an attempt's iterates */
+    int refined = 0; /* whether root[] holds an attempt's iterates (or the direct attempt's) */
+    /* CR-4b 7.: first each root enclosed at its float start by the slope and
+     * the interval Newton step, with no dd Newton step before it (tuning:
+     * one dd evaluation per root where it succeeds; near the rim not the
+     * smallest root, whose plain form's radius is too wide there) */
+    int direct[2] = {0, 0};
+    if (n_roots > 0) {
+        found = 1;
+        for (int j = 0; j < n_roots; ++j) {
+            root[j] = dd_from(start[j]);
+            if (near_rim && j == 0) {
+                found = 0;
+                continue;
+            }
+            direct[j] = by_slope[j] = slope_enclosure(&s, NULL, &root[j], j, 2, &slope_half[j], &slope_rel[j]);
+            found &= direct[j];
+            /* the directions' cancellations want about the dd's own width:
+             * a second interval Newton step where the first left more
+             * (tuning: beyond 2^-90; 1-5% of the roots of make bench-cr's
+             * scenes, a quarter of the near circles') */
+            double half2, rel2;
+            dd again = root[j];
+            if (direct[j] && directions && slope_rel[j] > 0x1p-90 && /* proofs/cr.md CR-4b: tuning */
+                slope_enclosure(&s, NULL, &again, j, 1, &half2, &rel2) && rel2 < slope_rel[j]) {
+                root[j] = again;
+                slope_half[j] = half2;
+                slope_rel[j] = rel2;
+            }
+        }
+        refined = 1;
+    }
     for (int k = 0; k < 3 && !found; ++k) {
         int attempt = order[k];
         if (attempt == 2 && !rim) {
@@ -1315,6 +1348,8 @@ static void cr_stage(const double center[3], const double axis_x[3], const doubl
         }
         const dd_ball *rim_j0 = attempt == 2 ? rim : NULL; /* the rim form for the smallest root only */
         for (int j = 0; j < n_roots; ++j) {
+            if (direct[j])
+                continue; /* enclosed at its float start */
             /* a root that Newton cannot separate from its pole is the pole
              * (within dd precision): enclosed below it, the pole above */
             dd from = refined ? root[j] : dd_from(start[j]);
@@ -1329,8 +1364,9 @@ static void cr_stage(const double center[3], const double axis_x[3], const doubl
         refined = 1;
         /* CR-4b first: a root enclosed by the slope needs no count test */
         for (int j = 0; j < n_roots; ++j)
-            by_slope[j] = slope_enclosure(&s, j == 0 ? rim_j0 : NULL, &root[j], j, directions,
-                                          &slope_half[j], &slope_rel[j]);
+            if (!direct[j])
+                by_slope[j] = slope_enclosure(&s, j == 0 ? rim_j0 : NULL, &root[j], j, directions,
+                                              &slope_half[j], &slope_rel[j]);
         for (size_t i = 0; i < sizeof bracket_widths / sizeof bracket_widths[0] && !found; ++i) {
             delta = bracket_widths[i];
             found = 1;
