@@ -36,7 +36,7 @@ OBJ := $(SRC:src/%.c=build/obj/%.o)
 PIC_OBJ := $(SRC:src/%.c=build/pic/%.o)
 
 .PHONY: .deps-exact all lib python setup demo proofs test test-c test-python test-example test-thorough bench-room \
-        accuracy bench bench-batch bench-cr bench-cr-count bench-quick instr-tol bench-sampling report stress coverage sanitize sanitize-python tsan fuzz fuzz-exact fuzz-regressions install uninstall clean help
+        accuracy bench bench-batch bench-cr bench-cr-count bench-cr-stages bench-quick instr-tol bench-sampling report stress coverage sanitize sanitize-python tsan fuzz fuzz-exact fuzz-regressions install uninstall clean help
 
 all: lib python
 
@@ -61,6 +61,7 @@ help:
 	@echo "make bench      the benchmark: build/bench/results.md, results.json, pareto.png (about 4 min)"
 	@echo "make bench-cr   the correctly rounded path: fraction of inputs per stage and time against the robust call (about a minute)"
 	@echo "make bench-cr-count  callgrind instruction counts of the robust call and of stages (a) and (b) (a few minutes)"
+	@echo "make bench-cr-stages the inputs that reach the exact stage, of 10^6 per scene (about two minutes)"
 	@echo "make install    install headers, libraries and ffe.pc (PREFIX, DESTDIR)"
 	@echo "make clean      remove build/ and the Python extension"
 
@@ -267,6 +268,14 @@ build/bench/cr_count: bench/cr_count.c bench/scenes.h tests/random_frame.h build
 	$(CC) $(CFLAGS) $(FFE_CFLAGS) -Isrc -Itests -Ibench $< build/libffe.a -lm -pthread -o $@
 bench-cr-count: build/bench/cr_count
 	sh bench/cr_count.sh build/bench/cr_count $(BENCH_CR_COUNT_N)
+
+# the fraction of inputs that reach the exact stage, on 10^6 inputs per scene
+# (stage (b) alone, natively: cr_count's to_exact for the tangents, with the
+# solid angle, and the full result; about two minutes)
+BENCH_CR_STAGES_N ?= 1000000
+bench-cr-stages: build/bench/cr_count
+	@for mode in dd dd_omega dd_all; do for s in 0 1 2 3 4 5 6; do \
+	    ./build/bench/cr_count $$mode $$s $(BENCH_CR_STAGES_N) || exit 1; done; done
 
 # A small run of the same pipeline (a smoke test, not for figures).
 # Instructions per call of the tolerance entry (issue 19) against the default call,

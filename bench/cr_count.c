@@ -18,7 +18,11 @@
  * directions only where the exact stage defines none), and stage (b) with the
  * solid angle and the directions, CR-9). SCENE: an index
  * into bench/scenes.h (NSCENES: near_rim). Per-call instructions: (Ir(MODE) - Ir(none)) / N, as
- * bench/cr_count.sh computes them.
+ * bench/cr_count.sh computes them. It prints the number of values stage (b)
+ * decided and, for the dd modes, to_exact: the inputs the entry sends to the
+ * exact stage (a selected value stage (b) left undecided, or a robust kind
+ * other than generic); make bench-cr-stages runs it natively on 10^6 inputs
+ * per scene.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -39,7 +43,7 @@ int main(int argc, char **argv)
     if (scene < 0 || scene > NSCENES || n < 1)
         return 2;
     double sum = 0.0;
-    long decided = 0;
+    long decided = 0, to_exact = 0;
     for (long i = 0; i < n; ++i) {
         input in;
         make_cr_input(scene, &in); /* SCENE = NSCENES: near_rim (bench/scenes.h) */
@@ -61,7 +65,12 @@ int main(int argc, char **argv)
                 c.kind == FFE_KIND_GENERIC) {
                 ffei_cr_tangents_dd(in.c, in.vx, in.vy, in.lx, in.ly, c.tan_major, c.tan_minor, omega, vectors, &v);
                 decided += v.tan_major_decided + v.tan_minor_decided + v.solid_angle_decided + v.directions_decided;
+                /* an input with any selected value undecided goes to the exact stage */
+                to_exact += !v.kind_generic || !v.tan_major_decided || !v.tan_minor_decided ||
+                            (omega && !v.solid_angle_decided) || (vectors && !v.directions_decided);
                 sum += v.tan_major;
+            } else {
+                ++to_exact; /* not of generic robust kind: the exact stage decides the kind */
             }
         } else if (!strcmp(mode, "dd_portable")) {
             if (ffe_front_facing_want(in.c, in.vx, in.vy, in.lx, in.ly, FFE_WANT_TANGENTS, &c) == FFE_OK &&
@@ -74,6 +83,6 @@ int main(int argc, char **argv)
             return 2;
         }
     }
-    printf("%s %s %ld decided %ld checksum %g\n", mode, cr_scene_name(scene), n, decided, sum);
+    printf("%s %s %ld decided %ld to_exact %ld checksum %g\n", mode, cr_scene_name(scene), n, decided, to_exact, sum);
     return 0;
 }

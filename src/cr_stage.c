@@ -265,6 +265,28 @@ static dd secular_value(const secular_dd *s, const dd_ball *rim, dd mu, double *
     return f;
 }
 
+/* A start for a root near the pole d_k (tuning: any start is valid, CR-4
+ * and CR-4b enclose whatever the iterates give): f(mu) = 0 with f = g -
+ * w_k / (d_k - mu) and g, the other terms, nearly constant near d_k gives
+ * d_k - mu = w_k / g(d_k), in double. Where a root is within about the float
+ * start's error of its pole (a tiny weight: the observer near the plane of
+ * an axis), the float start may lie on the pole or beyond it, and Newton's
+ * steps toward a root that hugs a pole converge slowly; this start is then
+ * within about (d_k - lambda)^2 / (distance to the other poles) of it. 0 if
+ * g is not usable. */
+static int pole_model_start(const secular_dd *s, int k, dd *mu)
+{
+    double g = 1.0;
+    for (int i = 0; i < s->n; ++i)
+        if (i != k)
+            g -= s->w[i].hi / (s->d[i].hi - s->d[k].hi);
+    double t = s->w[k].hi / g;
+    if (!(fabs(t) > 0.0) || !(fabs(t) < 0x1p-26 * fabs(s->d[k].hi))) /* proofs/cr.md CR-4b: tuning */
+        return 0;
+    *mu = dd_sub(s->d[k], dd_from(t));
+    return 1;
+}
+
 /* Newton's method on f from a float root, safeguarded by the bracket
  * (below, above) of the root that interlacing gives (f decreases from +inf to
  * -inf between consecutive poles): an iterate outside the bracket is replaced
@@ -1323,6 +1345,17 @@ static void cr_stage(const double center[3], const double axis_x[3], const doubl
                 continue;
             }
             direct[j] = by_slope[j] = slope_enclosure(&s, NULL, &root[j], j, 2, &slope_half[j], &slope_rel[j]);
+            /* not enclosed, from a float start within 2^-26 of a nonzero pole
+             * of its interval (s's index up above it, up + 1 below): again
+             * from the one-pole model's start, better there (tuning); the
+             * attempts below start from it too */
+            int up = n_roots - 1 - j;
+            for (int k = up; !direct[j] && k <= up + 1 && k + 1 < s.n; ++k)
+                if (fabs(start[j] - s.d[k].hi) <= 0x1p-26 * s.d[k].hi && /* proofs/cr.md CR-4b: tuning */
+                    pole_model_start(&s, k, &root[j])) {
+                    direct[j] = by_slope[j] = slope_enclosure(&s, NULL, &root[j], j, 2, &slope_half[j], &slope_rel[j]);
+                    break;
+                }
             found &= direct[j];
             /* the directions' cancellations want about the dd's own width:
              * a second interval Newton step where the first left more

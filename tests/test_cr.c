@@ -172,6 +172,34 @@ int main(void)
     }
     expect(generic >= 400 && dirs_by_dd >= generic * 9 / 10, "sample: directions decided by stage (b)");
     printf("test_cr: sample, directions decided by stage (b) for %d of %d generic cones\n", dirs_by_dd, generic);
+    /* roots that hug a pole (a coordinate about 1e-8 of the others: a tiny
+     * weight), from make bench-cr-stages' scenes (generic, far, thin): the
+     * float start lies on the pole or beyond it, and without the one-pole
+     * model's start (CR-4b 7.) the tangents went to the exact stage */
+    {
+        static const double hug[3][11] = {
+            {-0x1.fc552c3cccb31p+0, -0x1.d803bc8b8641ep+0, 0x1.6176b6e6dad29p-1, -0x1.f30c78ba020ap-3,
+             -0x1.94c32c72dcf18p-4, -0x1.edfb781dd086ep-1, -0x1.d111daf70b495p-1, 0x1.7cd575451180cp-2,
+             0x1.87d3bd91f9c1ep-3, 0x1.0b2157c17286p-1, 0x1.739f62d396616p-3},
+            {0x1.45ada7a6160dap+42, -0x1.6829ddd3bca06p+42, 0x1.22677b4ba8389p+41, 0x1.1621a2178ep-1,
+             0x1.5f599bb362536p-1, 0x1.ef56b0bd9b222p-2, 0x1.8a8e2c259339ap-1, -0x1.6e4301ac8353p-3,
+             -0x1.392fc420ef1aap-1, 0x1.0b2157c17286p-1, 0x1.739f62d396616p-3},
+            {0x1.cbfeb2ce2395cp+0, -0x1.fcb3d9858419ep+0, 0x1.9a2c4ada5720cp-1, 0x1.1621a2178ep-1,
+             0x1.5f599bb362536p-1, 0x1.ef56b0bd9b222p-2, 0x1.8a8e2c259339ap-1, -0x1.6e4301ac8353p-3,
+             -0x1.392fc420ef1aap-1, 0x1.0b2157c17286p-1, 0x1.6937718368defp-13}};
+        for (int i = 0; i < 3; ++i) {
+            const double *h = hug[i];
+            if (ffe_front_facing_correctly_rounded(h, h + 3, h + 6, h[9], h[10], &got, &info) != FFE_OK ||
+                ffe_exact_front_facing(h, h + 3, h + 6, h[9], h[10], FFE_EXACT_DEFAULT_MAX_BITS, &e) != FFE_OK) {
+                expect(0, "a root on its pole: call");
+                continue;
+            }
+            expect(equal_to_exact(&got, &e), "a root on its pole: bit-equal to the exact path");
+            expect(info.tan_major == FFE_CR_STAGE_DD && info.tan_minor == FFE_CR_STAGE_DD &&
+                       info.dir == FFE_CR_STAGE_DD,
+                   "a root on its pole: decided by stage (b)");
+        }
+    }
     /* near circles, 1 - l2/l1 from 10^-16 to 10^-9, in random frames: major's
      * eigenvector c_i / (d_i - lambda1) needs lambda1's distance to the poles
      * (both within about the gap of it) to more digits than lambda1's own dd
