@@ -1146,8 +1146,8 @@ static void agm_solid_angle(dd A, dd B, double rel, ffei_cr_values *out)
     dd a, g, ag, pp = dd_from(1.0), p = dd_from(1.0), q = dd_from(1.0), sum = dd_from(1.0);
     agm_start(A, B, &a, &g, &ag);
     int steps = 0;
+    dd dif = dd_sub(pp, ag), tot = dd_add(pp, ag);
     for (int n = 0; n < FFE_CR_AGM_MAX_STEPS; ++n) {
-        dd dif = dd_sub(pp, ag), tot = dd_add(pp, ag);
         if (!dd_in_range_or_zero(dif))
             return;
         dd eps = dd_div(dif, tot);
@@ -1157,8 +1157,11 @@ static void agm_solid_angle(dd A, dd B, double rel, ffei_cr_values *out)
         sum = dd_add(sum, q);
         agm_advance(tot, &p, &pp, &a, &g, &ag);
         /* W-7's three tests at dd precision, in binary64 on the hi parts, made
-         * stricter by the margin (CR-7) */
-        double next_dif = fabs(dd_sub(pp, ag).hi), next_tot = dd_add(pp, ag).hi;
+         * stricter by the margin (CR-7); the next step's difference and sum,
+         * computed once for the tests and for that step */
+        dif = dd_sub(pp, ag);
+        tot = dd_add(pp, ag);
+        double next_dif = fabs(dif.hi), next_tot = tot.hi;
         int term_small = fabs(q.hi) <= agm_term_bound * stop_strict * sum.hi;
         int tail_small = fabs(q.hi) * next_dif <= cr_agm_tail_bound * stop_strict * sum.hi * next_tot;
         int gap_small = dd_sub(a, g).hi <= cr_agm_gap_bound * stop_strict * a.hi;
