@@ -276,12 +276,18 @@ static dd secular_value(const secular_dd *s, const dd_ball *rim, dd mu, double *
  * g is not usable. */
 static int pole_model_start(const secular_dd *s, int k, dd *mu)
 {
-    double g = 1.0;
+    double g = 1.0, other = INFINITY; /* other: the distance to the nearest other pole */
     for (int i = 0; i < s->n; ++i)
-        if (i != k)
-            g -= s->w[i].hi / (s->d[i].hi - s->d[k].hi);
+        if (i != k) {
+            double gap = s->d[i].hi - s->d[k].hi;
+            g -= s->w[i].hi / gap;
+            other = fabs(gap) < other ? fabs(gap) : other;
+        }
     double t = s->w[k].hi / g;
-    if (!(fabs(t) > 0.0) || !(fabs(t) < 0x1p-26 * fabs(s->d[k].hi))) /* proofs/cr.md CR-4b: tuning */
+    /* the model holds where the root is far nearer its pole than the other
+     * poles are (near circles' two close poles: not) */
+    if (!(fabs(t) > 0.0) || !(fabs(t) < 0x1p-26 * fabs(s->d[k].hi)) || /* proofs/cr.md CR-4b: tuning */
+        !(fabs(t) < 0x1p-8 * other))                                   /* proofs/cr.md CR-4b: tuning */
         return 0;
     *mu = dd_sub(s->d[k], dd_from(t));
     return 1;
@@ -869,10 +875,13 @@ static dd_ball dot_balls(const dd_ball a[3], const dd_ball b[3], int *ok)
  * tuning, its iterates need no analysis), then CR-4b's enclosure of t from
  * them (plain form; the interval Newton step moves t by minus its step).
  * lambda1_rel: lambda1's own relative radius. dist[i]: the ball of d_i -
- * lambda1 for each i of s. 0 when not needed or not proved (the caller keeps
- * lambda1's own ball).
+ * lambda1 for each i of s; *lambda1_out, *lambda1_rel_out: lambda1 = d_k - t
+ * as a point and relative radius where that is narrower (left as they are
+ * otherwise). 0 when not needed or not proved (the caller keeps lambda1's own
+ * ball).
  */
-static int shifted_root_distances(const secular_dd *s, int j, dd lambda1, double lambda1_rel, dd_ball dist[3])
+static int shifted_root_distances(const secular_dd *s, int j, dd lambda1, double lambda1_rel, dd_ball dist[3],
+                                  dd *lambda1_out, double *lambda1_rel_out)
 {
     int k = -1;
     double nearest = 0x1p-20 * fabs(lambda1.hi); /* proofs/cr.md CR-4c: tuning, near a pole */
@@ -916,6 +925,15 @@ static int shifted_root_distances(const secular_dd *s, int j, dd lambda1, double
         return 0;
     for (int i = 0; i < s->n; ++i) /* proofs/cr.md CR-4c: |(d_i - lambda1) - den_i| <= den_rad + half */
         dist[i] = ball_of(den[i], ball_rad(den_rad[i] + half, 0));
+    /* lambda1 = d_k - t itself, within half and the subtraction's eps of
+     * d_k - t (CR-4c 4.): usually far narrower than its own enclosure */
+    dd mid = dd_sub(s->d[k], t);
+    double r = (half + dd_op_error * dd_abs_up(mid) * (1.0 + 0x1p-50)) * radius_inflation; /* proofs/cr.md CR-4c */
+    double r_rel = r / (fabs(mid.hi) * (1.0 - 0x1p-52)) * radius_inflation; /* proofs/cr.md CR-2 */
+    if (in_range(mid.hi) && r_rel < lambda1_rel) {
+        *lambda1_out = mid;
+        *lambda1_rel_out = r_rel;
+    }
     return 1;
 }
 
@@ -1506,7 +1524,8 @@ static void cr_stage(const double center[3], const double axis_x[3], const doubl
          * shifted variable, mapped from s's poles to the coordinates' (the
          * ones of zero coordinates are not used: major's v_i is 0 there) */
         dd_ball dist[3], major_dist[3];
-        int shifted = major_axis < 0 && shifted_root_distances(&s, big - n_exact, lambda1, lambda_rel[0], dist);
+        int shifted = major_axis < 0 && shifted_root_distances(&s, big - n_exact, lambda1, lambda_rel[0], dist,
+                                                               &root[0], &lambda_rel[0]);
         for (int i = 0, m = 0; shifted && i < 3; ++i) {
             major_dist[i] = i < 2 && zero[i] ? ball_of(dd_from(1.0), 0.0) : dist[m];
             m += i == 2 || !zero[i];
