@@ -1812,7 +1812,7 @@ def cr_slope_checks(samples=400, newton_claim=1):
           % (math.log2(float(1 - margin)) if margin < 1 else 0.0, p2(reach), p2(widest)),
           margin * (1 + reach) ** 2 * (1 + U) ** 9 <= 1 and widest <= Fraction(1, 2 ** 60) and reach < 1,
           tool="fractions")
-    m_, r_, w_, e_, i_ = (float(margin), float(reach), float(widest), float(eps), float(infl))
+    e_, i_ = float(eps), float(infl)
 
     def F(ws, ds, mu):
         return 1 - sum(Fraction(w) / (Fraction(d) - mu) for w, d in zip(ws, ds))

@@ -996,9 +996,15 @@ static void cr_directions(const dd_ball coord[3], const dd pole[2], const dd roo
         for (int i = 0; i < 3; ++i)
             vm[i] = ball_of(dd_from(i == major_axis ? 1.0 : 0.0), 0.0);
     } else { /* v_i = c_i / (d_i - lambda1); exactly 0 where c_i is (lambda1 != d_i) */
-        dd_ball den[3] = {ball_sub(d1, lam1, &ok), ball_sub(d2, lam1, &ok), ball_of(dd_neg(lam1.mid), lam1.rad)};
-        for (int i = 0; major_dist && i < 3; ++i)
-            den[i] = major_dist[i]; /* CR-4c's, near a pole */
+        dd_ball den[3];
+        if (major_dist) { /* CR-4c's, near a pole */
+            for (int i = 0; i < 3; ++i)
+                den[i] = major_dist[i];
+        } else {
+            den[0] = ball_sub(d1, lam1, &ok);
+            den[1] = ball_sub(d2, lam1, &ok);
+            den[2] = ball_of(dd_neg(lam1.mid), lam1.rad);
+        }
         for (int i = 0; i < 3; ++i)
             vm[i] = coord[i].mid.hi == 0.0 && coord[i].rad == 0.0 ? coord[i] : ball_div(coord[i], den[i], &ok);
     }
@@ -1351,7 +1357,6 @@ static void cr_stage(const double center[3], const double axis_x[3], const doubl
         e_est -= s.w[i].hi / s.d[i].hi;
     int near_rim = fabs(e_est) <= 0x1p-16; /* proofs/cr.md CR-8: tuning */
     int order[3] = {near_rim ? 2 : 0, near_rim ? 0 : 1, near_rim ? 1 : 2};
-    int refined = 0; /* whether root[] holds an attempt's iterates (or the direct attempt's) */
     /* CR-4b 7.: first each root enclosed at its float start by the slope and
      * the interval Newton step, with no dd Newton step before it (tuning:
      * one dd evaluation per root where it succeeds; near the rim not the
@@ -1391,7 +1396,6 @@ static void cr_stage(const double center[3], const double axis_x[3], const doubl
                 slope_rel[j] = rel2;
             }
         }
-        refined = 1;
     }
     for (int k = 0; k < 3 && !found; ++k) {
         int attempt = order[k];
@@ -1406,7 +1410,7 @@ static void cr_stage(const double center[3], const double axis_x[3], const doubl
                 continue; /* enclosed at its float start */
             /* a root that Newton cannot separate from its pole is the pole
              * (within dd precision): enclosed below it, the pole above */
-            dd from = refined ? root[j] : dd_from(start[j]);
+            dd from = root[j]; /* the direct attempt's point, or the previous attempt's iterate */
             dd below = j == 0 ? dd_from(0.0) : pole_up[j - 1];
             if (!refine_root(&s, j == 0 ? rim_j0 : NULL, from, below, pole_up[j], newton_steps[attempt],
                              newton_tolerance[attempt], &root[j]) ||
@@ -1415,7 +1419,6 @@ static void cr_stage(const double center[3], const double axis_x[3], const doubl
             if (!in_range(root[j].hi) || !(root[j].hi > 0.0))
                 return;
         }
-        refined = 1;
         /* CR-4b first: a root enclosed by the slope needs no count test */
         for (int j = 0; j < n_roots; ++j)
             if (!direct[j])

@@ -976,10 +976,13 @@ extern "C" FFE_API ffe_status ffe_front_facing_correctly_rounded_want(
                                        FFE_WANT_TANGENTS | (want & (FFE_WANT_DIR | FFE_WANT_AXES)), &r);
             if (st != FFE_OK)
                 return st;
-            for (int j = 0; j < 3; ++j) {
-                cone.dir[j] = r.dir[j];
-                cone.major[j] = r.major[j];
-                cone.minor[j] = r.minor[j];
+            for (int j = 0; j < 3; ++j) { // only what the call wrote (want's subset)
+                if (want & FFE_WANT_DIR)
+                    cone.dir[j] = r.dir[j];
+                if (want & FFE_WANT_AXES) {
+                    cone.major[j] = r.major[j];
+                    cone.minor[j] = r.minor[j];
+                }
             }
         }
         if (vectors && !in.dir && e.directions >= 1) {
